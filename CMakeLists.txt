@@ -1,0 +1,132 @@
+cmake_minimum_required(VERSION 3.22)
+project(fuselab VERSION 0.1.0 LANGUAGES C CXX)
+
+# FuseLab: learning behavior weights from demonstration, on a Bullet-simulated Pioneer 3-DX.
+# One static library per src/ module (dependencies point one way, see docs/architecture.md),
+# a thin `fuselab` executable, tests mirroring src/ and Google Benchmarks.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(FUSELAB_WERROR "Treat warnings as errors (CI)" OFF)
+option(FUSELAB_BUILD_TESTS "Build the tests" ON)
+option(FUSELAB_BUILD_BENCH "Build the Google Benchmarks" ON)
+option(FUSELAB_FUZZ "Build the libFuzzer harnesses (clang only)" OFF)
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+# Bullet: float build, through pkg-config (TOOLCHAIN.md traps 1 and 2). Never define BT_USE_DOUBLE_PRECISION.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED CONFIG)
+find_package(assimp REQUIRED CONFIG)
+find_package(sdformat12 REQUIRED CONFIG)
+find_package(yaml-cpp REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(PNG REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+
+# Where data files (models/, worlds/, config/) live: the source tree for a build, the prefix when installed.
+set(FUSELAB_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+set(FUSELAB_INSTALL_DATA_DIR "${CMAKE_INSTALL_DATADIR}/fuselab")
+
+function(fuselab_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(FUSELAB_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# fuselab_module(NAME DEPS...): a static library from src/NAME/*.cpp.
+set(FUSELAB_MODULES "")
+function(fuselab_module name)
+  file(GLOB srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp")
+  if(NOT srcs)  # a module whose sources have not landed yet still links
+    file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/empty_${name}.cpp" "namespace fuselab {}\n")
+    set(srcs "${CMAKE_CURRENT_BINARY_DIR}/empty_${name}.cpp")
+  endif()
+  add_library(fuselab_${name} STATIC ${srcs})
+  add_library(fuselab::${name} ALIAS fuselab_${name})
+  target_include_directories(fuselab_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fuselab>)
+  target_link_libraries(fuselab_${name} PUBLIC ${ARGN})
+  set_target_properties(fuselab_${name} PROPERTIES EXPORT_NAME ${name})
+  fuselab_warnings(fuselab_${name})
+  set(FUSELAB_MODULES ${FUSELAB_MODULES} fuselab_${name} PARENT_SCOPE)
+endfunction()
+
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+  OUTPUT_VARIABLE FUSELAB_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT FUSELAB_COMMIT)
+  set(FUSELAB_COMMIT "unknown")
+endif()
+fuselab_module(core Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_definitions(fuselab_core PRIVATE
+  FUSELAB_COMMIT="${FUSELAB_COMMIT}"
+  FUSELAB_SOURCE_DATA_DIR="${FUSELAB_SOURCE_DATA_DIR}"
+  FUSELAB_INSTALL_DATA_DIR="${FUSELAB_INSTALL_DATA_DIR}"
+  FUSELAB_VERSION="${PROJECT_VERSION}")
+fuselab_module(world fuselab_core PkgConfig::BULLET)
+# sdformat is private to the world module: its headers are slow (TOOLCHAIN.md trap 10) and force -std=c++17.
+target_link_libraries(fuselab_world PRIVATE sdformat12::sdformat12 assimp::assimp)
+fuselab_module(robot fuselab_world)
+target_link_libraries(fuselab_robot PRIVATE urdfdom::urdfdom_model assimp::assimp)
+fuselab_module(render fuselab_robot PNG::PNG)
+target_link_libraries(fuselab_render PRIVATE PkgConfig::OSMESA assimp::assimp)
+fuselab_module(sensors fuselab_robot)
+fuselab_module(behaviors fuselab_sensors)
+fuselab_module(learning fuselab_core)
+fuselab_module(demo fuselab_behaviors)
+fuselab_module(sim fuselab_demo fuselab_learning fuselab_behaviors fuselab_sensors)
+fuselab_module(experiment fuselab_sim Threads::Threads)
+
+# The whole library as one target, for the executable and for users' find_package(fuselab).
+add_library(fuselab_all INTERFACE)
+add_library(fuselab::fuselab ALIAS fuselab_all)
+target_link_libraries(fuselab_all INTERFACE ${FUSELAB_MODULES})
+set_target_properties(fuselab_all PROPERTIES EXPORT_NAME fuselab)
+
+file(GLOB app_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/app/*.cpp")
+add_executable(fuselab ${app_srcs})
+target_link_libraries(fuselab PRIVATE fuselab_all CLI11::CLI11)
+fuselab_warnings(fuselab)
+if(FUSELAB_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  target_link_libraries(fuselab PRIVATE benchmark::benchmark)
+  target_compile_definitions(fuselab PRIVATE FUSELAB_HAVE_BENCHMARK=1)
+endif()
+
+if(FUSELAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FUSELAB_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(FUSELAB_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+
+# Install: binary, libraries, headers, data, and an exported package for find_package(fuselab).
+install(TARGETS fuselab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ${FUSELAB_MODULES} fuselab_all EXPORT fuselabTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fuselab FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY models worlds config DESTINATION ${FUSELAB_INSTALL_DATA_DIR})
+include(CMakePackageConfigHelpers)
+install(EXPORT fuselabTargets NAMESPACE fuselab:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fuselab)
+configure_package_config_file(cmake/fuselabConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/fuselabConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fuselab)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fuselabConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fuselabConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/fuselabConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fuselab)

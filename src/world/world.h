@@ -1,0 +1,127 @@
+#pragma once
+/// \file The Bullet world: the static and dynamic bodies of a WorldDesc, the ground, and one fixed
+/// step. Every collision object carries a SurfaceTable (user pointer) telling sensors what they hit.
+#include <btBulletDynamicsCommon.h>
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "world/world_desc.h"
+
+namespace fuselab {
+
+/// Collision filter groups. Sensor rays use kRayMask: they see walls and movable bodies, never the
+/// floor (a plane every ray would test, TOOLCHAIN.md trap 5) and never the robot's own links.
+enum CollisionGroup : int {
+  kGroupStatic = 1 << 0,
+  kGroupDynamic = 1 << 1,
+  kGroupFloor = 1 << 2,
+  kGroupRobot = 1 << 3,
+};
+inline constexpr int kRayMask = kGroupStatic | kGroupDynamic;
+
+/// What a sensor learns from hitting a surface.
+struct SurfaceInfo {
+  double laser_retro = 0.0;  ///< reported laser intensity
+  int fiducial_id = -1;      ///< fiducial id of the model, -1 if none
+  int model_index = -1;      ///< index into WorldDesc::models, -1 for the robot and the ground
+};
+
+/// Per collision object: one SurfaceInfo per compound child (or one for a plain shape).
+struct SurfaceTable {
+  std::vector<SurfaceInfo> parts;
+  const SurfaceInfo& part(int child) const {
+    return parts[(child >= 0 && static_cast<std::size_t>(child) < parts.size()) ? static_cast<std::size_t>(child) : 0];
+  }
+};
+
+/// Physics settings (unit comments on every number).
+struct WorldConfig {
+  double gravity_mps2 = 9.81;          ///< (unit: m/s²)
+  int solver_iterations = 10;          ///< sequential-impulse iterations per step
+  double ground_friction = 0.9;        ///< ground Coulomb friction coefficient
+  bool add_ground = true;              ///< add a ground plane z = 0 when the world has none
+};
+
+/// One body built from the description.
+struct WorldBody {
+  btCollisionObject* object = nullptr;  ///< owned by World
+  btRigidBody* rigid = nullptr;         ///< same object when it is a rigid body
+  int model_index = -1;
+  int link_index = -1;
+  bool is_static = true;
+};
+
+class World {
+ public:
+  explicit World(const WorldDesc& desc, const WorldConfig& config = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  btDiscreteDynamicsWorld& bullet() { return *dynamics_; }
+  const btDiscreteDynamicsWorld& bullet() const { return *dynamics_; }
+  const WorldDesc& desc() const { return desc_; }
+  const WorldConfig& config() const { return config_; }
+  const std::vector<WorldBody>& bodies() const { return bodies_; }
+  /// The world's bounds (the models' box grown by 5 m, DESIGN.md).
+  const Aabb& bounds() const { return bounds_; }
+
+  /// One physics step of exactly dt (stepSimulation(dt, 0): no internal sub-stepping, no clock).
+  void step(double dt_s);
+  /// Simulated time since construction (unit: seconds).
+  double time_s() const { return time_s_; }
+  /// Incremented whenever a body is added, removed, or a static body moved; sensors' caches key on it.
+  std::uint64_t structure_version() const { return structure_version_; }
+  void bump_structure_version() { ++structure_version_; }
+
+  /// Called by Bullet before each internal tick (actuators hook in here, STYLE.md habit 3).
+  void set_pre_tick(std::function<void(double dt_s)> f) { pre_tick_ = std::move(f); }
+
+  /// Surface of a collision object and child part (never null for objects of this world or a robot).
+  static const SurfaceInfo& surface(const btCollisionObject* object, int child_index);
+
+  /// Adopts a shape/body/constraint so that it lives as long as the world (used by robot builders).
+  void own(std::unique_ptr<btCollisionShape> s) { shapes_.push_back(std::move(s)); }
+  void own(std::unique_ptr<btCollisionObject> o) { objects_.push_back(std::move(o)); }
+  void own(std::unique_ptr<btTypedConstraint> c) { constraints_.push_back(std::move(c)); }
+  void own(std::unique_ptr<btMotionState> m) { motion_states_.push_back(std::move(m)); }
+  void own(std::unique_ptr<SurfaceTable> t) { surfaces_.push_back(std::move(t)); }
+  void own(std::unique_ptr<btStridingMeshInterface> m) { meshes_.push_back(std::move(m)); }
+
+  /// Builds a Bullet shape for one geometry (meshes: a BVH triangle mesh when static, else a
+  /// convex hull). The shape is owned by the world.
+  btCollisionShape* make_shape(const Geometry& g, bool is_static);
+
+ private:
+  static void tick_callback(btDynamicsWorld* w, btScalar dt);
+  void build();
+
+  WorldDesc desc_;
+  WorldConfig config_;
+  Aabb bounds_;
+  std::unique_ptr<btDefaultCollisionConfiguration> collision_config_;
+  std::unique_ptr<btCollisionDispatcher> dispatcher_;
+  std::unique_ptr<btBroadphaseInterface> broadphase_;
+  std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;
+  std::unique_ptr<btDiscreteDynamicsWorld> dynamics_;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes_;
+  std::vector<std::unique_ptr<btStridingMeshInterface>> meshes_;
+  std::vector<std::unique_ptr<btMotionState>> motion_states_;
+  std::vector<std::unique_ptr<btCollisionObject>> objects_;
+  std::vector<std::unique_ptr<btTypedConstraint>> constraints_;
+  std::vector<std::unique_ptr<SurfaceTable>> surfaces_;
+  std::vector<WorldBody> bodies_;
+  std::function<void(double)> pre_tick_;
+  double time_s_ = 0.0;
+  std::uint64_t structure_version_ = 0;
+};
+
+/// Eigen ↔ Bullet conversions.
+btTransform to_bt(const Eigen::Isometry3d& X);
+Eigen::Isometry3d from_bt(const btTransform& X);
+inline btVector3 to_bt(const Eigen::Vector3d& v) { return {btScalar(v.x()), btScalar(v.y()), btScalar(v.z())}; }
+inline Eigen::Vector3d from_bt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+
+}  // namespace fuselab
