@@ -1,0 +1,601 @@
+#include "render/renderer.h"
+
+// OSMesa gives GL 1.x entry points by linking; everything newer is loaded through
+// OSMesaGetProcAddress (TOOLCHAIN.md trap 8).
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+
+#include "core/error.h"
+#include "world/fiducial_code.h"
+#include "world/mesh.h"
+
+namespace fuselab {
+namespace {
+
+// GL ≥ 2 functions, loaded per context.
+#define FUSELAB_GL_FUNCTIONS(X)                                          \
+  X(PFNGLCREATESHADERPROC, glCreateShader)                               \
+  X(PFNGLSHADERSOURCEPROC, glShaderSource)                               \
+  X(PFNGLCOMPILESHADERPROC, glCompileShader)                             \
+  X(PFNGLGETSHADERIVPROC, glGetShaderiv)                                 \
+  X(PFNGLGETSHADERINFOLOGPROC, glGetShaderInfoLog)                       \
+  X(PFNGLDELETESHADERPROC, glDeleteShader)                               \
+  X(PFNGLCREATEPROGRAMPROC, glCreateProgram)                             \
+  X(PFNGLATTACHSHADERPROC, glAttachShader)                               \
+  X(PFNGLLINKPROGRAMPROC, glLinkProgram)                                 \
+  X(PFNGLGETPROGRAMIVPROC, glGetProgramiv)                               \
+  X(PFNGLGETPROGRAMINFOLOGPROC, glGetProgramInfoLog)                     \
+  X(PFNGLDELETEPROGRAMPROC, glDeleteProgram)                             \
+  X(PFNGLUSEPROGRAMPROC, glUseProgram)                                   \
+  X(PFNGLGETUNIFORMLOCATIONPROC, glGetUniformLocation)                   \
+  X(PFNGLUNIFORMMATRIX4FVPROC, glUniformMatrix4fv)                       \
+  X(PFNGLUNIFORM3FVPROC, glUniform3fv)                                   \
+  X(PFNGLUNIFORM1FPROC, glUniform1f)                                     \
+  X(PFNGLUNIFORM1IPROC, glUniform1i)                                     \
+  X(PFNGLGENVERTEXARRAYSPROC, glGenVertexArrays)                         \
+  X(PFNGLBINDVERTEXARRAYPROC, glBindVertexArray)                         \
+  X(PFNGLDELETEVERTEXARRAYSPROC, glDeleteVertexArrays)                   \
+  X(PFNGLGENBUFFERSPROC, glGenBuffers)                                   \
+  X(PFNGLBINDBUFFERPROC, glBindBuffer)                                   \
+  X(PFNGLBUFFERDATAPROC, glBufferData)                                   \
+  X(PFNGLDELETEBUFFERSPROC, glDeleteBuffers)                             \
+  X(PFNGLENABLEVERTEXATTRIBARRAYPROC, glEnableVertexAttribArray)         \
+  X(PFNGLVERTEXATTRIBPOINTERPROC, glVertexAttribPointer)                 \
+  X(PFNGLVERTEXATTRIBDIVISORPROC, glVertexAttribDivisor)                 \
+  X(PFNGLDRAWELEMENTSINSTANCEDBASEINSTANCEPROC, glDrawElementsInstancedBaseInstance)
+
+struct GlFunctions {
+#define FUSELAB_GL_DECLARE(type, name) type name = nullptr;
+  FUSELAB_GL_FUNCTIONS(FUSELAB_GL_DECLARE)
+#undef FUSELAB_GL_DECLARE
+  void load() {
+#define FUSELAB_GL_LOAD(type, name)                                                     \
+  name = reinterpret_cast<type>(OSMesaGetProcAddress(#name));                          \
+  if (!name) throw RunError("OSMesa: OpenGL function " #name " is not available");
+    FUSELAB_GL_FUNCTIONS(FUSELAB_GL_LOAD)
+#undef FUSELAB_GL_LOAD
+  }
+};
+
+const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_pos;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec4 a_color;
+layout(location = 3) in vec4 i_r0;
+layout(location = 4) in vec4 i_r1;
+layout(location = 5) in vec4 i_r2;
+layout(location = 6) in vec3 i_n0;
+layout(location = 7) in vec3 i_n1;
+layout(location = 8) in vec3 i_n2;
+layout(location = 9) in vec4 i_color;
+layout(location = 10) in float i_grid;
+uniform mat4 u_view_proj;
+out vec3 v_pos_W;
+out vec3 v_normal_W;
+out vec4 v_color;
+flat out float v_grid;
+void main() {
+  vec4 p = vec4(a_pos, 1.0);
+  v_pos_W = vec3(dot(i_r0, p), dot(i_r1, p), dot(i_r2, p));
+  v_normal_W = vec3(dot(i_n0, a_normal), dot(i_n1, a_normal), dot(i_n2, a_normal));
+  v_color = a_color * i_color;
+  v_grid = i_grid;
+  gl_Position = u_view_proj * vec4(v_pos_W, 1.0);
+}
+)";
+
+const char* kFragmentShader = R"(#version 330 core
+in vec3 v_pos_W;
+in vec3 v_normal_W;
+in vec4 v_color;
+flat in float v_grid;
+uniform vec3 u_eye_W;
+uniform vec3 u_view_dir_W;
+uniform vec3 u_light_W;
+uniform int u_ortho;
+uniform float u_grid_spacing;
+out vec4 frag_color;
+void main() {
+  vec3 n = normalize(v_normal_W);
+  vec3 to_eye = (u_ortho == 1) ? -u_view_dir_W : normalize(u_eye_W - v_pos_W);
+  if (dot(n, to_eye) < 0.0) n = -n;  // two-sided
+  float diffuse = max(dot(n, u_light_W), 0.0);
+  float head = max(dot(n, to_eye), 0.0);
+  vec3 c = v_color.rgb * (0.30 + 0.35 * diffuse + 0.40 * head);
+  vec3 h = normalize(u_light_W + to_eye);
+  c += vec3(0.06) * pow(max(dot(n, h), 0.0), 32.0);
+  if (v_grid > 0.5) {
+    vec2 q = v_pos_W.xy / u_grid_spacing;
+    vec2 d = abs(fract(q + 0.5) - 0.5) / max(fwidth(q), vec2(1e-6));
+    float line = 1.0 - clamp(min(d.x, d.y) - 0.5, 0.0, 1.0);
+    c = mix(c, c * 0.55, line);
+  }
+  frag_color = vec4(min(c, vec3(1.0)), 1.0);
+}
+)";
+
+// Per-instance data: a 3×4 model matrix (rows), the normal matrix (rows), colour, grid flag.
+struct Instance {
+  float r[12];
+  float n[9];
+  float color[4];
+  float grid;
+};
+static_assert(sizeof(Instance) == 26 * sizeof(float), "tightly packed instance");
+
+struct Vertex {
+  float p[3];
+  float n[3];
+  float c[4];
+};
+
+struct CpuMesh {
+  std::vector<Vertex> vertices;
+  std::vector<std::uint32_t> indices;
+};
+
+struct GpuMesh {
+  GLuint vao = 0, vbo = 0, ebo = 0;
+  GLsizei index_count = 0;
+};
+
+void add_vertex(CpuMesh& m, const Eigen::Vector3f& p, const Eigen::Vector3f& n) {
+  m.vertices.push_back({{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}, {1, 1, 1, 1}});
+}
+
+CpuMesh unit_box() {
+  CpuMesh m;
+  for (int axis = 0; axis < 3; ++axis)
+    for (int sign = -1; sign <= 1; sign += 2) {
+      Eigen::Vector3f n = Eigen::Vector3f::Zero();
+      n[axis] = static_cast<float>(sign);
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      const auto base = static_cast<std::uint32_t>(m.vertices.size());
+      for (int k = 0; k < 4; ++k) {
+        Eigen::Vector3f p = 0.5f * n;
+        p[u] = (k == 1 || k == 2) ? 0.5f : -0.5f;
+        p[v] = (k >= 2) ? 0.5f : -0.5f;
+        add_vertex(m, p, n);
+      }
+      for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) m.indices.push_back(base + i);
+    }
+  return m;
+}
+
+// Radius 1, length 1 along z, centred.
+CpuMesh unit_cylinder(int segments) {
+  CpuMesh m;
+  const float two_pi = static_cast<float>(2.0 * kPi);
+  for (int i = 0; i <= segments; ++i) {
+    const float a = two_pi * static_cast<float>(i) / static_cast<float>(segments);
+    const Eigen::Vector3f n(std::cos(a), std::sin(a), 0.0f);
+    add_vertex(m, Eigen::Vector3f(n.x(), n.y(), -0.5f), n);
+    add_vertex(m, Eigen::Vector3f(n.x(), n.y(), 0.5f), n);
+  }
+  for (int i = 0; i < segments; ++i) {
+    const auto b = static_cast<std::uint32_t>(2 * i);
+    for (std::uint32_t k : {0u, 2u, 3u, 0u, 3u, 1u}) m.indices.push_back(b + k);
+  }
+  for (int cap = -1; cap <= 1; cap += 2) {
+    const Eigen::Vector3f n(0, 0, static_cast<float>(cap));
+    const auto centre = static_cast<std::uint32_t>(m.vertices.size());
+    add_vertex(m, Eigen::Vector3f(0, 0, 0.5f * static_cast<float>(cap)), n);
+    for (int i = 0; i <= segments; ++i) {
+      const float a = two_pi * static_cast<float>(i) / static_cast<float>(segments);
+      add_vertex(m, Eigen::Vector3f(std::cos(a), std::sin(a), 0.5f * static_cast<float>(cap)), n);
+    }
+    for (int i = 0; i < segments; ++i) {
+      m.indices.push_back(centre);
+      m.indices.push_back(centre + 1 + static_cast<std::uint32_t>(i));
+      m.indices.push_back(centre + 2 + static_cast<std::uint32_t>(i));
+    }
+  }
+  return m;
+}
+
+CpuMesh unit_sphere(int stacks, int slices) {
+  CpuMesh m;
+  for (int i = 0; i <= stacks; ++i) {
+    const double th = kPi * i / stacks;
+    for (int j = 0; j <= slices; ++j) {
+      const double ph = 2.0 * kPi * j / slices;
+      const Eigen::Vector3f n(static_cast<float>(std::sin(th) * std::cos(ph)), static_cast<float>(std::sin(th) * std::sin(ph)),
+                              static_cast<float>(std::cos(th)));
+      add_vertex(m, n, n);
+    }
+  }
+  for (int i = 0; i < stacks; ++i)
+    for (int j = 0; j < slices; ++j) {
+      const auto a = static_cast<std::uint32_t>(i * (slices + 1) + j);
+      const auto b = a + static_cast<std::uint32_t>(slices + 1);
+      for (std::uint32_t k : {a, b, a + 1, a + 1, b, b + 1}) m.indices.push_back(k);
+    }
+  return m;
+}
+
+CpuMesh unit_plane() {
+  CpuMesh m;
+  const Eigen::Vector3f n(0, 0, 1);
+  add_vertex(m, {-0.5f, -0.5f, 0}, n);
+  add_vertex(m, {0.5f, -0.5f, 0}, n);
+  add_vertex(m, {0.5f, 0.5f, 0}, n);
+  add_vertex(m, {-0.5f, 0.5f, 0}, n);
+  m.indices = {0, 1, 2, 0, 2, 3};
+  return m;
+}
+
+CpuMesh from_triangle_mesh(const TriangleMesh& t) {
+  CpuMesh m;
+  m.vertices.resize(t.vertices.size());
+  for (std::size_t i = 0; i < t.vertices.size(); ++i) {
+    Vertex& v = m.vertices[i];
+    for (int k = 0; k < 3; ++k) {
+      v.p[k] = t.vertices[i][k];
+      v.n[k] = i < t.normals.size() ? t.normals[i][k] : (k == 2 ? 1.0f : 0.0f);
+    }
+    const Rgba c = (t.has_material_color && i < t.colors.size()) ? t.colors[i] : Rgba{1, 1, 1, 1};
+    for (int k = 0; k < 4; ++k) v.c[k] = c[static_cast<std::size_t>(k)];
+  }
+  m.indices = t.indices;
+  return m;
+}
+
+Eigen::Matrix4f perspective_matrix(double hfov, double aspect, double n, double f) {
+  const double sx = 1.0 / std::tan(0.5 * hfov);
+  Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
+  P(0, 0) = sx;
+  P(1, 1) = sx * aspect;
+  P(2, 2) = (f + n) / (n - f);
+  P(2, 3) = 2.0 * f * n / (n - f);
+  P(3, 2) = -1.0;
+  return P.cast<float>();
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  OSMesaContext ctx = nullptr;
+  GlFunctions gl;
+  std::vector<std::uint8_t> buffer;  // RGBA, bottom-up rows
+  int buf_w = 0, buf_h = 0;
+  GLuint program = 0;
+  GLint u_view_proj = -1, u_eye = -1, u_view_dir = -1, u_light = -1, u_ortho = -1, u_grid = -1;
+  GLuint instance_vbo = 0;
+  std::map<std::string, GpuMesh> meshes;
+  std::vector<Instance> instances;
+
+  void make_current(int w, int h) {
+    if (w != buf_w || h != buf_h || buffer.empty()) {
+      buffer.assign(4 * static_cast<std::size_t>(w) * h, 0);
+      buf_w = w;
+      buf_h = h;
+      if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, w, h))
+        throw RunError("OSMesa: cannot make the context current");
+    } else if (OSMesaGetCurrentContext() != ctx) {
+      if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, w, h))
+        throw RunError("OSMesa: cannot make the context current");
+    }
+  }
+
+  GLuint compile(GLenum type, const char* src) {
+    GLuint s = gl.glCreateShader(type);
+    gl.glShaderSource(s, 1, &src, nullptr);
+    gl.glCompileShader(s);
+    GLint ok = 0;
+    gl.glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+      char log[2048];
+      gl.glGetShaderInfoLog(s, sizeof log, nullptr, log);
+      throw RunError(std::string("OSMesa: shader compile failed: ") + log);
+    }
+    return s;
+  }
+
+  void build_program() {
+    const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+    program = gl.glCreateProgram();
+    gl.glAttachShader(program, vs);
+    gl.glAttachShader(program, fs);
+    gl.glLinkProgram(program);
+    GLint ok = 0;
+    gl.glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    gl.glDeleteShader(vs);
+    gl.glDeleteShader(fs);
+    if (!ok) {
+      char log[2048];
+      gl.glGetProgramInfoLog(program, sizeof log, nullptr, log);
+      throw RunError(std::string("OSMesa: shader link failed: ") + log);
+    }
+    u_view_proj = gl.glGetUniformLocation(program, "u_view_proj");
+    u_eye = gl.glGetUniformLocation(program, "u_eye_W");
+    u_view_dir = gl.glGetUniformLocation(program, "u_view_dir_W");
+    u_light = gl.glGetUniformLocation(program, "u_light_W");
+    u_ortho = gl.glGetUniformLocation(program, "u_ortho");
+    u_grid = gl.glGetUniformLocation(program, "u_grid_spacing");
+  }
+
+  GpuMesh upload(const CpuMesh& m) {
+    GpuMesh g;
+    gl.glGenVertexArrays(1, &g.vao);
+    gl.glBindVertexArray(g.vao);
+    gl.glGenBuffers(1, &g.vbo);
+    gl.glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+    gl.glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertices.size() * sizeof(Vertex)), m.vertices.data(),
+                    GL_STATIC_DRAW);
+    const auto vstride = static_cast<GLsizei>(sizeof(Vertex));
+    gl.glEnableVertexAttribArray(0);
+    gl.glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, vstride, reinterpret_cast<const void*>(offsetof(Vertex, p)));
+    gl.glEnableVertexAttribArray(1);
+    gl.glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, vstride, reinterpret_cast<const void*>(offsetof(Vertex, n)));
+    gl.glEnableVertexAttribArray(2);
+    gl.glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, vstride, reinterpret_cast<const void*>(offsetof(Vertex, c)));
+    gl.glGenBuffers(1, &g.ebo);
+    gl.glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo);
+    gl.glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)),
+                    m.indices.data(), GL_STATIC_DRAW);
+    // Per-instance attributes from the shared instance buffer (BaseInstance selects each mesh's range).
+    gl.glBindBuffer(GL_ARRAY_BUFFER, instance_vbo);
+    const auto istride = static_cast<GLsizei>(sizeof(Instance));
+    struct Attr {
+      GLuint loc;
+      GLint size;
+      std::size_t offset;
+    };
+    const Attr attrs[] = {{3, 4, offsetof(Instance, r)},
+                          {4, 4, offsetof(Instance, r) + 4 * sizeof(float)},
+                          {5, 4, offsetof(Instance, r) + 8 * sizeof(float)},
+                          {6, 3, offsetof(Instance, n)},
+                          {7, 3, offsetof(Instance, n) + 3 * sizeof(float)},
+                          {8, 3, offsetof(Instance, n) + 6 * sizeof(float)},
+                          {9, 4, offsetof(Instance, color)},
+                          {10, 1, offsetof(Instance, grid)}};
+    for (const Attr& a : attrs) {
+      gl.glEnableVertexAttribArray(a.loc);
+      gl.glVertexAttribPointer(a.loc, a.size, GL_FLOAT, GL_FALSE, istride, reinterpret_cast<const void*>(a.offset));
+      gl.glVertexAttribDivisor(a.loc, 1);
+    }
+    gl.glBindVertexArray(0);
+    g.index_count = static_cast<GLsizei>(m.indices.size());
+    return g;
+  }
+
+  const GpuMesh& mesh_for(const Geometry& g, int cylinder_segments) {
+    std::string key;
+    switch (g.type) {
+      case GeometryType::kBox: key = "#box"; break;
+      case GeometryType::kCylinder: key = "#cylinder"; break;
+      case GeometryType::kSphere: key = "#sphere"; break;
+      case GeometryType::kPlane: key = "#plane"; break;
+      case GeometryType::kMesh: key = g.mesh_path; break;
+    }
+    if (auto it = meshes.find(key); it != meshes.end()) return it->second;
+    CpuMesh m;
+    switch (g.type) {
+      case GeometryType::kBox: m = unit_box(); break;
+      case GeometryType::kCylinder: m = unit_cylinder(cylinder_segments); break;
+      case GeometryType::kSphere: m = unit_sphere(16, 32); break;
+      case GeometryType::kPlane: m = unit_plane(); break;
+      case GeometryType::kMesh: m = from_triangle_mesh(*load_mesh(g.mesh_path)); break;  // InputError when bad
+    }
+    return meshes.emplace(key, upload(m)).first->second;
+  }
+};
+
+namespace {
+
+// The linear part that maps the unit mesh to the geometry's size, in the geometry frame.
+Eigen::Matrix3d geometry_scale(const Geometry& g) {
+  switch (g.type) {
+    case GeometryType::kBox: return g.box_size.asDiagonal();
+    case GeometryType::kCylinder: return Eigen::Vector3d(g.radius, g.radius, g.length).asDiagonal();
+    case GeometryType::kSphere: return Eigen::Matrix3d::Identity() * g.radius;
+    case GeometryType::kPlane: {
+      const Eigen::Vector3d n = g.plane_normal.norm() > 0 ? g.plane_normal.normalized() : Eigen::Vector3d::UnitZ();
+      const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), n).toRotationMatrix();
+      return R * Eigen::Vector3d(g.plane_size.x(), g.plane_size.y(), 1.0).asDiagonal();
+    }
+    case GeometryType::kMesh: return g.mesh_scale.asDiagonal();
+  }
+  return Eigen::Matrix3d::Identity();
+}
+
+Instance make_instance(const Eigen::Isometry3d& X_WG, const Eigen::Matrix3d& S, const Rgba& color, bool grid) {
+  Instance in{};
+  const Eigen::Matrix3d L = X_WG.linear() * S;
+  const Eigen::Vector3d t = X_WG.translation();
+  Eigen::Matrix3d N = L.inverse().transpose();
+  if (!N.allFinite()) N = X_WG.linear();  // degenerate (zero) scale: the shape is invisible anyway
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      in.r[4 * r + c] = static_cast<float>(L(r, c));
+      in.n[3 * r + c] = static_cast<float>(N(r, c));
+    }
+    in.r[4 * r + 3] = static_cast<float>(t[r]);
+  }
+  for (int k = 0; k < 4; ++k) in.color[k] = color[static_cast<std::size_t>(k)];
+  in.grid = grid ? 1.0f : 0.0f;
+  return in;
+}
+
+}  // namespace
+
+Renderer::Renderer(const RenderOptions& options) : options_(options), impl_(std::make_unique<Impl>()) {
+  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0,
+                         OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+  impl_->ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (!impl_->ctx) throw RunError("OSMesa: cannot create a GL 3.3 core context");
+  try {
+    impl_->make_current(16, 16);
+    impl_->gl.load();
+    impl_->build_program();
+    impl_->gl.glGenBuffers(1, &impl_->instance_vbo);
+  } catch (...) {
+    OSMesaDestroyContext(impl_->ctx);
+    throw;
+  }
+}
+
+Renderer::~Renderer() {
+  if (!impl_ || !impl_->ctx) return;
+  if (OSMesaGetCurrentContext() == impl_->ctx) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  OSMesaDestroyContext(impl_->ctx);  // frees the context's buffers, arrays and program
+}
+
+std::string Renderer::gl_info() const {
+  impl_->make_current(impl_->buf_w, impl_->buf_h);
+  const auto* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  const auto* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  return std::string(r ? r : "?") + " / " + (v ? v : "?");
+}
+
+int Renderer::uploaded_mesh_count() const { return static_cast<int>(impl_->meshes.size()); }
+
+Image Renderer::render(const std::vector<SceneItem>& scene, const CameraView& view) {
+  Image out;
+  render_into(scene, view, out);
+  return out;
+}
+
+void Renderer::render_into(const std::vector<SceneItem>& scene, const CameraView& view, Image& out) {
+  view.validate("camera");
+  Impl& im = *impl_;
+  im.make_current(view.width, view.height);
+  const GlFunctions& gl = im.gl;
+
+  // View and projection. GL's eye frame looks down −z with y up; camera frame C has x forward,
+  // y left, z up, so GL x = −C_y, GL y = C_z, GL z = −C_x.
+  Eigen::Matrix4f view_proj;
+  Eigen::Vector3f eye_W, view_dir_W;
+  const bool ortho = view.projection == CameraView::Projection::kOrthographic;
+  if (ortho) {
+    Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
+    const double l = view.x_min_m, r = view.x_max_m, b = view.y_min_m, t = view.y_max_m;
+    const double n = 0.0, f = view.z_top_m - view.z_bottom_m;
+    P(0, 0) = 2.0 / (r - l);
+    P(0, 3) = -(r + l) / (r - l);
+    P(1, 1) = 2.0 / (t - b);
+    P(1, 3) = -(t + b) / (t - b);
+    P(2, 2) = -2.0 / (f - n);
+    P(2, 3) = -(f + n) / (f - n);
+    P(3, 3) = 1.0;
+    Eigen::Matrix4d V = Eigen::Matrix4d::Identity();
+    V(2, 3) = -view.z_top_m;
+    view_proj = (P * V).cast<float>();
+    eye_W = Eigen::Vector3f(static_cast<float>(0.5 * (l + r)), static_cast<float>(0.5 * (b + t)),
+                            static_cast<float>(view.z_top_m));
+    view_dir_W = Eigen::Vector3f(0, 0, -1);
+  } else {
+    Eigen::Matrix3d R_C_GL;
+    R_C_GL << 0, 0, -1, -1, 0, 0, 0, 1, 0;
+    Eigen::Isometry3d X_W_GL = view.X_WC;
+    X_W_GL.linear() = view.X_WC.linear() * R_C_GL;
+    const Eigen::Matrix4d V = X_W_GL.inverse().matrix();
+    const Eigen::Matrix4f P = perspective_matrix(view.hfov_rad, static_cast<double>(view.width) / view.height,
+                                                 view.near_m, view.far_m);
+    view_proj = P * V.cast<float>();
+    eye_W = view.X_WC.translation().cast<float>();
+    view_dir_W = view.X_WC.linear().col(0).cast<float>();
+  }
+
+  // Instances grouped by mesh, in scene order (so that equal depths resolve the same way every time).
+  std::vector<std::pair<const GpuMesh*, std::vector<Instance>>> groups;
+  auto add = [&](const Geometry& g, const Eigen::Isometry3d& X_WG, const Rgba& color, bool grid) {
+    const GpuMesh* m = &im.mesh_for(g, options_.cylinder_segments);
+    const Instance in = make_instance(X_WG, geometry_scale(g), color, grid);
+    for (auto& grp : groups)
+      if (grp.first == m) {
+        grp.second.push_back(in);
+        return;
+      }
+    groups.push_back({m, {in}});
+  };
+  bool any_plane = false;
+  for (const SceneItem& item : scene) {
+    const Geometry& g = item.geometry;
+    if (g.type == GeometryType::kPlane) any_plane = true;
+    const bool banded = item.fiducial_id >= 0 && (g.type == GeometryType::kCylinder || g.type == GeometryType::kBox);
+    if (!banded) {
+      add(g, item.X_WG, item.color, g.type == GeometryType::kPlane && options_.floor_grid);
+      continue;
+    }
+    // Three bands along the geometry's z, top band first.
+    const std::array<int, 3> bands = fiducial_bands(item.fiducial_id);
+    const double h = g.type == GeometryType::kCylinder ? g.length : g.box_size.z();
+    Geometry band = g;
+    if (g.type == GeometryType::kCylinder)
+      band.length = h / 3.0;
+    else
+      band.box_size.z() = h / 3.0;
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Isometry3d X_GB = Eigen::Isometry3d::Identity();
+      X_GB.translation().z() = h / 3.0 * (1 - k);
+      add(band, item.X_WG * X_GB, band_color(bands[static_cast<std::size_t>(k)]), false);
+    }
+  }
+  if (!any_plane && options_.default_floor) {
+    Geometry floor;
+    floor.type = GeometryType::kPlane;
+    floor.plane_size = {400.0, 400.0};
+    Eigen::Isometry3d X_WF = Eigen::Isometry3d::Identity();
+    // Centred under the camera, snapped to the grid so that lines stay put.
+    const double s = options_.grid_spacing_m > 0 ? options_.grid_spacing_m : 1.0;
+    X_WF.translation() << std::round(eye_W.x() / s) * s, std::round(eye_W.y() / s) * s, 0.0;
+    add(floor, X_WF, options_.floor_color, options_.floor_grid);
+  }
+
+  im.instances.clear();
+  std::vector<GLuint> first(groups.size());
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    first[i] = static_cast<GLuint>(im.instances.size());
+    im.instances.insert(im.instances.end(), groups[i].second.begin(), groups[i].second.end());
+  }
+  gl.glBindBuffer(GL_ARRAY_BUFFER, im.instance_vbo);
+  gl.glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(im.instances.size() * sizeof(Instance)),
+                  im.instances.empty() ? nullptr : im.instances.data(), GL_STREAM_DRAW);
+
+  glViewport(0, 0, view.width, view.height);
+  glClearColor(options_.background[0], options_.background[1], options_.background[2], 1.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);
+  gl.glUseProgram(im.program);
+  gl.glUniformMatrix4fv(im.u_view_proj, 1, GL_FALSE, view_proj.data());  // Eigen is column-major, as GL
+  gl.glUniform3fv(im.u_eye, 1, eye_W.data());
+  gl.glUniform3fv(im.u_view_dir, 1, view_dir_W.data());
+  const Eigen::Vector3f light = options_.light_dir_W.normalized().cast<float>();
+  gl.glUniform3fv(im.u_light, 1, light.data());
+  gl.glUniform1i(im.u_ortho, ortho ? 1 : 0);
+  gl.glUniform1f(im.u_grid, static_cast<float>(options_.grid_spacing_m > 0 ? options_.grid_spacing_m : 1.0));
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    gl.glBindVertexArray(groups[i].first->vao);
+    gl.glDrawElementsInstancedBaseInstance(GL_TRIANGLES, groups[i].first->index_count, GL_UNSIGNED_INT, nullptr,
+                                           static_cast<GLsizei>(groups[i].second.size()), first[i]);
+  }
+  gl.glBindVertexArray(0);
+  glFinish();
+
+  // OSMesa's rows are bottom-up (TOOLCHAIN.md trap 8): flip while dropping alpha.
+  out.width = view.width;
+  out.height = view.height;
+  out.rgb.resize(3 * static_cast<std::size_t>(view.width) * view.height);
+  for (int y = 0; y < view.height; ++y) {
+    const std::uint8_t* src = im.buffer.data() + 4 * static_cast<std::size_t>(view.height - 1 - y) * view.width;
+    std::uint8_t* dst = out.at(0, y);
+    for (int x = 0; x < view.width; ++x) {
+      dst[3 * x] = src[4 * x];
+      dst[3 * x + 1] = src[4 * x + 1];
+      dst[3 * x + 2] = src[4 * x + 2];
+    }
+  }
+}
+
+}  // namespace fuselab

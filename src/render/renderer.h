@@ -1,0 +1,57 @@
+#pragma once
+/// \file Offscreen OpenGL rendering with OSMesa (llvmpipe, no display needed).
+///
+/// A Renderer owns one OSMesa core-profile context and its meshes (unit box, cylinder, sphere and plane,
+/// and every mesh file it has drawn, uploaded once). Contexts are per thread: give each worker thread
+/// its own Renderer and use a Renderer from one thread at a time (render() makes its context current
+/// on the calling thread). One render is one instanced draw call per distinct mesh: object colours
+/// travel as per-instance vertex attributes, never as per-draw uniforms (TOOLCHAIN.md trap 9).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/camera_view.h"
+#include "render/image.h"
+#include "render/scene.h"
+
+namespace fuselab {
+
+/// How scenes look.
+struct RenderOptions {
+  Rgba background{0.78f, 0.84f, 0.92f, 1.0f};  ///< clear colour (sky)
+  bool floor_grid = true;                      ///< draw grid lines on planes (and the default floor)
+  double grid_spacing_m = 1.0;                 ///< grid line spacing (unit: m)
+  bool default_floor = true;                   ///< draw a floor at z = 0 when the scene has no plane
+  Rgba floor_color{0.80f, 0.80f, 0.78f, 1.0f};  ///< colour of that default floor
+  Eigen::Vector3d light_dir_W{0.3, 0.2, 1.0};  ///< direction towards the sun-like light (normalised inside)
+  int cylinder_segments = 32;                  ///< facets around a cylinder
+};
+
+class Renderer {
+ public:
+  /// Creates the OSMesa context (GL 3.3 core asked; llvmpipe gives 4.5). Throws RunError when OSMesa
+  /// cannot create a context or compile the shaders.
+  explicit Renderer(const RenderOptions& options = {});
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Draws `scene` as seen by `view`: RGB8, rows top-down. Throws InputError for an invalid view
+  /// (CameraView::validate) and for a mesh file that is missing or unreadable (world/mesh.h).
+  Image render(const std::vector<SceneItem>& scene, const CameraView& view);
+  /// The same into `out` (reusing its storage).
+  void render_into(const std::vector<SceneItem>& scene, const CameraView& view, Image& out);
+
+  /// GL_RENDERER and GL_VERSION of the context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core Profile) Mesa 22.3.6".
+  std::string gl_info() const;
+  const RenderOptions& options() const { return options_; }
+  /// Number of distinct meshes uploaded so far (primitives included).
+  int uploaded_mesh_count() const;
+
+ private:
+  struct Impl;
+  RenderOptions options_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace fuselab
