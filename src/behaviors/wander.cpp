@@ -1,0 +1,47 @@
+#include "behaviors/wander.h"
+
+#include <cassert>
+#include <cmath>
+
+#include "core/angles.h"
+#include "behaviors/yaml_get.h"
+
+namespace fuselab {
+
+WanderConfig WanderConfig::from_yaml(const YAML::Node& node, const std::string& file, const std::string& where) {
+  WanderConfig c;
+  YamlMap m(node, file, where);
+  yaml_get(m, "horizon_m", c.horizon_m, 0.0, 1e6);
+  yaml_get(m, "magnitude", c.magnitude, 0.0, 1e12);
+  m.get_deg("half_fov_deg", c.half_fov_rad, 0.0, 180.0);
+  yaml_get(m, "normalize", c.normalize);
+  m.finish();
+  c.validate(file, m.line());
+  return c;
+}
+
+void WanderConfig::validate(const std::string& file, int line) const {
+  if (!(horizon_m > 0.0) || !std::isfinite(horizon_m)) throw InputError(file, line, "horizon_m must be > 0");
+  if (!(magnitude >= 0.0) || !std::isfinite(magnitude)) throw InputError(file, line, "magnitude must be ≥ 0");
+  if (!(half_fov_rad > 0.0) || half_fov_rad > kPi) throw InputError(file, line, "half_fov_deg must be in (0, 180]");
+}
+
+WanderBehavior::WanderBehavior(const WanderConfig& cfg) : Behavior("wander"), cfg_(cfg) { cfg_.validate(); }
+
+Vec2 WanderBehavior::compute(const Perception& perception) {
+  const LaserScan& scan = perception.laser;
+  assert(scan.bearing_rad.size() == scan.range_m.size());
+  Vec2 sum;
+  std::size_t in_view = 0;
+  for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
+    const double b = scan.bearing_rad[i];
+    if (!(std::abs(b) <= cfg_.half_fov_rad)) continue;
+    if (!std::isfinite(scan.range_m[i])) continue;
+    ++in_view;
+    if (scan.range_m[i] >= cfg_.horizon_m) sum += Vec2(std::cos(b), std::sin(b)) * cfg_.magnitude;
+  }
+  if (cfg_.normalize && in_view > 0) sum = sum / static_cast<double>(in_view);
+  return sum;
+}
+
+}  // namespace fuselab
