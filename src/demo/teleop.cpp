@@ -29,7 +29,8 @@ void TeleopConfig::validate() const {
 
 double clamp_axis(double a) {
   if (std::isnan(a)) return 0.0;
-  return a < -1.0 ? -1.0 : (a > 1.0 ? 1.0 : a);
+  // + 0.0 turns −0 into +0: joystick.csv writes "0" for both, and replay must give the same bits
+  return (a < -1.0 ? -1.0 : (a > 1.0 ? 1.0 : a)) + 0.0;
 }
 
 TeleopCommand teleop_command(const StickAxes& axes, const TeleopConfig& cfg) {

@@ -36,7 +36,7 @@ struct TeleopCommand {
 TeleopCommand teleop_command(const StickAxes& axes, const TeleopConfig& cfg);
 /// The inverse: the stick that asks for (v, ω), each axis clamped to [−1, 1].
 StickAxes stick_for_command(double v_mps, double omega_radps, const TeleopConfig& cfg);
-/// Clamps a value into [−1, 1] (NaN becomes 0: a stick cannot report NaN).
+/// Clamps a value into [−1, 1] (NaN becomes 0: a stick cannot report NaN; −0 becomes +0).
 double clamp_axis(double a);
 
 }  // namespace fuselab
