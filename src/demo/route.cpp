@@ -18,8 +18,8 @@ Route Route::from_yaml(const YAML::Node& node, const std::string& file, const st
   Route r;
   YamlMap m(node, file, where);
   yaml_opt(m, "arrival_radius_m", r.arrival_radius_m, 1e-3, 1e3);
+  if (!m.has("waypoints")) throw m.error("waypoints", "missing: give at least one [x_m, y_m]");
   const YAML::Node wps = m.node("waypoints");
-  if (!wps) throw m.error("waypoints", "missing: give at least one [x_m, y_m]");
   if (!wps.IsSequence() || wps.size() == 0) throw m.error("waypoints", "expected a list of [x_m, y_m] pairs");
   for (std::size_t i = 0; i < wps.size(); ++i) {
     const YAML::Node w = wps[i];
