@@ -32,6 +32,7 @@ find_package(yaml-cpp REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(PNG REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(tinyxml2 REQUIRED)
 find_package(Threads REQUIRED)
 
 # Where data files (models/, worlds/, config/) live: the source tree for a build, the prefix when installed.
@@ -79,7 +80,7 @@ fuselab_module(world fuselab_core PkgConfig::BULLET)
 # sdformat is private to the world module: its headers are slow (TOOLCHAIN.md trap 10) and force -std=c++17.
 target_link_libraries(fuselab_world PRIVATE sdformat12::sdformat12 assimp::assimp)
 fuselab_module(robot fuselab_world)
-target_link_libraries(fuselab_robot PRIVATE urdfdom::urdfdom_model assimp::assimp)
+target_link_libraries(fuselab_robot PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2)
 fuselab_module(render fuselab_robot PNG::PNG)
 target_link_libraries(fuselab_render PRIVATE PkgConfig::OSMESA assimp::assimp)
 fuselab_module(sensors fuselab_robot)

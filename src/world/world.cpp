@@ -6,6 +6,8 @@
 
 #include "world/mesh.h"
 
+#include <algorithm>
+
 namespace fuselab {
 
 btTransform to_bt(const Eigen::Isometry3d& X) {
@@ -27,7 +29,20 @@ Eigen::Isometry3d from_bt(const btTransform& X) {
 
 namespace {
 const SurfaceInfo kNoSurface{};
+
+// Per-part friction (a compound's children may differ: a robot's frictionless caster on its chassis).
+// Bullet combines two frictions as their product; a part with its own friction replaces its object's.
+double part_friction(const btCollisionObjectWrapper* w, int index) {
+  const SurfaceInfo& s = World::surface(w->getCollisionObject(), index);
+  return s.friction >= 0 ? s.friction : static_cast<double>(w->getCollisionObject()->getFriction());
 }
+
+bool contact_added(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int index0,
+                   const btCollisionObjectWrapper* w1, int, int index1) {
+  cp.m_combinedFriction = btScalar(std::min(10.0, part_friction(w0, index0) * part_friction(w1, index1)));
+  return true;
+}
+}  // namespace
 
 const SurfaceInfo& World::surface(const btCollisionObject* object, int child_index) {
   if (!object) return kNoSurface;
@@ -45,7 +60,11 @@ World::World(const WorldDesc& desc, const WorldConfig& config) : desc_(desc), co
                                                         collision_config_.get());
   dynamics_->setGravity(btVector3(0, 0, btScalar(-config_.gravity_mps2)));
   dynamics_->getSolverInfo().m_numIterations = config_.solver_iterations;
+  if (config_.randomize_solver_order) dynamics_->getSolverInfo().m_solverMode |= SOLVER_RANDMIZE_ORDER;
+  if (config_.two_friction_directions) dynamics_->getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
   dynamics_->setInternalTickCallback(&World::tick_callback, this, true);
+  // Bullet's contact-added hook is one process-wide function pointer; every World sets the same one.
+  gContactAddedCallback = &contact_added;
   bounds_ = desc_.bounds(5.0);
   build();
 }

@@ -26,6 +26,7 @@ struct SurfaceInfo {
   double laser_retro = 0.0;  ///< reported laser intensity
   int fiducial_id = -1;      ///< fiducial id of the model, -1 if none
   int model_index = -1;      ///< index into WorldDesc::models, -1 for the robot and the ground
+  double friction = -1.0;    ///< Coulomb friction of this part; < 0: the collision object's own
 };
 
 /// Per collision object: one SurfaceInfo per compound child (or one for a plain shape).
@@ -42,6 +43,10 @@ struct WorldConfig {
   int solver_iterations = 10;          ///< sequential-impulse iterations per step
   double ground_friction = 0.9;        ///< ground Coulomb friction coefficient
   bool add_ground = true;              ///< add a ground plane z = 0 when the world has none
+  /// Solve constraints in a (seeded, deterministic) shuffled order: in a fixed order the sequential
+  /// impulse solver favours the first wheel and a straight drive yaws by ~2.5° in 5 s at dt 0.01 s.
+  bool randomize_solver_order = true;
+  bool two_friction_directions = true;  ///< both tangent directions per contact (less drift on wheels)
 };
 
 /// One body built from the description.

@@ -1,0 +1,179 @@
+// Differential drive against the analytic kinematics: straight line, spin, arc, the acceleration
+// ramp, a wall, determinism. Physics dt 0.01 s (the default, docs/robot.md).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/angles.h"
+#include "robot/diff_drive.h"
+#include "robot/robot.h"
+#include "world/world.h"
+
+namespace fuselab {
+namespace {
+
+constexpr double kDt = 0.01;
+
+struct Rig {
+  WorldDesc desc;
+  std::unique_ptr<World> world;
+  std::unique_ptr<Robot> robot;
+  std::unique_ptr<DiffDrive> drive;
+
+  explicit Rig(WorldDesc d = {}, DiffDriveConfig cfg = {}) : desc(std::move(d)) {
+    world = std::make_unique<World>(desc);
+    const RobotModel model = load_urdf(std::string(FUSELAB_SOURCE_DIR) + "/models/pioneer3dx/pioneer3dx.urdf");
+    RobotBuildOptions opt;
+    // the robot config's defaults (config/pioneer3dx.yaml): PTZ and ideal caster kinematic, caster frictionless
+    opt.kinematic_joints = {"ptz_pan_joint", "ptz_tilt_joint", "caster_swivel_joint", "caster_wheel_joint"};
+    opt.link_friction = {{"caster_wheel", 0.0}};
+    robot = std::make_unique<Robot>(*world, model, opt);
+    drive = std::make_unique<DiffDrive>(*robot, cfg, 7);
+    world->set_pre_tick([this](double dt) { drive->pre_tick(dt); });
+  }
+  void run(double seconds) {
+    const int n = static_cast<int>(std::lround(seconds / kDt));
+    for (int i = 0; i < n; ++i) world->step(kDt);
+  }
+  Eigen::Vector3d pos() const { return robot->root_pose().translation(); }
+  double yaw() const {
+    const Eigen::Matrix3d R = robot->root_pose().linear();
+    return std::atan2(R(1, 0), R(0, 0));
+  }
+};
+
+TEST(DiffDrive, ReadsWheelGeometryFromTheModel) {
+  Rig rig;
+  EXPECT_DOUBLE_EQ(rig.drive->wheel_radius_m(), 0.0975);
+  EXPECT_NEAR(rig.drive->wheel_separation_m(), 0.33, 1e-12);
+}
+
+TEST(DiffDrive, StandsStillOnTheGround) {
+  Rig rig;
+  rig.run(2.0);
+  EXPECT_NEAR(rig.pos().z(), 0.0, 0.005);  // base_link is on the ground
+  EXPECT_NEAR(rig.pos().x(), 0.0, 0.002);
+  EXPECT_NEAR(rig.pos().y(), 0.0, 0.002);
+}
+
+TEST(DiffDrive, StraightAtHalfAMetrePerSecond) {
+  Rig rig;
+  rig.drive->set_command(0.5, 0.0);
+  rig.run(3.0);  // 0.5 / 0.3 = 1.67 s to reach speed
+  const Eigen::Vector3d p0 = rig.pos();
+  const double yaw0 = rig.yaw();
+  rig.run(5.0);
+  const Eigen::Vector3d p1 = rig.pos();
+  const double dist = p1.x() - p0.x();
+  EXPECT_NEAR(dist, 2.5, 0.02 * 2.5);
+  EXPECT_LT(std::abs(p1.y()), 0.02);
+  EXPECT_LT(std::abs(rad_to_deg(rig.yaw() - yaw0)), 1.0);
+  EXPECT_LT(std::abs(rad_to_deg(rig.yaw())), 1.0);
+}
+
+TEST(DiffDrive, RampFollowsTheAccelerationLimit) {
+  Rig rig;
+  rig.drive->set_command(0.5, 0.0);
+  // after t s at 0.3 m/s² from rest: v = 0.3 t, x = 0.15 t²
+  rig.run(1.0);
+  const double v1 = rig.robot->root_linear_velocity().x();
+  EXPECT_NEAR(v1, 0.3, 0.03);
+  EXPECT_NEAR(rig.pos().x(), 0.15, 0.02);
+  rig.run(2.0);
+  EXPECT_NEAR(rig.robot->root_linear_velocity().x(), 0.5, 0.01);
+}
+
+TEST(DiffDrive, SpinsInPlaceAtOneRadianPerSecond) {
+  Rig rig;
+  rig.drive->set_command(0.0, 1.0);
+  rig.run(2.0);
+  const double rate = rig.robot->root_angular_velocity().z();
+  EXPECT_NEAR(rate, 1.0, 0.03);
+  // mean rate over 3 s of unwrapped yaw
+  double yaw_prev = rig.yaw(), total = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    rig.run(kDt);
+    total += wrap_angle(rig.yaw() - yaw_prev);
+    yaw_prev = rig.yaw();
+  }
+  EXPECT_NEAR(total / 3.0, 1.0, 0.03);
+  EXPECT_LT(std::hypot(rig.pos().x(), rig.pos().y()), 0.05);
+}
+
+TEST(DiffDrive, ArcKeepsItsRadius) {
+  Rig rig;
+  rig.drive->set_command(0.3, 0.3);  // radius v/ω = 1 m
+  rig.run(3.0);
+  // fit the circle through positions sampled over the next 8 s: the radius is the distance from the centre
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i < 80; ++i) {
+    rig.run(0.1);
+    pts.emplace_back(rig.pos().x(), rig.pos().y());
+  }
+  // algebraic circle fit: x² + y² + D x + E y + F = 0
+  Eigen::MatrixXd A(pts.size(), 3);
+  Eigen::VectorXd b(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    A(i, 0) = pts[i].x();
+    A(i, 1) = pts[i].y();
+    A(i, 2) = 1;
+    b(i) = -(pts[i].squaredNorm());
+  }
+  const Eigen::Vector3d s = A.colPivHouseholderQr().solve(b);
+  const double r = std::sqrt(s(0) * s(0) / 4 + s(1) * s(1) / 4 - s(2));
+  EXPECT_NEAR(r, 1.0, 0.03);
+}
+
+TEST(DiffDrive, StopsAtAWallWithoutTunnellingOrTipping) {
+  WorldDesc d;
+  ModelDesc wall;
+  wall.name = "wall";
+  wall.X_WM.translation() = Eigen::Vector3d(2.0, 0, 0.25);
+  LinkDesc link;
+  CollisionDesc c;
+  c.geometry.type = GeometryType::kBox;
+  c.geometry.box_size = {0.1, 4.0, 0.5};
+  link.collisions.push_back(c);
+  wall.links.push_back(link);
+  d.models.push_back(wall);
+  Rig rig(d, [] {
+    DiffDriveConfig cfg;
+    cfg.accel_mps2 = 3.0;  // reach full speed well before the wall
+    return cfg;
+  }());
+  rig.drive->set_command(1.2, 0.0);
+  double max_x = -1;
+  for (int i = 0; i < 500; ++i) {
+    rig.run(kDt);
+    max_x = std::max(max_x, rig.pos().x());
+  }
+  // the front of the top plate (x = −0.03 + 0.2275 ahead of base_link) stops at the wall face x = 1.95
+  const double front = 0.2275 - 0.03;
+  EXPECT_LT(max_x, 1.95 - front + 0.01);
+  EXPECT_GT(rig.pos().x(), 1.95 - front - 0.05);
+  const Eigen::Vector3d up = rig.robot->root_pose().linear().col(2);
+  EXPECT_GT(up.z(), std::cos(deg_to_rad(5)));  // not tipped
+  EXPECT_NEAR(rig.pos().z(), 0.0, 0.01);
+}
+
+TEST(DiffDrive, SameCommandTwiceGivesTheSameTrajectoryBits) {
+  auto run = [] {
+    Rig rig;
+    std::vector<double> out;
+    rig.drive->set_command(0.4, 0.2);
+    for (int i = 0; i < 300; ++i) {
+      rig.run(kDt);
+      if (i == 150) rig.drive->set_command(-0.2, -0.5);
+      out.push_back(rig.pos().x());
+      out.push_back(rig.pos().y());
+      out.push_back(rig.yaw());
+    }
+    return out;
+  };
+  const auto a = run(), b = run();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << i;
+}
+
+}  // namespace
+}  // namespace fuselab
