@@ -196,7 +196,7 @@ std::string shape_name(const sdf::ElementPtr& geometry) {
   return "";
 }
 
-Geometry convert_geometry(const Context& ctx, const sdf::Geometry& g, const std::string& owner) {
+Geometry convert_geometry(const Context& ctx, const sdf::Geometry& g, const std::string& owner, int owner_line) {
   const sdf::ElementPtr ge = g.Element();
   Geometry out;
   switch (g.Type()) {
@@ -251,9 +251,10 @@ Geometry convert_geometry(const Context& ctx, const sdf::Geometry& g, const std:
     }
     default: {
       const std::string name = shape_name(ge);
-      const int line = name.empty() ? line_of(ge) : line_of(ge, {name.c_str()});
-      throw ctx.error(line, owner + ": unsupported geometry <" + (name.empty() ? std::string("empty") : name) +
-                                "> (supported: box, cylinder, sphere, plane, mesh)");
+      int line = name.empty() ? line_of(ge) : line_of(ge, {name.c_str()});
+      if (line == 0) line = owner_line;
+      if (name.empty()) throw ctx.error(line, owner + ": no geometry (need box, cylinder, sphere, plane or mesh)");
+      throw ctx.error(line, owner + ": unsupported geometry <" + name + "> (supported: box, cylinder, sphere, plane, mesh)");
     }
   }
   return out;
@@ -312,7 +313,7 @@ CollisionDesc convert_collision(const Context& ctx, const sdf::Collision& c, con
   const sdf::Errors errs = c.SemanticPose().Resolve(X);
   if (!errs.empty()) throw ctx.error(line_of(c.Element()), who + ": " + errs.front().Message());
   out.X_LC = to_iso(X);
-  out.geometry = convert_geometry(ctx, *c.Geom(), who);
+  out.geometry = convert_geometry(ctx, *c.Geom(), who, line_of(c.Element()));
   int line = line_of(c.Element());
   out.laser_retro = child_double(c.Element(), {"laser_retro"}, 0.0, &line);
   if (!std::isfinite(out.laser_retro) || out.laser_retro < 0.0)
@@ -332,7 +333,7 @@ VisualDesc convert_visual(const Context& ctx, const sdf::Visual& v, const std::s
   const sdf::Errors errs = v.SemanticPose().Resolve(X);
   if (!errs.empty()) throw ctx.error(line_of(v.Element()), who + ": " + errs.front().Message());
   out.X_LV = to_iso(X);
-  out.geometry = convert_geometry(ctx, *v.Geom(), who);
+  out.geometry = convert_geometry(ctx, *v.Geom(), who, line_of(v.Element()));
   if (const sdf::Material* m = v.Material()) {
     const auto d = m->Diffuse();
     out.color = {d.R(), d.G(), d.B(), d.A()};
@@ -417,10 +418,18 @@ InputError make_sdf_error(const std::string& file, const sdf::Errors& errors, co
   }
   if (message.empty() && !errors.empty()) message = errors.front().Message();
   if (message.rfind("Unable to read SDF string", 0) == 0) message = "cannot read as SDF";
+  static const std::regex unknown_re("XML Element\\[([^\\]]*)\\], child of element\\[([^\\]]*)\\], not defined in SDF");
+  std::smatch um;
+  if (std::regex_search(message, um, unknown_re))
+    message = "unknown element <" + um[1].str() + "> in <" + um[2].str() + ">";
   std::string detail;
   for (const auto& l : lines) detail += (detail.empty() ? "" : "; ") + l;
   if (!detail.empty()) message = detail + (message.empty() ? "" : " (" + message + ")");
   if (message.empty()) message = "cannot read as SDF";
+  // One line: the app prints `fuselab: FILE:LINE: message`.
+  for (char& ch : message)
+    if (ch == '\n' || ch == '\r' || ch == '\t') ch = ' ';
+  while (!message.empty() && message.back() == ' ') message.pop_back();
   return InputError(file, line, message);
 }
 
@@ -444,6 +453,9 @@ WorldDesc parse_sdf_world(const std::string& sdf_text, const std::string& file) 
   {
     CaptureLibraryOutput capture;
     sdf::ParserConfig config;
+    // A misspelt element (<laser_retr>) is an error, not a silently ignored warning; namespaced
+    // extensions such as <fuselab:fiducial> are still accepted.
+    config.SetUnrecognizedElementsPolicy(sdf::EnforcementPolicy::ERR);
     config.SetFindCallback([base = ctx.base_dir](const std::string& uri) { return resolve_uri(uri, base, nullptr); });
     errors = root.LoadSdfString(sdf_text, config);
     console = capture.text.str();

@@ -212,6 +212,16 @@ std::vector<BadCase> bad_cases() {
                           "          <geometry><sphere><radius>0.1</radius></sphere></geometry>\n"
                           "        </collision>\n      </link>\n    </model>\n"),
                "<laser_retro>", "laser_retro must be a finite number >= 0"});
+  v.push_back({"misspelt_element",
+               world_with("    <model name=\"r\">\n      <static>true</static>\n      <link name=\"l\">\n        <collision name=\"c\">\n"
+                          "          <laser_retr>1</laser_retr>\n"
+                          "          <geometry><sphere><radius>0.1</radius></sphere></geometry>\n"
+                          "        </collision>\n      </link>\n    </model>\n"),
+               "<laser_retr>", "unknown element <laser_retr> in <collision>"});
+  v.push_back({"no_geometry",
+               world_with("    <model name=\"r\">\n      <static>true</static>\n      <link name=\"l\">\n        <collision name=\"c\">\n"
+                          "        </collision>\n      </link>\n    </model>\n"),
+               "<collision", "no geometry"});
   return v;
 }
 
