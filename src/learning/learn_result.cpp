@@ -1,0 +1,118 @@
+#include "learning/learn_result.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "learning/learn_internal.h"
+#include "learning/lsq_learner.h"
+#include "learning/pair_learner.h"
+
+namespace fuselab {
+
+const char* drop_reason_name(DropReason r) {
+  switch (r) {
+    case DropReason::kNone: return "used";
+    case DropReason::kAngleUnknown: return "angle_unknown";
+    case DropReason::kParallel: return "parallel";
+    case DropReason::kNonPositive: return "non_positive";
+    case DropReason::kBackward: return "backward";
+    case DropReason::kOutlier: return "outlier";
+    case DropReason::kNoInformation: return "no_information";
+    case DropReason::kCount: break;
+  }
+  return "?";
+}
+
+void check_records(Method method, const std::vector<std::string>& names, const std::vector<Record>& records) {
+  if (method != Method::kLsq && names.size() != 2)
+    throw InputError("--behaviors", 0,
+                     std::string("method ") + method_name(method) + " learns a pair: give exactly two behaviors, got " +
+                         std::to_string(names.size()) + " (use --method lsq for more)");
+  if (names.size() < 2)
+    throw InputError("--behaviors", 0, "give at least two behaviors (the first is the reference, weight 1)");
+  for (std::size_t i = 0; i < records.size(); ++i)
+    if (records[i].vectors_R.size() != names.size())
+      throw RunError("learning record " + std::to_string(i) + " has " + std::to_string(records[i].vectors_R.size()) +
+                     " behavior vectors, expected " + std::to_string(names.size()));
+}
+
+LearnResult start_result(Method method, const std::vector<std::string>& names, const LearnerConfig& cfg) {
+  LearnResult r;
+  r.method = method;
+  r.names = names;
+  r.bootstrap_resamples = cfg.bootstrap_resamples;
+  return r;
+}
+
+void require_used(const LearnResult& res) {
+  if (res.used_records > 0) return;
+  std::string why;
+  for (std::size_t k = 1; k < kDropReasonCount; ++k)
+    if (res.dropped_by_reason[k] > 0)
+      why += (why.empty() ? "" : ", ") + std::to_string(res.dropped_by_reason[k]) + " " +
+             drop_reason_name(static_cast<DropReason>(k));
+  throw RunError(std::string("learning (") + method_name(res.method) + "): no usable record among " +
+                 std::to_string(res.dropped_records) + (why.empty() ? "" : " (dropped: " + why + ")"));
+}
+
+double standard_deviation(const std::vector<double>& v) {
+  if (v.empty()) return std::nan("");
+  if (v.size() == 1) return 0.0;
+  double mean = 0.0;
+  for (double x : v) mean += x;
+  mean /= static_cast<double>(v.size());
+  double ss = 0.0;
+  for (double x : v) ss += (x - mean) * (x - mean);
+  return std::sqrt(ss / static_cast<double>(v.size() - 1));
+}
+
+LearnResult learn(Method method, const std::vector<std::string>& names, const std::vector<Record>& records,
+                  const LearnerConfig& cfg) {
+  switch (method) {
+    case Method::kPaper: return learn_paper(names, records, cfg);
+    case Method::kMedian: return learn_median(names, records, cfg);
+    case Method::kLsq: return learn_lsq(names, records, cfg);
+  }
+  throw RunError("unknown learning method");
+}
+
+namespace {
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+}  // namespace
+
+nlohmann::json learn_json(const LearnResult& r, bool per_record) {
+  nlohmann::json j;
+  j["method"] = method_name(r.method);
+  j["reference"] = r.names.empty() ? "" : r.names[0];
+  nlohmann::json weights = nlohmann::json::object(), spread = nlohmann::json::object();
+  for (std::size_t i = 0; i < r.names.size(); ++i) {
+    weights[r.names[i]] = number_or_null(i < r.weights.size() ? r.weights[i] : std::nan(""));
+    spread[r.names[i]] = number_or_null(i < r.spread.size() ? r.spread[i] : std::nan(""));
+  }
+  j["weights"] = weights;
+  j["used_records"] = r.used_records;
+  j["dropped_records"] = r.dropped_records;
+  nlohmann::json by_reason = nlohmann::json::object();
+  for (std::size_t k = 1; k < kDropReasonCount; ++k)
+    by_reason[drop_reason_name(static_cast<DropReason>(k))] = r.dropped_by_reason[k];
+  j["dropped_by_reason"] = by_reason;
+  j["spread"] = spread;
+  j["spread_kind"] = "bootstrap_sd";
+  j["bootstrap_resamples"] = r.bootstrap_resamples;
+  if (r.objective) j["objective"] = number_or_null(*r.objective);
+  if (per_record) {
+    nlohmann::json rows = nlohmann::json::array();
+    const char* value_key = r.method == Method::kLsq ? "residual_rad" : "weight";
+    for (const RecordOutcome& o : r.per_record) {
+      nlohmann::json row;
+      row["t_s"] = o.t_s;
+      row[value_key] = number_or_null(o.value);
+      row["dropped"] = o.reason == DropReason::kNone ? nlohmann::json(nullptr) : nlohmann::json(drop_reason_name(o.reason));
+      rows.push_back(row);
+    }
+    j["per_record"] = rows;
+  }
+  return j;
+}
+
+}  // namespace fuselab

@@ -1,0 +1,69 @@
+#pragma once
+/// \file What a learner reports: weights (the reference's is 1), their spread, how many records it
+/// used and why it dropped the others; the `learn --json` shape of DESIGN.md; and learn(), which runs
+/// one method.
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "learning/learner_config.h"
+#include "learning/record.h"
+
+namespace fuselab {
+
+/// Why a record did not count.
+enum class DropReason {
+  kNone = 0,       ///< used
+  kAngleUnknown,   ///< θ unknown: the command was a turn in place or a stop
+  kParallel,       ///< paper: v₂ is zero or parallel to d, the rays never meet
+  kNonPositive,    ///< paper: w ≤ 0, the ray from v₁'s tip along v₂ never meets d's ray
+  kBackward,       ///< paper: the rays meet behind the robot, v₁ + w·v₂ points backward along d
+  kOutlier,        ///< paper: w above the outlier bound
+  kNoInformation,  ///< lsq: every non-reference vector is zero, f does not depend on the weights
+  kCount
+};
+inline constexpr std::size_t kDropReasonCount = static_cast<std::size_t>(DropReason::kCount);
+/// "used", "angle_unknown", "parallel", "non_positive", "backward", "outlier", "no_information".
+const char* drop_reason_name(DropReason r);
+
+/// One record's fate.
+struct RecordOutcome {
+  double t_s = 0.0;  ///< the record's time (unit: s)
+  /// paper/median: this record's weight w; lsq: its angle residual at the optimum (unit: rad);
+  /// NaN when dropped.
+  double value = 0.0;
+  DropReason reason = DropReason::kNone;
+};
+
+/// The result of one learning method on one set of records.
+struct LearnResult {
+  Method method = Method::kPaper;
+  std::vector<std::string> names;  ///< behaviors, the first is the reference
+  std::vector<double> weights;     ///< one per name; weights[0] = 1
+  /// Standard deviation of each weight over the bootstrap resamples (0 for the reference; NaN when
+  /// bootstrap_resamples is 0).
+  std::vector<double> spread;
+  int bootstrap_resamples = 0;
+  std::size_t used_records = 0;
+  std::size_t dropped_records = 0;
+  std::array<std::size_t, kDropReasonCount> dropped_by_reason{};  ///< index by DropReason
+  std::optional<double> objective;  ///< lsq: J = Σ residual² at the optimum (unit: rad²)
+  std::vector<RecordOutcome> per_record;  ///< one per input record, in order
+};
+
+/// Runs `method` on `records` (each with names.size() vectors). paper and median need exactly two
+/// behaviors (InputError("--behaviors", 0, ...) otherwise). Throws RunError when no record is usable.
+LearnResult learn(Method method, const std::vector<std::string>& names, const std::vector<Record>& records,
+                  const LearnerConfig& cfg = {});
+
+/// `learn --json`: {"method", "reference", "weights": {name: w}, "used_records", "dropped_records",
+/// "dropped_by_reason": {reason: n}, "spread": {name: sd}, "spread_kind": "bootstrap_sd",
+/// "bootstrap_resamples", "objective" (lsq), and with `per_record` "per_record": [{"t_s",
+/// "weight" (paper/median) or "residual_rad" (lsq), "dropped": reason or null}]}. NaN becomes null.
+nlohmann::json learn_json(const LearnResult& result, bool per_record = false);
+
+}  // namespace fuselab

@@ -1,0 +1,319 @@
+#include "learning/lsq_learner.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "core/rng.h"
+#include "learning/learn_internal.h"
+
+namespace fuselab {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The informative records reduced to projections on their direction d: a[k] = d × v_k, b[k] = d · v_k,
+// so that d × f = Σ w_k a[k] and d · f = Σ w_k b[k].
+struct Problem {
+  std::size_t n = 0;          // behaviors (w[0] = 1 is the reference)
+  std::vector<double> a, b;   // row-major, rows × n
+  std::vector<std::size_t> source;  // index of each row's record
+  std::size_t rows() const { return source.size(); }
+};
+
+double residual(const Problem& p, std::size_t t, const double* w, double& c, double& s) {
+  c = 0.0;
+  s = 0.0;
+  const double* a = &p.a[t * p.n];
+  const double* b = &p.b[t * p.n];
+  for (std::size_t k = 0; k < p.n; ++k) {
+    c += w[k] * a[k];
+    s += w[k] * b[k];
+  }
+  return (c == 0.0 && s == 0.0) ? 0.0 : std::atan2(c, s);
+}
+
+double cost(const Problem& p, const std::vector<std::size_t>& rows, const std::vector<double>& w) {
+  double j = 0.0, c, s;
+  for (std::size_t t : rows) {
+    const double r = residual(p, t, w.data(), c, s);
+    j += r * r;
+  }
+  return j;
+}
+
+// Residuals and their Jacobian with respect to the free weights w[1..n-1].
+void evaluate(const Problem& p, const std::vector<std::size_t>& rows, const std::vector<double>& w,
+              Eigen::VectorXd& r, Eigen::MatrixXd& jac) {
+  const std::size_t m = p.n - 1;
+  r.resize(static_cast<Eigen::Index>(rows.size()));
+  jac.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(m));
+  double c, s;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::size_t t = rows[i];
+    const auto ii = static_cast<Eigen::Index>(i);
+    r(ii) = residual(p, t, w.data(), c, s);
+    const double den = c * c + s * s;
+    for (std::size_t k = 1; k < p.n; ++k) {
+      // d atan2(c, s) = (s dc − c ds) / (c² + s²)
+      jac(ii, static_cast<Eigen::Index>(k - 1)) = den > 0.0 ? (s * p.a[t * p.n + k] - c * p.b[t * p.n + k]) / den : 0.0;
+    }
+  }
+}
+
+// Projected Levenberg–Marquardt on the box [0, bound]^m with an active set: a weight on a bound whose
+// gradient pushes outward is held there for the step.
+double levenberg_marquardt(const Problem& p, const std::vector<std::size_t>& rows, std::vector<double>& w, double bound) {
+  const std::size_t m = p.n - 1;
+  for (std::size_t k = 1; k < p.n; ++k) w[k] = std::clamp(w[k], 0.0, bound);
+  double j = cost(p, rows, w);
+  double lambda = 1e-3;
+  Eigen::VectorXd r;
+  Eigen::MatrixXd jac;
+  std::vector<double> trial(w);
+  for (int iter = 0; iter < 200 && j > 1e-300; ++iter) {
+    evaluate(p, rows, w, r, jac);
+    const Eigen::VectorXd g = jac.transpose() * r;
+    const Eigen::MatrixXd h = jac.transpose() * jac;
+    std::vector<Eigen::Index> free;
+    for (std::size_t k = 0; k < m; ++k) {
+      const auto kk = static_cast<Eigen::Index>(k);
+      const double wk = w[k + 1];
+      if ((wk <= 0.0 && g(kk) > 0.0) || (wk >= bound && g(kk) < 0.0)) continue;
+      free.push_back(kk);
+    }
+    if (free.empty()) break;
+    const auto nf = static_cast<Eigen::Index>(free.size());
+    Eigen::MatrixXd hf(nf, nf);
+    Eigen::VectorXd gf(nf);
+    double max_diag = 0.0;
+    for (Eigen::Index i = 0; i < nf; ++i) max_diag = std::max(max_diag, h(free[static_cast<std::size_t>(i)], free[static_cast<std::size_t>(i)]));
+    if (!(max_diag > 0.0)) break;  // no weight moves any residual
+    for (Eigen::Index i = 0; i < nf; ++i) {
+      gf(i) = g(free[static_cast<std::size_t>(i)]);
+      for (Eigen::Index k = 0; k < nf; ++k) hf(i, k) = h(free[static_cast<std::size_t>(i)], free[static_cast<std::size_t>(k)]);
+    }
+    bool accepted = false, converged = false;
+    while (lambda < 1e16) {
+      Eigen::MatrixXd a = hf;
+      for (Eigen::Index i = 0; i < nf; ++i) a(i, i) += lambda * std::max(hf(i, i), 1e-12 * max_diag);
+      const Eigen::VectorXd step = a.ldlt().solve(-gf);
+      trial = w;
+      double step_norm = 0.0, w_norm = 0.0;
+      for (Eigen::Index i = 0; i < nf; ++i) {
+        const std::size_t k = static_cast<std::size_t>(free[static_cast<std::size_t>(i)]) + 1;
+        trial[k] = std::clamp(w[k] + step(i), 0.0, bound);
+        step_norm += (trial[k] - w[k]) * (trial[k] - w[k]);
+        w_norm += w[k] * w[k];
+      }
+      if (!(step_norm >= 0.0)) {  // NaN from a singular solve
+        lambda *= 10.0;
+        continue;
+      }
+      if (step_norm <= 1e-30 * (1.0 + w_norm)) {
+        converged = true;
+        break;
+      }
+      const double jt = cost(p, rows, trial);
+      if (jt < j) {
+        converged = (j - jt) <= 1e-15 * j;
+        w.swap(trial);
+        j = jt;
+        lambda = std::max(lambda * 0.3, 1e-12);
+        accepted = true;
+        break;
+      }
+      lambda *= 5.0;
+    }
+    if (!accepted || converged) break;
+  }
+  return j;
+}
+
+// Golden-section search for a minimum of J(w1) in [lo, hi] (one free weight).
+double golden(const Problem& p, const std::vector<std::size_t>& rows, double lo, double hi, std::vector<double>& w) {
+  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+  const auto f = [&](double x) {
+    w[1] = x;
+    return cost(p, rows, w);
+  };
+  double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
+  double f1 = f(x1), f2 = f(x2);
+  for (int i = 0; i < 200 && hi - lo > 1e-15 * (1.0 + std::abs(lo) + std::abs(hi)); ++i) {
+    if (f1 <= f2) {
+      hi = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = hi - phi * (hi - lo);
+      f1 = f(x1);
+    } else {
+      lo = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = lo + phi * (hi - lo);
+      f2 = f(x2);
+    }
+  }
+  w[1] = f1 <= f2 ? x1 : x2;
+  return std::min(f1, f2);
+}
+
+struct Optimum {
+  std::vector<double> w;
+  double j = std::numeric_limits<double>::infinity();
+};
+
+void keep_better(Optimum& best, const std::vector<double>& w, double j) {
+  if (j < best.j) {
+    best.w = w;
+    best.j = j;
+  }
+}
+
+Optimum minimise_one(const Problem& p, const std::vector<std::size_t>& rows, double bound) {
+  // grid: 0, a linear grid and a log-spaced one over [0, bound]
+  std::vector<double> grid = {0.0};
+  for (int i = 1; i <= 400; ++i) grid.push_back(bound * i / 400.0);
+  for (int i = 0; i <= 400; ++i) grid.push_back(bound * std::pow(10.0, -8.0 + 8.0 * i / 400.0));
+  std::sort(grid.begin(), grid.end());
+  grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+  std::vector<double> w(p.n, 1.0), jg(grid.size());
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    w[1] = grid[i];
+    jg[i] = cost(p, rows, w);
+  }
+  // the three best local minima of the grid, each refined inside its bracket
+  std::vector<std::size_t> minima;
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const bool left = i == 0 || jg[i] <= jg[i - 1];
+    const bool right = i + 1 == grid.size() || jg[i] <= jg[i + 1];
+    if (left && right) minima.push_back(i);
+  }
+  std::stable_sort(minima.begin(), minima.end(), [&](std::size_t x, std::size_t y) { return jg[x] < jg[y]; });
+  if (minima.size() > 3) minima.resize(3);
+  Optimum best;
+  for (std::size_t i : minima) {
+    w[1] = grid[i];
+    keep_better(best, w, jg[i]);
+    const double lo = grid[i == 0 ? 0 : i - 1], hi = grid[std::min(i + 1, grid.size() - 1)];
+    const double jgold = golden(p, rows, lo, hi, w);
+    keep_better(best, w, jgold);
+    const double jlm = levenberg_marquardt(p, rows, w, bound);
+    keep_better(best, w, jlm);
+  }
+  return best;
+}
+
+Optimum minimise_many(const Problem& p, const std::vector<std::size_t>& rows, double bound, const LearnerConfig& cfg) {
+  const std::size_t m = p.n - 1;
+  std::vector<std::vector<double>> starts;
+  // grid: 0 and bound·10^-5 … bound per free weight, when the grid stays small
+  std::vector<double> axis = {0.0};
+  for (int e = -5; e <= 0; ++e) axis.push_back(bound * std::pow(10.0, e));
+  double grid_points = std::pow(static_cast<double>(axis.size()), static_cast<double>(m));
+  if (grid_points <= 5000.0) {
+    std::vector<std::pair<double, std::vector<double>>> scored;
+    std::vector<std::size_t> digit(m, 0);
+    std::vector<double> w(p.n, 1.0);
+    for (;;) {
+      for (std::size_t k = 0; k < m; ++k) w[k + 1] = axis[digit[k]];
+      scored.emplace_back(cost(p, rows, w), w);
+      std::size_t k = 0;
+      while (k < m && ++digit[k] == axis.size()) digit[k++] = 0;
+      if (k == m) break;
+    }
+    std::stable_sort(scored.begin(), scored.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (std::size_t i = 0; i < std::min<std::size_t>(8, scored.size()); ++i) starts.push_back(scored[i].second);
+  }
+  Rng rng(cfg.seed ^ 0x6c73712d73746172ull);  // "lsq-star": its own stream
+  for (int s = 0; s < cfg.lsq_random_starts; ++s) {
+    std::vector<double> w(p.n, 1.0);
+    for (std::size_t k = 1; k < p.n; ++k) w[k] = bound * std::pow(10.0, rng.uniform(-5.0, 0.0));
+    starts.push_back(w);
+  }
+  if (starts.empty()) starts.push_back(std::vector<double>(p.n, 1.0));
+  Optimum best;
+  for (std::vector<double>& w : starts) {
+    const double j = levenberg_marquardt(p, rows, w, bound);
+    keep_better(best, w, j);
+  }
+  return best;
+}
+
+}  // namespace
+
+double lsq_objective(const std::vector<Record>& records, const std::vector<double>& weights) {
+  double j = 0.0;
+  for (const Record& r : records) {
+    if (!r.cmd_angle_rad || !std::isfinite(*r.cmd_angle_rad)) continue;
+    const Vec2 d(std::cos(*r.cmd_angle_rad), std::sin(*r.cmd_angle_rad));
+    Vec2 f;
+    for (std::size_t k = 0; k < r.vectors_R.size() && k < weights.size(); ++k) f += r.vectors_R[k] * weights[k];
+    if (f.x == 0.0 && f.y == 0.0) continue;
+    const double e = std::atan2(cross(d, f), dot(d, f));
+    j += e * e;
+  }
+  return j;
+}
+
+LearnResult learn_lsq(const std::vector<std::string>& names, const std::vector<Record>& records, const LearnerConfig& cfg) {
+  check_records(Method::kLsq, names, records);
+  LearnResult res = start_result(Method::kLsq, names, cfg);
+  Problem p;
+  p.n = names.size();
+  res.per_record.resize(records.size());
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const Record& r = records[i];
+    RecordOutcome& o = res.per_record[i];
+    o.t_s = r.t_s;
+    o.value = kNaN;
+    if (!r.cmd_angle_rad || !std::isfinite(*r.cmd_angle_rad)) {
+      o.reason = DropReason::kAngleUnknown;
+      continue;
+    }
+    bool depends = false;
+    for (std::size_t k = 1; k < p.n; ++k) depends |= r.vectors_R[k].x != 0.0 || r.vectors_R[k].y != 0.0;
+    if (!depends) {
+      o.reason = DropReason::kNoInformation;
+      continue;
+    }
+    const Vec2 d(std::cos(*r.cmd_angle_rad), std::sin(*r.cmd_angle_rad));
+    for (std::size_t k = 0; k < p.n; ++k) {
+      p.a.push_back(cross(d, r.vectors_R[k]));
+      p.b.push_back(dot(d, r.vectors_R[k]));
+    }
+    p.source.push_back(i);
+  }
+  for (const RecordOutcome& o : res.per_record)
+    if (o.reason != DropReason::kNone) ++res.dropped_by_reason[static_cast<std::size_t>(o.reason)];
+  res.used_records = p.rows();
+  res.dropped_records = records.size() - p.rows();
+  require_used(res);
+
+  std::vector<std::size_t> all(p.rows());
+  std::iota(all.begin(), all.end(), std::size_t{0});
+  const Optimum best = p.n == 2 ? minimise_one(p, all, cfg.lsq_bound) : minimise_many(p, all, cfg.lsq_bound, cfg);
+  res.weights = best.w;
+  res.objective = best.j;
+  double c, s;
+  for (std::size_t t = 0; t < p.rows(); ++t) res.per_record[p.source[t]].value = residual(p, t, best.w.data(), c, s);
+
+  // bootstrap: resample the informative records, re-optimise from the full-data optimum
+  Rng rng(cfg.seed);
+  std::vector<std::vector<double>> estimates(p.n);
+  std::vector<std::size_t> sample(p.rows());
+  for (int b = 0; b < cfg.bootstrap_resamples; ++b) {
+    for (std::size_t& t : sample) t = static_cast<std::size_t>(rng.below(p.rows()));
+    std::vector<double> w = best.w;
+    levenberg_marquardt(p, sample, w, cfg.lsq_bound);
+    for (std::size_t k = 0; k < p.n; ++k) estimates[k].push_back(w[k]);
+  }
+  res.spread.assign(p.n, 0.0);
+  for (std::size_t k = 1; k < p.n; ++k) res.spread[k] = standard_deviation(estimates[k]);
+  return res;
+}
+
+}  // namespace fuselab

@@ -1,0 +1,28 @@
+#include "learning/online_learner.h"
+
+#include <cassert>
+
+namespace fuselab {
+
+OnlineLearner::OnlineLearner(std::vector<std::string> names, const LearnerConfig& cfg)
+    : names_(std::move(names)), cfg_(cfg) {
+  cfg_.validate();
+}
+
+void OnlineLearner::add(const Record& record) {
+  assert(record.vectors_R.size() == names_.size());
+  records_.push_back(record);
+  if (names_.size() == 2) {
+    last_ = pair_weight(record, cfg_);
+    acc_.add(last_);
+  }
+}
+
+std::optional<double> OnlineLearner::paper_estimate() const {
+  if (names_.size() != 2 || acc_.used == 0) return std::nullopt;
+  return acc_.mean();
+}
+
+LearnResult OnlineLearner::finish(Method method) const { return learn(method, names_, records_, cfg_); }
+
+}  // namespace fuselab
