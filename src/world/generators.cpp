@@ -98,6 +98,24 @@ class SdfWriter {
   void fiducial(const std::string& name, Vec2 xy, int id) {
     cylinder(name, xy.x, xy.y, kFiducialRadius_m, kFiducialHeight_m, kFiducialColor, 1.0, id);
   }
+  /// One static model with one link holding many parts (collision + visual each): libsdformat
+  /// spends ~2.5 MB and ~9 ms per model, so an arena's obstacles share one.
+  struct Part {
+    std::string name;
+    double x, y, z, yaw;
+    std::string geom;
+  };
+  void compound(const std::string& name, const std::vector<Part>& parts, Color c) {
+    out_ += "    <model name=\"" + name + "\">\n      <static>true</static>\n      <link name=\"link\">\n";
+    for (const Part& p : parts) {
+      const std::string pose = "<pose>" + num(p.x) + " " + num(p.y) + " " + num(p.z) + " 0 0 " + num(p.yaw) + "</pose>";
+      out_ += "        <collision name=\"" + p.name + "\">\n          " + pose + "\n          <geometry>" + p.geom +
+              "</geometry>\n        </collision>\n";
+      out_ += "        <visual name=\"" + p.name + "\">\n          " + pose + "\n          <geometry>" + p.geom +
+              "</geometry>\n" + material(c) + "        </visual>\n";
+    }
+    out_ += "      </link>\n    </model>\n";
+  }
   std::string finish() {
     out_ += "  </world>\n</sdf>\n";
     return std::move(out_);
@@ -346,12 +364,16 @@ std::string generate_arena(const ArenaOptions& o, ArenaLayout* layout_out) {
   c += "obstacles: " + std::to_string(L.obstacles.size()) + " seed=" + std::to_string(o.seed) + "\n";
   SdfWriter w(o.world_name, c, ground_size(L.interior));
   boundary(w, L.interior, o.walls);
+  std::vector<SdfWriter::Part> parts;
+  const double h = o.walls.height_m;
   for (std::size_t i = 0; i < L.obstacles.size(); ++i) {
     const auto& ob = L.obstacles[i];
-    const std::string name = "obstacle_" + std::to_string(i);
-    if (ob.is_box) w.box(name, ob.xy.x, ob.xy.y, ob.yaw_rad, ob.size_x_m, ob.size_y_m, o.walls.height_m, kObstacleColor);
-    else w.cylinder(name, ob.xy.x, ob.xy.y, ob.radius_m, o.walls.height_m, kObstacleColor);
+    const std::string geom =
+        ob.is_box ? "<box><size>" + num(ob.size_x_m) + " " + num(ob.size_y_m) + " " + num(h) + "</size></box>"
+                  : "<cylinder><radius>" + num(ob.radius_m) + "</radius><length>" + num(h) + "</length></cylinder>";
+    parts.push_back({"obstacle_" + std::to_string(i), ob.xy.x, ob.xy.y, h / 2, ob.is_box ? ob.yaw_rad : 0.0, geom});
   }
+  if (!parts.empty()) w.compound("obstacles", parts, kObstacleColor);
   if (layout_out) *layout_out = L;
   return w.finish();
 }

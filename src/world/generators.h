@@ -149,6 +149,9 @@ struct ArenaLayout {
 /// Places the obstacles (seeded, rejection sampling without overlaps); throws InputError
 /// ("--obstacles") when they do not fit.
 ArenaLayout arena_layout(const ArenaOptions& options);
+/// SDF text: the boundary walls, then one static model "obstacles" whose single link holds every
+/// obstacle as a collision (and visual) "obstacle_I" posed in the link frame (one model per obstacle
+/// would cost libsdformat ~2.5 MB each).
 std::string generate_arena(const ArenaOptions& options, ArenaLayout* layout_out = nullptr);
 
 }  // namespace fuselab

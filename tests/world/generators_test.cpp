@@ -192,19 +192,25 @@ TEST(Arena, ObstaclesDoNotOverlapAndStayInside) {
   ArenaLayout L;
   const WorldDesc w = parse_sdf_world(generate_arena(o, &L), "arena.sdf");
   ASSERT_EQ(L.obstacles.size(), 100u);
-  EXPECT_EQ(w.models.size(), 105u);  // ground, 4 walls, 100 obstacles
+  EXPECT_EQ(w.models.size(), 6u);  // ground, 4 walls, one model holding the obstacles
+  const ModelDesc& obs = *by_name(w).at("obstacles");
+  EXPECT_TRUE(obs.is_static);
+  ASSERT_EQ(obs.links.size(), 1u);
+  ASSERT_EQ(obs.links[0].collisions.size(), 100u);
   int boxes = 0;
-  std::vector<const ModelDesc*> obs;
-  for (const auto& x : w.models)
-    if (x.name.rfind("obstacle_", 0) == 0) obs.push_back(&x);
-  ASSERT_EQ(obs.size(), 100u);
   std::vector<std::pair<Vec2, double>> circles;  // from the reloaded geometry
-  for (const ModelDesc* x : obs) {
-    const Geometry& g = x->links[0].collisions[0].geometry;
-    const Eigen::Vector3d p = x->X_WM.translation();
+  for (std::size_t i = 0; i < 100; ++i) {
+    const CollisionDesc& c = obs.links[0].collisions[i];
+    EXPECT_EQ(c.name, "obstacle_" + std::to_string(i));
+    const Geometry& g = c.geometry;
+    const Eigen::Vector3d p = (obs.X_WM * obs.links[0].X_ML * c.X_LC).translation();
     const double r = g.type == GeometryType::kBox ? std::hypot(g.box_size.x(), g.box_size.y()) / 2 : g.radius;
     boxes += g.type == GeometryType::kBox;
     EXPECT_EQ(p.z(), 0.25);
+    // The layout and the file agree (numbers written in round-trip form).
+    EXPECT_EQ(p.x(), L.obstacles[i].xy.x);
+    EXPECT_EQ(p.y(), L.obstacles[i].xy.y);
+    EXPECT_EQ(r, L.obstacles[i].bounding_radius_m());
     circles.push_back({{p.x(), p.y()}, r});
   }
   EXPECT_GT(boxes, 20);
@@ -287,9 +293,11 @@ TEST(CommittedWorlds, AreTheGeneratorsDefaultOutputAndLoad) {
   c.world_name = "scenario1";
   ArenaOptions a;
   a.world_name = "arena100";
-  EXPECT_EQ(read_file(kWorlds + "/scenario1.sdf"), generate_corridors(c));
-  EXPECT_EQ(read_file(kWorlds + "/scenario2.sdf"), generate_gap(g));
-  EXPECT_EQ(read_file(kWorlds + "/arena100.sdf"), generate_arena(a));
+  // (EXPECT_TRUE: a mismatch would print whole files.) Regenerate with `fuselab world ...` when a
+  // generator changes on purpose.
+  EXPECT_TRUE(read_file(kWorlds + "/scenario1.sdf") == generate_corridors(c)) << "worlds/scenario1.sdf is stale";
+  EXPECT_TRUE(read_file(kWorlds + "/scenario2.sdf") == generate_gap(g)) << "worlds/scenario2.sdf is stale";
+  EXPECT_TRUE(read_file(kWorlds + "/arena100.sdf") == generate_arena(a)) << "worlds/arena100.sdf is stale";
   for (const char* name : {"scenario1", "scenario2", "arena100"}) {
     SCOPED_TRACE(name);
     const WorldDesc w = load_sdf_world(kWorlds + "/" + name + ".sdf");

@@ -125,5 +125,20 @@ TEST(World, GapAndBypassByRayCast) {
   EXPECT_NEAR(ray(w, Eigen::Vector3d(p.x, p.y, 0.2), Eigen::Vector3d(20, p.y, 0.2)), 7.0, 1e-5);
 }
 
+TEST(World, ArenaObstaclesAreOneCompoundThatRaysHit) {
+  ArenaOptions o;
+  o.obstacles = 50;
+  ArenaLayout L;
+  World w(parse_sdf_world(generate_arena(o, &L), "arena.sdf"));
+  ASSERT_EQ(w.bodies().size(), 6u);  // ground, 4 walls, obstacles
+  // A vertical ray down onto each obstacle's centre hits its top face (z = 0.5) and names the model.
+  for (const auto& ob : L.obstacles) {
+    const Eigen::Vector3d top(ob.xy.x, ob.xy.y, 2.0);
+    SurfaceInfo s;
+    EXPECT_NEAR(ray(w, top, Eigen::Vector3d(ob.xy.x, ob.xy.y, -1.0), &s), 1.5, ob.is_box ? 1e-5 : kCylinderRayTol_m);
+    EXPECT_EQ(s.model_index, 5);
+  }
+}
+
 }  // namespace
 }  // namespace fuselab
