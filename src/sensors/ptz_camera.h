@@ -20,7 +20,9 @@ struct PtzConfig {
   double pan_speed_radps = deg_to_rad(90.0);   ///< maximum pan rate (unit: rad/s)
   double tilt_speed_radps = deg_to_rad(69.0);  ///< maximum tilt rate (unit: rad/s)
   double wide_hfov_rad = deg_to_rad(45.0);     ///< horizontal field of view at F = 1 (unit: rad)
-  double zoom_max = 22.8;                      ///< largest zoom factor (F ≈ 22.8 gives 1.97°)
+  /// Largest zoom factor: tan(22.5°)/tan(0.985°) ≈ 24.09, the F at which the formula gives ROBOT.md's
+  /// 1.97° at full zoom (DESIGN.md's "F ≈ 22.8" is the ratio 45/1.97, which the formula maps to 2.08°).
+  double zoom_max = 24.09;
   double zoom_rate_per_s = 10.0;               ///< zoom factor change per second, at most (unit: 1/s)
   double initial_zoom = 1.0;                   ///< zoom factor at start, 1..zoom_max
   int width = 320;                             ///< image width (unit: pixels), 1..4096

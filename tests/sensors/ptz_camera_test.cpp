@@ -1,0 +1,129 @@
+#include "sensors/ptz_camera.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "core/rng.h"
+
+namespace fuselab {
+namespace {
+
+TEST(PtzCamera, FieldOfViewFollowsTheZoomFormula) {
+  PtzCamera ptz;
+  EXPECT_NEAR(rad_to_deg(ptz.hfov_rad()), 45.0, 1e-12);
+  EXPECT_NEAR(rad_to_deg(ptz.hfov_for_zoom(ptz.config().zoom_max)), 1.97, 0.005);  // ROBOT.md: full zoom
+  // F = 22.8 by the formula: 2·atan(0.41421356/22.8) = 2.0816°.
+  EXPECT_NEAR(rad_to_deg(ptz.hfov_for_zoom(22.8)), 2.0816, 1e-4);
+  EXPECT_NEAR(ptz.zoom_for_hfov(ptz.hfov_for_zoom(7.3)), 7.3, 1e-12);
+  // Vertical fov of a 320×240 image: 2·atan(tan(22.5°)·3/4).
+  EXPECT_NEAR(ptz.vfov_rad(), 2 * std::atan(std::tan(deg_to_rad(22.5)) * 0.75), 1e-12);
+}
+
+TEST(PtzCamera, MovesAtRatedSpeedsAndStopsAtTargets) {
+  PtzCamera ptz;
+  ptz.set_target_pan(deg_to_rad(90));
+  ptz.set_target_tilt(deg_to_rad(-30));
+  ptz.set_target_zoom(11.0);
+  ptz.update(0.5);
+  EXPECT_NEAR(rad_to_deg(ptz.pan_rad()), 45.0, 1e-9);    // 90 °/s
+  EXPECT_NEAR(rad_to_deg(ptz.tilt_rad()), -30.0, 1e-9);  // 69 °/s · 0.5 s = 34.5° > 30°: arrived
+  EXPECT_NEAR(ptz.zoom(), 6.0, 1e-12);                   // 10 /s
+  EXPECT_FALSE(ptz.at_target());
+  ptz.update(0.5);
+  EXPECT_NEAR(rad_to_deg(ptz.pan_rad()), 90.0, 1e-9);
+  EXPECT_DOUBLE_EQ(ptz.zoom(), 11.0);
+  EXPECT_TRUE(ptz.at_target());
+}
+
+TEST(PtzCamera, NeverExceedsItsSpeedsUnderRandomCommands) {
+  PtzCamera ptz;
+  Rng rng(3);
+  const auto& c = ptz.config();
+  for (int i = 0; i < 5000; ++i) {
+    if (i % 7 == 0) {
+      ptz.set_target_pan(rng.uniform(-3, 3));
+      ptz.set_target_tilt(rng.uniform(-2, 2));
+      ptz.set_target_zoom(rng.uniform(1, c.zoom_max));
+    }
+    const double dt = rng.uniform(0.0, 0.2);
+    const double p0 = ptz.pan_rad(), t0 = ptz.tilt_rad(), z0 = ptz.zoom();
+    ptz.update(dt);
+    ASSERT_LE(std::abs(ptz.pan_rad() - p0), c.pan_speed_radps * dt * (1 + 1e-12));
+    ASSERT_LE(std::abs(ptz.tilt_rad() - t0), c.tilt_speed_radps * dt * (1 + 1e-12));
+    ASSERT_LE(std::abs(ptz.zoom() - z0), c.zoom_rate_per_s * dt * (1 + 1e-12) + 1e-12);
+    ASSERT_GE(ptz.pan_rad(), c.pan_min_rad);
+    ASSERT_LE(ptz.pan_rad(), c.pan_max_rad);
+    ASSERT_GE(ptz.tilt_rad(), c.tilt_min_rad);
+    ASSERT_LE(ptz.tilt_rad(), c.tilt_max_rad);
+    ASSERT_GE(ptz.zoom(), 1.0);
+  }
+}
+
+TEST(PtzCamera, TargetsAreClampedToTheVcc4Limits) {
+  PtzCamera ptz;
+  ptz.set_target_pan(deg_to_rad(150));
+  ptz.set_target_tilt(deg_to_rad(-60));
+  EXPECT_NEAR(rad_to_deg(ptz.target_pan_rad()), 98.0, 1e-9);
+  EXPECT_NEAR(rad_to_deg(ptz.target_tilt_rad()), -30.0, 1e-9);
+  ptz.set_target_tilt(deg_to_rad(95));
+  EXPECT_NEAR(rad_to_deg(ptz.target_tilt_rad()), 88.0, 1e-9);
+}
+
+TEST(PtzCamera, ZoomBelowOneOrZeroIsRejected) {
+  PtzCamera ptz;
+  EXPECT_THROW(ptz.set_target_zoom(0.0), InputError);
+  EXPECT_THROW(ptz.set_target_zoom(0.5), InputError);
+  EXPECT_THROW(ptz.set_target_zoom(30.0), InputError);
+  EXPECT_THROW(ptz.set_target_zoom(std::nan("")), InputError);
+  PtzConfig c;
+  c.initial_zoom = 0.0;
+  EXPECT_THROW(PtzCamera{c}, InputError);
+}
+
+TEST(PtzCamera, ConfigFromYamlIsStrictAndValidated) {
+  const std::string file = "ptz.yaml";
+  {
+    YamlMap m(load_yaml_string("pan_max_deg: 90\nwidth: 160\nheight: 120\nframe_rate_hz: 5\n", file), file);
+    const PtzConfig c = PtzConfig::from_yaml(m);
+    EXPECT_NEAR(rad_to_deg(c.pan_max_rad), 90.0, 1e-12);
+    EXPECT_EQ(c.width, 160);
+    EXPECT_EQ(c.height, 120);
+    EXPECT_DOUBLE_EQ(c.frame_rate_hz, 5.0);
+  }
+  auto fails_at = [&](const std::string& text, int line) {
+    YamlMap m(load_yaml_string(text, file), file);
+    try {
+      PtzConfig::from_yaml(m);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), file);
+      EXPECT_EQ(e.line(), line) << e.what();
+    }
+  };
+  fails_at("width: 0\n", 1);
+  fails_at("height: 120\nwidth: 5000\n", 2);
+  fails_at("initial_zoom: 0\n", 1);
+  fails_at("zoom: 2\n", 1);  // unknown key
+}
+
+TEST(PtzCamera, CameraPoseThroughTheMount) {
+  PtzMount mount;
+  mount.X_RP = Eigen::Translation3d(0.1, 0.0, 0.3) * Eigen::Isometry3d::Identity();
+  mount.X_PT = Eigen::Translation3d(0.05, 0.0, 0.05) * Eigen::Isometry3d::Identity();
+  PtzCamera ptz;
+  ptz.set_target_pan(deg_to_rad(90));
+  ptz.set_target_tilt(deg_to_rad(30));
+  ptz.snap_to_targets();
+  const Eigen::Isometry3d X_RC = ptz.X_RC(mount);
+  // Panned left by 90°: the tilt joint sits at (0.1, 0.05, 0.35); the optical axis points left and up 30°.
+  EXPECT_TRUE(X_RC.translation().isApprox(Eigen::Vector3d(0.1, 0.05, 0.35), 1e-12));
+  const Eigen::Vector3d x_axis = X_RC.linear().col(0);
+  EXPECT_TRUE(x_axis.isApprox(Eigen::Vector3d(0, std::cos(deg_to_rad(30)), std::sin(deg_to_rad(30))), 1e-12));
+  const Eigen::Vector3d z_axis = X_RC.linear().col(2);
+  EXPECT_GT(z_axis.z(), 0.8);  // camera up stays up
+}
+
+}  // namespace
+}  // namespace fuselab
