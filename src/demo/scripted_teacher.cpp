@@ -36,6 +36,7 @@ TeacherStyle TeacherStyle::from_yaml(const YAML::Node& node, const std::string& 
   yaml_opt(m, "accel_mps2", s.accel_mps2, 1e-3, 100.0);
   yaml_opt(m, "brake_mps2", s.brake_mps2, 1e-3, 100.0);
   yaml_opt(m, "creep_speed_mps", s.creep_speed_mps, 1e-3, 10.0);
+  yaml_opt(m, "brake_margin_m", s.brake_margin_m, 0.0, 10.0);
   m.finish();
   s.validate();
   return s;
@@ -50,6 +51,7 @@ void TeacherStyle::validate() const {
           "must be in (0, 180]", rad_to_deg(turn_in_place_rad));
   require(accel_mps2 > 0.0, "teacher.style.accel_mps2", "must be > 0", accel_mps2);
   require(brake_mps2 > 0.0, "teacher.style.brake_mps2", "must be > 0", brake_mps2);
+  require(brake_margin_m >= 0.0, "teacher.style.brake_margin_m", "must be ≥ 0", brake_margin_m);
   require(creep_speed_mps > 0.0 && creep_speed_mps <= cruise_speed_mps, "teacher.style.creep_speed_mps",
           "must be in (0, cruise_speed_mps]", creep_speed_mps);
 }
@@ -153,7 +155,7 @@ StickAxes ScriptedTeacher::intent(const DriveState& seen) {
   } else {
     const double turn = std::fabs(wrap_angle(seg_dir(segment_ + 1).angle() - u.angle()));
     v_end = style_.cruise_speed_mps * heading_factor(turn, style_.turn_in_place_rad);
-    d_brake = remaining;
+    d_brake = std::max(0.0, remaining - style_.brake_margin_m);
   }
   double v = std::sqrt(v_end * v_end + 2.0 * style_.brake_mps2 * d_brake);
   v = clampd(v, style_.creep_speed_mps, style_.cruise_speed_mps);

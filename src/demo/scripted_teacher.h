@@ -10,7 +10,8 @@
 ///                segment's end. Lines, not chords: in a narrow corridor the robot stays on the
 ///                centre line and turns at the corner, it does not cut it.
 ///   3. speed     cruise speed, capped by a braking profile towards the next corner (the sharper the
-///                corner, the slower the arrival) and towards the last waypoint; the speed falls with
+///                corner, the slower the arrival, reached `brake_margin_m` before it) and towards the
+///                last waypoint (half the arrival radius before it); the speed falls with
 ///                the heading error (squared), and beyond `turn_in_place_deg` the teacher turns in
 ///                place; the speed rises at most at `accel_mps2`.
 ///   4. turn      ω = turn_gain · heading error, limited to max_turn_rate.
@@ -44,6 +45,7 @@ struct TeacherStyle {
   double accel_mps2 = 0.5;                         ///< how fast the teacher pushes the stick up (unit: m/s²)
   double brake_mps2 = 0.25;                        ///< comfortable braking towards corners and the goal (unit: m/s²)
   double creep_speed_mps = 0.05;                   ///< slowest forward speed while approaching a sharp corner or the goal (unit: m/s)
+  double brake_margin_m = 0.15;                    ///< be down to the corner speed this far before a corner, to cover the reaction delay (unit: m)
 
   /// Reads the fields above (angles in degrees) from a YAML map; strict.
   static TeacherStyle from_yaml(const YAML::Node& node, const std::string& file, const std::string& where = "style");

@@ -27,7 +27,9 @@ struct DriveRun {
 };
 
 // Unicycle: the commanded (v, ω) is the body velocity at once; 20 Euler substeps per control period.
-DriveRun drive(ScriptedTeacher& teacher, Pose2 start, const std::vector<Vec2>& line_W, double max_time_s = 60.0) {
+// lag_s > 0: the body velocity follows the command with that first-order time constant (motors, inertia).
+DriveRun drive(ScriptedTeacher& teacher, Pose2 start, const std::vector<Vec2>& line_W, double max_time_s = 60.0,
+               double lag_s = 0.0) {
   const TeleopConfig teleop;
   DriveRun run;
   DriveState s;
@@ -45,8 +47,16 @@ DriveRun drive(ScriptedTeacher& teacher, Pose2 start, const std::vector<Vec2>& l
     const StickAxes a = teacher.next(s);
     run.axes.push_back(a);
     // the teleop mapping, written out here: v = axis_lin · v_max, ω = axis_ang · ω_max
-    const double v = a.axis_lin * teleop.v_max_mps, w = a.axis_ang * teleop.omega_max_radps;
+    const double v_cmd = a.axis_lin * teleop.v_max_mps, w_cmd = a.axis_ang * teleop.omega_max_radps;
+    double v = s.v_mps, w = s.omega_radps;
     for (int k = 0; k < substeps; ++k) {
+      if (lag_s > 0.0) {
+        v += (v_cmd - v) * (h / lag_s);
+        w += (w_cmd - w) * (h / lag_s);
+      } else {
+        v = v_cmd;
+        w = w_cmd;
+      }
       s.X_WR.x += v * std::cos(s.X_WR.yaw) * h;
       s.X_WR.y += v * std::sin(s.X_WR.yaw) * h;
       s.X_WR.yaw = wrap_angle(s.X_WR.yaw + w * h);
@@ -144,6 +154,20 @@ TEST(ScriptedTeacher, KeepsToCorridorCentreLine) {
                 corridor_deviation(run));
     EXPECT_LE(corridor_deviation(run), 0.15) << "seed " << seed;
     expect_arrived(run, route);
+  }
+}
+
+TEST(ScriptedTeacher, ToleratesASluggishRobot) {
+  // a robot whose velocity lags the command by 0.2 s (roughly a real base): still on the lines
+  const Route route = l_route();
+  for (std::uint64_t seed : {1, 2, 3}) {
+    ScriptedTeacher t(route, TeacherConfig{}, TeleopConfig{}, kPeriod_s, seed);
+    const DriveRun run = drive(t, {0.0, 0.0, 0.0}, route.waypoints_W, 60.0, 0.2);
+    std::printf("L route, noise on, 0.2 s lag, seed %llu: max deviation %.4f m, %zu ticks\n",
+                static_cast<unsigned long long>(seed), run.max_dev_m, run.axes.size());
+    EXPECT_LE(run.max_dev_m, 0.15) << "seed " << seed;
+    EXPECT_TRUE(run.finished);
+    EXPECT_LE((run.final_state.X_WR.position() - route.waypoints_W.back()).norm(), route.arrival_radius_m);
   }
 }
 
