@@ -40,7 +40,8 @@ bool YamlMap::has(const std::string& key) const { return node_ && node_.IsMap() 
 
 YAML::Node YamlMap::node(const std::string& key) {
   known_.insert(key);
-  if (!has(key)) return YAML::Node();
+  // an absent key is an undefined node (a default-constructed Node is a defined null in yaml-cpp 0.7)
+  if (!has(key)) return YAML::Node(YAML::NodeType::Undefined);
   return node_[key];
 }
 

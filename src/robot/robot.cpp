@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "core/error.h"
 
@@ -96,6 +97,13 @@ Robot::Robot(World& world, const RobotModel& model, const RobotBuildOptions& opt
       const Eigen::Vector3d r = X_gI.translation() - c;
       I += R * L.inertia * R.transpose() + L.mass_kg * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
     }
+    // gear-motor armature of the joint that moves this group, about its axis
+    if (const int pj = model_.parent_joint(g); pj >= 0)
+      for (const auto& [name, a] : options.joint_armature)
+        if (name == model_.joints[static_cast<std::size_t>(pj)].name) {
+          const Eigen::Vector3d axis = model_.joints[static_cast<std::size_t>(pj)].axis;  // child frame = joint frame
+          I += a * axis * axis.transpose();
+        }
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
     Eigen::Matrix3d axes = es.eigenvectors();
     if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
@@ -113,8 +121,20 @@ Robot::Robot(World& world, const RobotModel& model, const RobotBuildOptions& opt
       double part_mu = -1.0;
       for (const auto& [name, f] : options.link_friction)
         if (name == L.name) part_mu = f;
+      // A cylinder that rolls on its rim (its axis along the joint that turns it) gets a rounded tread:
+      // Bullet's margin rounds its edges, so it touches the ground at its mid-plane as a tyre does. A flat
+      // tread's contact jumps between the two edges, which changes the effective track by ± the width.
+      const int lj = model_.parent_joint(l);
+      const bool rolls = lj >= 0 && link_group_root_[static_cast<std::size_t>(l)] == l &&
+                         model_.joints[static_cast<std::size_t>(lj)].type == JointType::kContinuous;
       for (const auto& col : L.collisions) {
-        compound->addChildShape(to_bt(X_Bg * X_g(l) * col.X_LC), world_.make_shape(col.geometry, false));
+        btCollisionShape* child_shape = world_.make_shape(col.geometry, false);
+        if (rolls && col.geometry.type == GeometryType::kCylinder) {
+          const Eigen::Vector3d cyl_axis = col.X_LC.linear().col(2);
+          if (std::abs(cyl_axis.dot(model_.joints[static_cast<std::size_t>(lj)].axis)) > 0.999)
+            child_shape->setMargin(btScalar(std::min(col.geometry.radius, col.geometry.length / 2)));
+        }
+        compound->addChildShape(to_bt(X_Bg * X_g(l) * col.X_LC), child_shape);
         SurfaceInfo part;
         part.friction = part_mu;
         table->parts.push_back(part);

@@ -22,7 +22,9 @@ struct RobotBuildOptions {
   Eigen::Isometry3d X_W_root = Eigen::Isometry3d::Identity();  ///< initial pose of the root link
   double friction = 0.9;                                   ///< Coulomb friction of every link
   std::vector<std::pair<std::string, double>> link_friction;  ///< per-link friction of its collisions (name, mu)
-  double joint_damping = 0.0;                              ///< viscous damping of free joints (unit: N m s/rad)
+  /// Rotor inertia reflected through a joint's gearbox, added to the child body about the joint axis
+  /// (MuJoCo's `armature`): (joint name, kg m²).
+  std::vector<std::pair<std::string, double>> joint_armature;
 };
 
 class Robot {

@@ -6,6 +6,9 @@
 
 #include "world/mesh.h"
 
+#include <BulletDynamics/MLCPSolvers/btDantzigSolver.h>
+#include <BulletDynamics/MLCPSolvers/btMLCPSolver.h>
+
 #include <algorithm>
 
 namespace fuselab {
@@ -55,12 +58,21 @@ World::World(const WorldDesc& desc, const WorldConfig& config) : desc_(desc), co
   collision_config_ = std::make_unique<btDefaultCollisionConfiguration>();
   dispatcher_ = std::make_unique<btCollisionDispatcher>(collision_config_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
-  solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
+  if (config_.solver == WorldConfig::Solver::kDantzig) {
+    mlcp_ = std::make_unique<btDantzigSolver>();
+    solver_ = std::make_unique<btMLCPSolver>(mlcp_.get());
+  } else {
+    solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
+  }
   dynamics_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
                                                         collision_config_.get());
   dynamics_->setGravity(btVector3(0, 0, btScalar(-config_.gravity_mps2)));
   dynamics_->getSolverInfo().m_numIterations = config_.solver_iterations;
-  if (config_.randomize_solver_order) dynamics_->getSolverInfo().m_solverMode |= SOLVER_RANDMIZE_ORDER;
+  if (config_.solver == WorldConfig::Solver::kDantzig) {
+    dynamics_->getSolverInfo().m_minimumSolverBatchSize = 1;  // one small matrix per island
+  } else if (config_.randomize_solver_order) {
+    dynamics_->getSolverInfo().m_solverMode |= SOLVER_RANDMIZE_ORDER;
+  }
   if (config_.two_friction_directions) dynamics_->getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
   dynamics_->setInternalTickCallback(&World::tick_callback, this, true);
   // Bullet's contact-added hook is one process-wide function pointer; every World sets the same one.

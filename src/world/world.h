@@ -2,6 +2,7 @@
 /// \file The Bullet world: the static and dynamic bodies of a WorldDesc, the ground, and one fixed
 /// step. Every collision object carries a SurfaceTable (user pointer) telling sensors what they hit.
 #include <btBulletDynamicsCommon.h>
+#include <BulletDynamics/MLCPSolvers/btMLCPSolverInterface.h>
 
 #include <functional>
 #include <memory>
@@ -12,7 +13,9 @@
 namespace fuselab {
 
 /// Collision filter groups. Sensor rays use kRayMask: they see walls and movable bodies, never the
-/// floor (a plane every ray would test, TOOLCHAIN.md trap 5) and never the robot's own links.
+/// floor (a plane every ray would test, TOOLCHAIN.md trap 5) and never the robot's own links. A ray
+/// callback must set m_collisionFilterGroup = kGroupRobot (static objects only collide with dynamic
+/// bodies and the robot) and m_collisionFilterMask = kRayMask.
 enum CollisionGroup : int {
   kGroupStatic = 1 << 0,
   kGroupDynamic = 1 << 1,
@@ -43,10 +46,17 @@ struct WorldConfig {
   int solver_iterations = 10;          ///< sequential-impulse iterations per step
   double ground_friction = 0.9;        ///< ground Coulomb friction coefficient
   bool add_ground = true;              ///< add a ground plane z = 0 when the world has none
-  /// Solve constraints in a (seeded, deterministic) shuffled order: in a fixed order the sequential
-  /// impulse solver favours the first wheel and a straight drive yaws by ~2.5° in 5 s at dt 0.01 s.
+  /// The constraint solver. kDantzig solves each island's joints and contacts exactly as a mixed LCP
+  /// (Bullet's btMLCPSolver + btDantzigSolver, falling back to sequential impulses when it fails).
+  /// The robot's 0.5 kg wheels on a 13 kg chassis are a mass ratio that sequential impulses do not
+  /// converge on in 10 iterations at dt 0.01 s: measured, an arc of radius 1 m came out 1.044 m and a
+  /// parked robot crept 9 mm in 3 s; with kDantzig 0.994 m and 0 mm (docs/robot.md).
+  enum class Solver { kDantzig, kSequentialImpulse };
+  Solver solver = Solver::kDantzig;
+  /// Sequential impulses only: solve in a (deterministic) shuffled order, so the first wheel in the
+  /// list is not favoured (in a fixed order a straight drive yawed 2.5° in 5 s).
   bool randomize_solver_order = true;
-  bool two_friction_directions = true;  ///< both tangent directions per contact (less drift on wheels)
+  bool two_friction_directions = true;  ///< both tangent directions per contact
 };
 
 /// One body built from the description.
@@ -109,7 +119,8 @@ class World {
   std::unique_ptr<btDefaultCollisionConfiguration> collision_config_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btBroadphaseInterface> broadphase_;
-  std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;
+  std::unique_ptr<btMLCPSolverInterface> mlcp_;
+  std::unique_ptr<btConstraintSolver> solver_;
   std::unique_ptr<btDiscreteDynamicsWorld> dynamics_;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<std::unique_ptr<btStridingMeshInterface>> meshes_;

@@ -147,9 +147,11 @@ TEST(DiffDrive, StopsAtAWallWithoutTunnellingOrTipping) {
     rig.run(kDt);
     max_x = std::max(max_x, rig.pos().x());
   }
-  // the front of the top plate (x = −0.03 + 0.2275 ahead of base_link) stops at the wall face x = 1.95
+  // the front of the top plate (x = −0.03 + 0.2275 ahead of base_link) stops at the wall face x = 1.95;
+  // a contact is found at the end of the step that made it, so the deepest transient penetration is
+  // one step of travel at top speed (1.2 m/s × 0.01 s)
   const double front = 0.2275 - 0.03;
-  EXPECT_LT(max_x, 1.95 - front + 0.01);
+  EXPECT_LT(max_x, 1.95 - front + 1.2 * kDt + 0.001);
   EXPECT_GT(rig.pos().x(), 1.95 - front - 0.05);
   const Eigen::Vector3d up = rig.robot->root_pose().linear().col(2);
   EXPECT_GT(up.z(), std::cos(deg_to_rad(5)));  // not tipped
