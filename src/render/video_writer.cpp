@@ -1,0 +1,80 @@
+#include "render/video_writer.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace fuselab {
+namespace {
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
+bool VideoWriter::ffmpeg_available() {
+  const char* path = std::getenv("PATH");
+  if (!path) return false;
+  std::stringstream ss(path);
+  std::string dir;
+  while (std::getline(ss, dir, ':')) {
+    if (dir.empty()) dir = ".";
+    const std::string f = dir + "/ffmpeg";
+    if (::access(f.c_str(), X_OK) == 0) return true;
+  }
+  return false;
+}
+
+VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int height, double fps)
+    : path_(path), width_(width), height_(height) {
+  if (!ffmpeg_available())
+    throw InputError("--video", 0, "ffmpeg is not installed (not found on PATH); install it or leave out --video");
+  check_image_size(width, height, "--video");
+  if (width % 2 || height % 2)
+    throw InputError("--video", 0, "video frames need even sides, got " + std::to_string(width) + "x" + std::to_string(height));
+  if (!(fps > 0.0)) throw InputError("--video", 0, "frame rate must be positive");
+  tmp_ = path.string() + ".tmp." + std::to_string(::getpid()) + ".mp4";
+  const std::string cmd = "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " + std::to_string(width) + "x" +
+                          std::to_string(height) + " -r " + std::to_string(fps) +
+                          " -i - -an -c:v libx264 -pix_fmt yuv420p " + shell_quote(tmp_.string());
+  pipe_ = ::popen(cmd.c_str(), "w");
+  if (!pipe_) throw RunError("cannot start ffmpeg");
+}
+
+VideoWriter::~VideoWriter() {
+  try {
+    close();
+  } catch (...) {
+  }
+}
+
+void VideoWriter::write(const Image& frame) {
+  if (!pipe_) throw RunError("video writer is closed");
+  if (frame.width != width_ || frame.height != height_)
+    throw InputError("--video", 0, "frame size " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+                                       " differs from the video's " + std::to_string(width_) + "x" + std::to_string(height_));
+  if (std::fwrite(frame.rgb.data(), 1, frame.rgb.size(), pipe_) != frame.rgb.size())
+    throw RunError("ffmpeg stopped accepting frames");
+  ++frames_;
+}
+
+void VideoWriter::close() {
+  if (!pipe_) return;
+  const int status = ::pclose(pipe_);
+  pipe_ = nullptr;
+  std::error_code ec;
+  if (status != 0) {
+    std::filesystem::remove(tmp_, ec);
+    throw RunError("ffmpeg failed writing " + path_.string());
+  }
+  std::filesystem::rename(tmp_, path_, ec);
+  if (ec) throw RunError("cannot move the video into place: " + path_.string());
+}
+
+}  // namespace fuselab
