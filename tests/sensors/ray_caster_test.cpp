@@ -1,0 +1,360 @@
+// PlanarRayCaster against plain btCollisionWorld::rayTest: the same object on every ray of many scans
+// in a corridor world and random arenas, and the range error of plain rayTest measured against the
+// exact answer (analytic for a wall; the caster elsewhere, itself checked analytically in laser_test).
+#include "sensors/ray_caster.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+#include "core/angles.h"
+#include "core/rng.h"
+
+namespace fuselab {
+namespace {
+
+Eigen::Isometry3d pose(double x, double y, double z, double yaw) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(x, y, z);
+  X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return X;
+}
+
+ModelDesc one(const std::string& name, const Eigen::Isometry3d& X_WM, const Geometry& g, bool is_static = true) {
+  ModelDesc m;
+  m.name = name;
+  m.is_static = is_static;
+  m.X_WM = X_WM;
+  LinkDesc l;
+  l.name = "link";
+  l.mass_kg = is_static ? 0.0 : 1.0;
+  CollisionDesc c;
+  c.geometry = g;
+  l.collisions.push_back(c);
+  m.links.push_back(l);
+  return m;
+}
+
+Geometry box_geom(double sx, double sy, double sz) {
+  Geometry g;
+  g.type = GeometryType::kBox;
+  g.box_size = Eigen::Vector3d(sx, sy, sz);
+  return g;
+}
+Geometry cyl_geom(double r, double len) {
+  Geometry g;
+  g.type = GeometryType::kCylinder;
+  g.radius = r;
+  g.length = len;
+  return g;
+}
+Geometry sphere_geom(double r) {
+  Geometry g;
+  g.type = GeometryType::kSphere;
+  g.radius = r;
+  return g;
+}
+
+ModelDesc wall(const std::string& name, double x0, double y0, double x1, double y1, double t = 0.1) {
+  const double len = std::hypot(x1 - x0, y1 - y0);
+  return one(name, pose((x0 + x1) / 2, (y0 + y1) / 2, 0.5, std::atan2(y1 - y0, x1 - x0)), box_geom(len, t, 1.0));
+}
+
+// Three parallel corridors (clear widths 0.8, 1.2, 1.8 m, 6 m long) between a start and a goal area,
+// inside a 16 × 12 m room: the kind of world scenario 1 uses.
+WorldDesc corridor_world() {
+  WorldDesc d;
+  d.models.push_back(wall("north", -8, 6, 8, 6));
+  d.models.push_back(wall("south", -8, -6, 8, -6));
+  d.models.push_back(wall("west", -8, -6, -8, 6));
+  d.models.push_back(wall("east", 8, -6, 8, 6));
+  double y = -4.0;
+  int k = 0;
+  for (double w : {0.8, 1.2, 1.8}) {
+    d.models.push_back(wall("c" + std::to_string(k++), -3, y, 3, y, 0.2));
+    y += w + 0.2;
+    d.models.push_back(wall("c" + std::to_string(k++), -3, y, 3, y, 0.2));
+    y += 1.5;
+  }
+  return d;
+}
+
+// n random obstacles (boxes at any yaw, upright cylinders) in a square room, none overlapping
+// another or the room's walls, leaving room for the laser.
+WorldDesc arena(int n, std::uint64_t seed, double half = 0.0) {
+  if (half == 0.0) half = std::max(5.0, std::sqrt(n * 2.0));
+  Rng rng(seed);
+  WorldDesc d;
+  d.models.push_back(wall("north", -half, half, half, half));
+  d.models.push_back(wall("south", -half, -half, half, -half));
+  d.models.push_back(wall("west", -half, -half, -half, half));
+  d.models.push_back(wall("east", half, -half, half, half));
+  std::vector<Eigen::Vector3d> placed;  // x, y, bounding radius
+  int tries = 0;
+  while (static_cast<int>(placed.size()) < n && tries++ < 100000) {
+    const double r = rng.uniform(0.1, 0.4);
+    const double x = rng.uniform(-half + 0.6, half - 0.6), y = rng.uniform(-half + 0.6, half - 0.6);
+    bool free = std::hypot(x, y) > 1.0;
+    for (const auto& p : placed) free = free && std::hypot(p.x() - x, p.y() - y) > p.z() + r + 0.05;
+    if (!free) continue;
+    placed.emplace_back(x, y, r);
+    const std::string name = "o" + std::to_string(placed.size());
+    if (rng.uniform() < 0.5) {
+      const double s = r * std::sqrt(2.0) * rng.uniform(0.6, 1.0);
+      d.models.push_back(one(name, pose(x, y, 0.5, rng.uniform(-kPi, kPi)), box_geom(s, r * std::sqrt(2.0), 1.0)));
+    } else {
+      d.models.push_back(one(name, pose(x, y, 0.5, 0.0), cyl_geom(r, 1.0)));
+    }
+  }
+  return d;
+}
+
+struct Comparison {
+  int rays = 0, hits = 0, same_object = 0, grazing = 0;
+  std::vector<double> abs_err;  // |Bullet − exact| over rays that hit
+};
+
+// Bullet's convex ray cast reports hits up to millimetres outside a box's corner (and misses as
+// close inside); a ray that disagrees counts as grazing when the same ray moved sideways by
+// kGrazing_m finds Bullet's answer in the exact geometry.
+constexpr double kGrazing_m = 0.01;
+bool grazing(PlanarRayCaster& caster, const Eigen::Vector3d& o, const Eigen::Vector2d& d, const RayHit& slow) {
+  std::vector<RayHit> h;
+  for (double side : {-1.0, 1.0})
+    for (double k : {0.25, 0.5, 1.0}) {
+      const Eigen::Vector3d shifted = o + side * k * kGrazing_m * Eigen::Vector3d(-d.y(), d.x(), 0.0);
+      caster.cast(shifted, {d}, 8.0, h);
+      if (h[0].object == slow.object && h[0].child == slow.child) return true;
+    }
+  return false;
+}
+
+Comparison compare(World& w, int scans, std::uint64_t seed, double half) {
+  PlanarRayCaster caster(w);
+  Rng rng(seed);
+  Comparison c;
+  std::vector<Eigen::Vector2d> dirs(181);
+  std::vector<RayHit> fast;
+  for (int s = 0; s < scans; ++s) {
+    const Eigen::Vector3d o(rng.uniform(-half * 0.9, half * 0.9), rng.uniform(-half * 0.9, half * 0.9), 0.3);
+    // skip origins inside an obstacle: Bullet and the caster disagree there on purpose
+    const RayHit probe = bullet_ray(w.bullet(), Eigen::Vector3d(o.x(), o.y(), 3.0), o, kRayMask);
+    if (probe.hit()) continue;
+    // and origins closer than 10 cm to anything (no robot stands there): Bullet's ray cast then
+    // misses the surface it starts next to
+    {
+      std::vector<Eigen::Vector2d> all;
+      for (int i = 0; i < 360; ++i) all.emplace_back(std::cos(deg_to_rad(i)), std::sin(deg_to_rad(i)));
+      caster.cast(o, all, 8.0, fast);
+      bool near = false;
+      for (const auto& h : fast) near = near || h.range_m < 0.1;
+      if (near) continue;
+    }
+    const double yaw = rng.uniform(-kPi, kPi);
+    for (int i = 0; i < 181; ++i) dirs[i] = {std::cos(yaw + deg_to_rad(i - 90.0)), std::sin(yaw + deg_to_rad(i - 90.0))};
+    caster.cast(o, dirs, 8.0, fast);
+    for (int i = 0; i < 181; ++i) {
+      const Eigen::Vector3d to = o + 8.0 * Eigen::Vector3d(dirs[i].x(), dirs[i].y(), 0.0);
+      const RayHit slow = bullet_ray(w.bullet(), o, to, kRayMask);
+      ++c.rays;
+      if (slow.object == fast[i].object && slow.child == fast[i].child) {
+        ++c.same_object;
+      } else if (grazing(caster, o, dirs[i], slow)) {
+        ++c.grazing;  // within Bullet's tolerance of an outline: either answer is right
+      } else {
+        ADD_FAILURE() << "ray " << i << " of scan " << s << ": Bullet " << slow.object << " at " << slow.range_m
+                      << ", caster " << fast[i].object << " at " << fast[i].range_m << " origin " << o.transpose()
+                      << " dir " << dirs[i].transpose() << " bullet shape "
+                      << (slow.object ? slow.object->getCollisionShape()->getShapeType() : -1) << " at "
+                      << (slow.object ? from_bt(slow.object->getWorldTransform().getOrigin()) : Eigen::Vector3d(0, 0, 0)).transpose();
+      }
+      if (slow.hit() && slow.object == fast[i].object) {
+        ++c.hits;
+        c.abs_err.push_back(std::abs(slow.range_m - fast[i].range_m));
+      }
+    }
+  }
+  return c;
+}
+
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[static_cast<std::size_t>(q * (v.size() - 1))];
+}
+
+void report(const char* what, const Comparison& c) {
+  std::cout << what << ": " << c.same_object << "/" << c.rays << " rays hit the same object, " << c.grazing
+            << " grazing an outline within " << kGrazing_m * 1000 << " mm; plain rayTest range error"
+            << " median " << quantile(c.abs_err, 0.5) * 1000 << " mm, 99% " << quantile(c.abs_err, 0.99) * 1000
+            << " mm, max " << quantile(c.abs_err, 1.0) * 1000 << " mm over " << c.hits << " hits\n";
+}
+
+TEST(PlanarRayCaster, SameObjectAsRayTestInTheCorridorWorld) {
+  World w(corridor_world());
+  const Comparison c = compare(w, 60, 11, 7.5);
+  report("corridor", c);
+  EXPECT_GT(c.rays, 5000);
+  EXPECT_EQ(c.same_object + c.grazing, c.rays);
+  EXPECT_LT(c.grazing, c.rays / 50);
+  EXPECT_GT(c.hits, c.rays / 2);
+}
+
+TEST(PlanarRayCaster, SameObjectAsRayTestInRandomArenas) {
+  for (int n : {10, 100, 1000}) {
+    const WorldDesc d = arena(n, 100 + n);
+    World w(d);
+    const double half = std::max(5.0, std::sqrt(n * 2.0));
+    const Comparison c = compare(w, n == 1000 ? 20 : 40, 7 + n, half);
+    report(("arena " + std::to_string(n)).c_str(), c);
+    EXPECT_EQ(c.same_object + c.grazing, c.rays);
+    EXPECT_LT(c.grazing, c.rays / 50);
+    EXPECT_GT(c.hits, c.rays / 3);
+  }
+}
+
+TEST(PlanarRayCaster, PlainRayTestErrorAgainstAnalyticWallAndPost) {
+  // a wall 2 m ahead (range 2/cos b) and a 0.3 m post at 3 m: Bullet's convex cast stops short
+  WorldDesc d;
+  d.models.push_back(wall("wall", 2.0 + 0.05, -20, 2.0 + 0.05, 20));
+  World w(d);
+  WorldDesc d2;
+  d2.models.push_back(one("post", pose(3.0, 0.0, 0.5, 0.0), cyl_geom(0.3, 1.0)));
+  World w2(d2);
+  double worst_wall = 0, worst_post = 0, worst_fast = 0;
+  PlanarRayCaster caster(w);
+  std::vector<Eigen::Vector2d> dirs;
+  for (int i = -60; i <= 60; ++i) dirs.emplace_back(std::cos(deg_to_rad(i)), std::sin(deg_to_rad(i)));
+  std::vector<RayHit> fast;
+  const Eigen::Vector3d o(0, 0, 0.3);
+  caster.cast(o, dirs, 8.0, fast);
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    const double b = std::atan2(dirs[i].y(), dirs[i].x());
+    const double exact = 2.0 / std::cos(b);
+    const RayHit h = bullet_ray(w.bullet(), o, o + 8.0 * Eigen::Vector3d(dirs[i].x(), dirs[i].y(), 0), kRayMask);
+    ASSERT_TRUE(h.hit());
+    worst_wall = std::max(worst_wall, std::abs(h.range_m - exact));
+    worst_fast = std::max(worst_fast, std::abs(fast[i].range_m - exact));
+    // the post: where the ray meets the circle
+    const double along = 3.0 * std::cos(b), perp = 3.0 * std::sin(b);
+    if (std::abs(perp) < 0.29) {
+      const RayHit p = bullet_ray(w2.bullet(), o, o + 8.0 * Eigen::Vector3d(dirs[i].x(), dirs[i].y(), 0), kRayMask);
+      ASSERT_TRUE(p.hit());
+      worst_post = std::max(worst_post, std::abs(p.range_m - (along - std::sqrt(0.09 - perp * perp))));
+    }
+  }
+  std::cout << "plain rayTest max error: wall " << worst_wall * 1000 << " mm, post " << worst_post * 1000
+            << " mm; planar caster: wall " << worst_fast * 1000 << " mm\n";
+  ::testing::Test::RecordProperty("bullet_wall_error_mm", std::to_string(worst_wall * 1000));
+  ::testing::Test::RecordProperty("bullet_post_error_mm", std::to_string(worst_post * 1000));
+  EXPECT_LT(worst_fast, 1e-5);
+  // what Bullet's float convex cast gives here; the point is the caster's 1e-5 above
+  EXPECT_LT(worst_wall, 0.05);
+  EXPECT_LT(worst_post, 0.05);
+}
+
+// Exact entry distance of a ray into a box of half sizes h at X_WB (slab method), +inf for a miss.
+double ray_box3(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& h, const Eigen::Vector3d& o_W,
+                const Eigen::Vector3d& d_W) {
+  const Eigen::Vector3d o = X_WB.inverse() * o_W, d = X_WB.linear().transpose() * d_W;
+  double t0 = 0, t1 = 1e9;
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(d[k]) < 1e-15) {
+      if (std::abs(o[k]) > h[k]) return INFINITY;
+      continue;
+    }
+    double ta = (-h[k] - o[k]) / d[k], tb = (h[k] - o[k]) / d[k];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta), t1 = std::min(t1, tb);
+  }
+  return t0 <= t1 ? t0 : INFINITY;
+}
+
+TEST(PlanarRayCaster, TiltedBoxSphereAndTiltedCylinderAgreeWithRayTest) {
+  WorldDesc d;
+  // a box rolled 30° and pitched 20° (exact polygon slice), a sphere (circle), a cylinder lying down
+  // (not sliced: Bullet answers for it), a dynamic box, and a compound of two boxes
+  Eigen::Isometry3d X_tilt = pose(3.0, 0.0, 0.4, 0.3);
+  X_tilt.linear() = X_tilt.linear() * Eigen::AngleAxisd(deg_to_rad(30), Eigen::Vector3d::UnitX()).toRotationMatrix() *
+                    Eigen::AngleAxisd(deg_to_rad(20), Eigen::Vector3d::UnitY()).toRotationMatrix();
+  d.models.push_back(one("tilted", X_tilt, box_geom(0.8, 0.6, 0.5)));
+  d.models.push_back(one("ball", pose(0.0, 3.0, 0.5, 0.0), sphere_geom(0.5)));
+  Eigen::Isometry3d X_log = pose(-3.0, 0.0, 0.25, 0.4);
+  X_log.linear() = X_log.linear() * Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  d.models.push_back(one("log", X_log, cyl_geom(0.25, 2.0)));
+  d.models.push_back(one("crate", pose(0.0, -3.0, 0.3, 0.7), box_geom(0.6, 0.6, 0.6), false));
+  ModelDesc two = one("pair", pose(2.5, 2.5, 0.5, 0.0), box_geom(0.4, 0.4, 1.0));
+  CollisionDesc second = two.links[0].collisions[0];
+  second.X_LC.translation() = Eigen::Vector3d(0.5, 0.0, 0.0);
+  second.laser_retro = 1.0;
+  two.links[0].collisions.push_back(second);
+  d.models.push_back(two);
+  WorldConfig wc;
+  wc.gravity_mps2 = 0.0;
+  World w(d, wc);
+  PlanarRayCaster caster(w);
+  std::vector<Eigen::Vector2d> dirs;
+  for (int i = 0; i < 1440; ++i) dirs.emplace_back(std::cos(deg_to_rad(i * 0.25)), std::sin(deg_to_rad(i * 0.25)));
+  std::vector<RayHit> fast;
+  const Eigen::Vector3d o(0.2, 0.1, 0.3);
+  caster.cast(o, dirs, 8.0, fast);
+  int hits = 0, bright = 0, graze = 0, exact_box = 0, bullet_false_hits = 0;
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    const RayHit slow = bullet_ray(w.bullet(), o, o + 8.0 * Eigen::Vector3d(dirs[i].x(), dirs[i].y(), 0), kRayMask);
+    if (fast[i].hit()) {
+      EXPECT_NEAR(fast[i].normal_W.norm(), 1.0, 1e-9);
+      EXPECT_LT(fast[i].normal_W.head<2>().dot(dirs[i]), 0.0);  // facing the ray
+    }
+    // the tilted box, exactly: slab test in its own frame
+    const double t_box = ray_box3(X_tilt, Eigen::Vector3d(0.4, 0.3, 0.25), o, Eigen::Vector3d(dirs[i].x(), dirs[i].y(), 0));
+    if (fast[i].hit() && fast[i].surface().model_index == 0) {
+      EXPECT_NEAR(fast[i].range_m, t_box, 1e-5) << "ray " << i;
+      ++exact_box;
+    }
+    if (slow.hit() && slow.surface().model_index == 0 && fast[i].object != slow.object) {
+      // Bullet says the box, the caster not: the exact answer must side with the caster
+      EXPECT_TRUE(!std::isfinite(t_box) || t_box > fast[i].range_m) << "ray " << i;
+      ++bullet_false_hits;
+      continue;
+    }
+    if (slow.object != fast[i].object || slow.child != fast[i].child) {
+      ++graze;
+      EXPECT_TRUE(grazing(caster, o, dirs[i], slow)) << "ray " << i << " Bullet " << slow.range_m << " model "
+                                                     << slow.surface().model_index << " caster " << fast[i].range_m;
+      continue;
+    }
+    if (slow.hit()) {
+      ++hits;
+      EXPECT_NEAR(slow.range_m, fast[i].range_m, 0.05) << i;
+      if (fast[i].surface().laser_retro == 1.0) ++bright;
+    }
+  }
+  EXPECT_LT(graze, 20);
+  EXPECT_GT(exact_box, 20);
+  std::cout << "tilted box: " << exact_box << " rays exact to 1e-5 m; plain rayTest reported " << bullet_false_hits
+            << " hits on it where the exact ray misses it\n";
+  EXPECT_GT(hits, 200);
+  EXPECT_GT(bright, 5);
+  EXPECT_GT(caster.stats().fallback_tests, 0u);  // the lying cylinder went to Bullet
+}
+
+TEST(PlanarRayCaster, StaticSliceIsCachedAndRebuiltWhenThePlaneLeavesItsBand) {
+  World w(corridor_world());
+  PlanarRayCaster caster(w);
+  std::vector<Eigen::Vector2d> dirs{{1, 0}, {0, 1}};
+  std::vector<RayHit> out;
+  caster.cast({0, 0, 0.3}, dirs, 8.0, out);
+  caster.cast({0.5, 0, 0.30001}, dirs, 8.0, out);  // same band: walls stand 0..1 m
+  EXPECT_EQ(caster.stats().static_slices, 1u);
+  caster.cast({0.5, 0, 1.5}, dirs, 8.0, out);  // above every wall: nothing to see
+  EXPECT_EQ(caster.stats().static_slices, 2u);
+  EXPECT_FALSE(out[0].hit());
+  EXPECT_EQ(out[0].range_m, 8.0);
+  w.bump_structure_version();
+  caster.cast({0.5, 0, 1.5}, dirs, 8.0, out);
+  EXPECT_EQ(caster.stats().static_slices, 3u);
+}
+
+}  // namespace
+}  // namespace fuselab
