@@ -86,6 +86,33 @@ TEST(Renderer, CameraFrameAxes) {
   EXPECT_NEAR(up.cx, 160.0, 1.0);
 }
 
+TEST(Renderer, PanningLeftMovesTheBoxRightByFocalTimesTanPan) {
+  // The camera turns left (counter-clockwise about z, as the PTZ pans) by 10°, 20°: a box straight
+  // ahead moves right by f·tan(pan) pixels, f = (w/2)/tan(hfov/2).
+  Renderer r;
+  const double f = 160.0 / std::tan(deg_to_rad(30.0));
+  std::vector<SceneItem> s = {box_at({5, 0, 1}, {0.1, 0.1, 0.1}, kRed)};
+  for (double pan_deg : {10.0, 20.0}) {
+    CameraView v = camera();
+    v.X_WC.linear() = Eigen::AngleAxisd(deg_to_rad(pan_deg), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Blob b = red_blob(r.render(s, v));
+    EXPECT_NEAR(b.cx - 160.0, f * std::tan(deg_to_rad(pan_deg)), 1.5) << pan_deg;
+    EXPECT_NEAR(b.cy, 120.0, 1.0);
+  }
+}
+
+TEST(Renderer, TiltingUpMovesTheBoxDown) {
+  Renderer r;
+  const double f = 160.0 / std::tan(deg_to_rad(30.0));
+  std::vector<SceneItem> s = {box_at({5, 0, 1}, {0.1, 0.1, 0.1}, kRed)};
+  CameraView v = camera();
+  // Tilt up = rotation about the camera's y axis by −tilt (x forward rises towards z).
+  v.X_WC.linear() = Eigen::AngleAxisd(-deg_to_rad(15.0), Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Blob b = red_blob(r.render(s, v));
+  EXPECT_NEAR(b.cy - 120.0, f * std::tan(deg_to_rad(15.0)), 1.5);
+  EXPECT_NEAR(b.cx, 160.0, 1.0);
+}
+
 TEST(Renderer, NearBoxOccludesFarBox) {
   Renderer r;
   const Rgba green{0.0f, 1.0f, 0.0f, 1.0f};
