@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "render/renderer.h"
 
 namespace fuselab {
 namespace {
@@ -123,6 +124,62 @@ TEST(PtzCamera, CameraPoseThroughTheMount) {
   EXPECT_TRUE(x_axis.isApprox(Eigen::Vector3d(0, std::cos(deg_to_rad(30)), std::sin(deg_to_rad(30))), 1e-12));
   const Eigen::Vector3d z_axis = X_RC.linear().col(2);
   EXPECT_GT(z_axis.z(), 0.8);  // camera up stays up
+}
+
+// The centre and width of the pure-red pixels of an image (unit: pixels).
+struct RedBlob {
+  double cx = 0, cy = 0;
+  int x0 = 1 << 30, x1 = -1;
+  int count = 0;
+};
+RedBlob red_blob(const Image& img) {
+  RedBlob b;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const auto p = img.pixel(x, y);
+      if (p[0] > 60 && p[1] < p[0] / 4 && p[2] < p[0] / 4) {
+        ++b.count;
+        b.cx += x + 0.5;
+        b.cy += y + 0.5;
+        b.x0 = std::min(b.x0, x);
+        b.x1 = std::max(b.x1, x);
+      }
+    }
+  if (b.count) b.cx /= b.count, b.cy /= b.count;
+  return b;
+}
+
+TEST(PtzCamera, RenderedFramesFollowPanTiltAndZoom) {
+  // Head at the robot origin, 0.4 m up; a red box 6 m straight ahead at camera height.
+  PtzMount mount;
+  mount.X_RP = Eigen::Translation3d(0, 0, 0.4) * Eigen::Isometry3d::Identity();
+  SceneItem box;
+  box.geometry.box_size = {0.1, 0.2, 0.2};
+  box.X_WG = Eigen::Translation3d(6.05, 0, 0.4) * Eigen::Isometry3d::Identity();
+  box.color = {1, 0, 0, 1};
+  Renderer renderer;
+  auto frame = [&](const PtzCamera& ptz) {
+    return red_blob(renderer.render({box}, CameraView::perspective(ptz.X_RC(mount), ptz.hfov_rad(), 320, 240)));
+  };
+  PtzCamera ptz;
+  const double f = 160.0 / std::tan(deg_to_rad(22.5));
+  const RedBlob centre = frame(ptz);
+  EXPECT_NEAR(centre.cx, 160, 1.0);
+  EXPECT_NEAR(centre.cy, 120, 1.0);
+  ptz.set_target_pan(deg_to_rad(12));  // pan left: the box moves right by f·tan(12°)
+  ptz.snap_to_targets();
+  EXPECT_NEAR(frame(ptz).cx - 160, f * std::tan(deg_to_rad(12)), 1.5);
+  ptz.set_target_pan(0);
+  ptz.set_target_tilt(deg_to_rad(10));  // tilt up: the box moves down by f·tan(10°)
+  ptz.snap_to_targets();
+  EXPECT_NEAR(frame(ptz).cy - 120, f * std::tan(deg_to_rad(10)), 1.5);
+  ptz.set_target_tilt(0);
+  ptz.set_target_zoom(3.0);  // zoom in: larger by tan(22.5°)/tan(hfov(3)/2) = 3
+  ptz.snap_to_targets();
+  const RedBlob zoomed = frame(ptz);
+  const double ratio = std::tan(deg_to_rad(22.5)) / std::tan(0.5 * ptz.hfov_rad());
+  EXPECT_NEAR(ratio, 3.0, 1e-12);
+  EXPECT_NEAR(static_cast<double>(zoomed.x1 - zoomed.x0 + 1) / (centre.x1 - centre.x0 + 1), ratio, 0.1 * ratio);
 }
 
 }  // namespace
