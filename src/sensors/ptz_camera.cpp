@@ -36,8 +36,6 @@ void PtzConfig::validate(const std::string& file) const {
 }
 
 PtzConfig PtzConfig::from_yaml(YamlMap& m) {
-  // YamlMap::get is only called for present keys (core YamlMap::node returns a null, not an
-  // undefined, node for an absent key, which get() then rejects).
   PtzConfig c;
   m.get_deg("pan_min_deg", c.pan_min_rad, -180, 0);
   m.get_deg("pan_max_deg", c.pan_max_rad, 0, 180);
