@@ -1,2 +1,74 @@
+// fuselab: the command line. Bad input exits 2 with one line `fuselab: FILE:LINE: message`; a run
+// that fails otherwise exits 1; SIGINT/SIGTERM remove half-written files and say where the run was.
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstring>
 #include <iostream>
-int main() { std::cerr << "fuselab: not built yet\n"; return 1; }
+
+#include "app/commands.h"
+#include "app/common.h"
+#include "core/error.h"
+#include "core/files.h"
+
+namespace fuselab::app {
+namespace {
+std::atomic<const char*> g_stage{"starting"};
+
+void on_signal(int sig) {
+  remove_registered_temp_files();
+  const char* stage = g_stage.load();
+  const char* head = sig == SIGINT ? "fuselab: interrupted (SIGINT) while " : "fuselab: terminated (SIGTERM) while ";
+  ssize_t r = ::write(2, head, std::strlen(head));
+  r = ::write(2, stage, std::strlen(stage));
+  r = ::write(2, "; no partial output file was left\n", 34);
+  (void)r;
+  _exit(128 + sig);
+}
+}  // namespace
+
+void set_stage(const char* stage) { g_stage.store(stage); }
+
+}  // namespace fuselab::app
+
+int main(int argc, char** argv) {
+  using namespace fuselab;
+  std::signal(SIGINT, app::on_signal);
+  std::signal(SIGTERM, app::on_signal);
+  for (int i = 0; i < argc; ++i) app::command_line() += (i ? " " : "") + std::string(argv[i]);
+
+  CLI::App cli{"FuseLab: learn how much each behavior counts from one joystick demonstration (Pioneer 3-DX, Bullet)"};
+  cli.require_subcommand(1);
+  app::Action action;
+  app::register_drive(cli, action);
+  app::register_world(cli, action);
+  app::register_learn(cli, action);
+  // app::register_scan(cli, action);
+  // app::register_render(cli, action);
+  // app::register_demo(cli, action);
+  // app::register_experiment(cli, action);
+  // app::register_bench(cli, action);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "fuselab: " << e.what() << " (see fuselab --help)\n";
+    return 2;
+  }
+  try {
+    return action ? action() : 2;
+  } catch (const InputError& e) {
+    std::cerr << "fuselab: " << e.what() << "\n";
+    return 2;
+  } catch (const RunError& e) {
+    std::cerr << "fuselab: run failed: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "fuselab: run failed: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -10,6 +10,7 @@
 #include <BulletDynamics/MLCPSolvers/btMLCPSolver.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace fuselab {
 
@@ -98,7 +99,16 @@ void World::tick_callback(btDynamicsWorld* w, btScalar dt) {
 
 void World::step(double dt_s) {
   dynamics_->stepSimulation(btScalar(dt_s), 0, btScalar(dt_s));
-  time_s_ += dt_s;
+  // time as a whole number of steps, not a running sum (0.1 + 0.1 + … drifts off the tick grid)
+  if (dt_s != step_dt_s_) {
+    step_origin_s_ = time_s_;
+    step_count_ = 0;
+    step_dt_s_ = dt_s;
+  }
+  ++step_count_;
+  const double rate = std::round(1.0 / dt_s);  // steps per second, when dt divides a second
+  time_s_ = step_origin_s_ + (std::abs(rate * dt_s - 1.0) < 1e-12 ? static_cast<double>(step_count_) / rate
+                                                                   : static_cast<double>(step_count_) * dt_s);
 }
 
 btCollisionShape* World::make_shape(const Geometry& g, bool is_static) {

@@ -131,6 +131,8 @@ class World {
   std::vector<WorldBody> bodies_;
   std::function<void(double)> pre_tick_;
   double time_s_ = 0.0;
+  double step_origin_s_ = 0.0, step_dt_s_ = 0.0;
+  std::uint64_t step_count_ = 0;
   std::uint64_t structure_version_ = 0;
 };
 

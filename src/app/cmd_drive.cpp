@@ -1,0 +1,98 @@
+// fuselab drive WORLD.sdf --start X,Y,YAW_DEG (--weights a=1,b=2 | --cmd V,OMEGA | --joystick FILE)
+//               [--goal X,Y,R] [--duration S] [--out DIR] [--force]
+#include <filesystem>
+
+#include "app/commands.h"
+#include "app/common.h"
+#include "behaviors/behavior_factory.h"
+#include "behaviors/fusion.h"
+#include "core/error.h"
+#include "core/files.h"
+#include "demo/live_joystick.h"
+#include "demo/timeline_source.h"
+
+namespace fuselab::app {
+
+void register_drive(CLI::App& app, Action& action) {
+  CLI::App* c = app.add_subcommand("drive", "drive the robot headless: learned weights, a fixed command or a joystick");
+  static std::string world, start, weights, cmd, joystick, goal, out;
+  static double duration = 60.0;
+  static bool force = false;
+  static RobotOptions ro;
+  c->add_option("world", world, "SDF world")->required();
+  c->add_option("--start", start, "start pose X,Y,YAW_DEG of the robot frame in the world")->required();
+  auto* ow = c->add_option("--weights", weights, "controller weights, e.g. avoid=1,wander=3.3");
+  auto* oc = c->add_option("--cmd", cmd, "fixed command V,OMEGA (m/s, rad/s)");
+  auto* oj = c->add_option("--joystick", joystick, "joystick CSV (t_s,axis_lin,axis_ang) or a /dev/input/js* device");
+  ow->excludes(oc)->excludes(oj);
+  oc->excludes(oj);
+  c->add_option("--goal", goal, "goal disc X,Y,R (m): the run ends when the robot is inside it");
+  c->add_option("--duration", duration, "simulated seconds at most (default 60)");
+  c->add_option("--out", out, "output folder (default runs/drive)");
+  c->add_flag("--force", force, "replace the contents of a non-empty --out");
+  ro.add_to(*c);
+  c->callback([&action] {
+    action = [] {
+      if (weights.empty() && cmd.empty() && joystick.empty())
+        throw InputError("--weights", 0, "give one of --weights, --cmd or --joystick");
+      if (!(duration > 0) || duration > 1e7) throw InputError("--duration", 0, "must be > 0 s");
+      const Pose2 start_pose = parse_pose(start, "--start");
+      std::optional<Goal> g;
+      if (!goal.empty()) {
+        const auto v = parse_numbers(goal, 3, "--goal", "X,Y,R");
+        if (!(v[2] > 0)) throw InputError("--goal", 0, "the radius must be > 0");
+        g = Goal{{v[0], v[1]}, v[2]};
+      }
+      std::unique_ptr<JoystickSource> source;
+      std::vector<std::pair<std::string, double>> ws;
+      if (!weights.empty()) {
+        const WeightedBehaviors wb = parse_weights(weights, known_behavior_names(), "--weights");
+        for (std::size_t i = 0; i < wb.names.size(); ++i) ws.emplace_back(wb.names[i], wb.weights[i]);
+      }
+      std::vector<double> fixed;
+      if (!cmd.empty()) fixed = parse_numbers(cmd, 2, "--cmd", "V,OMEGA");
+      set_stage("loading the inputs");
+      Loaded in = load_inputs(world, ro);
+      const Aabb b = in.world.bounds();
+      if (!b.contains_xy(start_pose.x, start_pose.y)) throw InputError("--start", 0, "the start is outside the world's bounds");
+      if (g && !b.contains_xy(g->xy_W.x, g->xy_W.y)) throw InputError("--goal", 0, "the goal is outside the world's bounds");
+      if (!joystick.empty()) {
+        if (joystick.rfind("/dev/", 0) == 0) {
+          LiveJoystickConfig lc;
+          lc.device = joystick;
+          source = std::make_unique<LiveJoystickSource>(lc);
+        } else {
+          source = std::make_unique<TimelineSource>(TimelineSource::from_csv(joystick));
+          in.files.push_back(joystick);
+        }
+      }
+      const std::string dir = out.empty() ? default_out("drive") : out;
+      prepare_output_dir(dir, force);
+
+      Simulation sim(in.world, in.robot, in.config, start_pose, ro.seed);
+      for (const auto& [name, w] : ws) sim.add_behavior(make_behavior(name, YAML::Node(), "--weights"), w);
+      if (!ws.empty()) {
+        sim.command_controller();
+        sim.set_stop_when_stalled(true);
+      } else if (!fixed.empty()) {
+        sim.command_fixed(fixed[0], fixed[1]);
+      } else {
+        sim.command_joystick(std::move(source));
+      }
+      if (g) sim.set_goal(*g);
+      sim.set_duration(duration);
+      set_stage("driving");
+      sim.run();
+      set_stage("writing the outputs");
+      const auto prov = provenance(in.files, ro.seed, command_line());
+      write_file_atomic(dir + "/trajectory.csv", trajectory_csv(sim.trajectory()));
+      write_json(dir + "/trajectory.json", {{"provenance", prov}, {"rows", sim.trajectory().size()}});
+      nlohmann::json o = outcome_json(sim.outcome());
+      o["provenance"] = prov;
+      write_json(dir + "/outcome.json", o);
+      return 0;
+    };
+  });
+}
+
+}  // namespace fuselab::app

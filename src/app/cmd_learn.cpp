@@ -1,0 +1,52 @@
+// fuselab learn RECORDING.csv --behaviors avoid,wander [--method paper|median|lsq] [--json] [--per-record]
+#include <iostream>
+#include <sstream>
+
+#include "app/commands.h"
+#include "app/common.h"
+#include "core/error.h"
+#include "core/format.h"
+#include "learning/learn_result.h"
+#include "learning/recording.h"
+
+namespace fuselab::app {
+
+void register_learn(CLI::App& app, Action& action) {
+  CLI::App* c = app.add_subcommand("learn", "learn behavior weights from a recording (reference = first behavior)");
+  static std::string recording, behaviors, method = "paper";
+  static bool json = false, per_record = false;
+  static LearnerConfig cfg;
+  c->add_option("recording", recording, "recording CSV of a demonstration")->required();
+  c->add_option("--behaviors", behaviors, "behaviors, the reference first, e.g. avoid,wander")->required();
+  c->add_option("--method", method, "paper (mean of per-record ratios), median, or lsq (N behaviors)");
+  c->add_option("--outlier-bound", cfg.outlier_bound, "paper/median: per-record weights above this are dropped");
+  c->add_option("--bootstrap", cfg.bootstrap_resamples, "bootstrap resamples for the spread (0: none)");
+  c->add_flag("--json", json, "print JSON");
+  c->add_flag("--per-record", per_record, "with --json: each record's weight and drop reason");
+  c->callback([&action] {
+    action = [] {
+      const Method m = parse_method(method, "--method");
+      std::vector<std::string> names;
+      std::stringstream ss(behaviors);
+      std::string item;
+      while (std::getline(ss, item, ','))
+        if (!item.empty()) names.push_back(item);
+      if (names.size() < 2) throw InputError("--behaviors", 0, "name at least two behaviors, the reference first");
+      cfg.validate("--outlier-bound");
+      const Recording rec = read_recording(recording, names);
+      const LearnResult r = learn(m, names, rec.records, cfg);
+      if (json) {
+        std::cout << learn_json(r, per_record).dump(2) << "\n";
+      } else {
+        std::cout << "method " << method_name(r.method) << ", reference " << names[0] << " = 1\n";
+        for (std::size_t i = 1; i < names.size(); ++i)
+          std::cout << names[i] << " = " << format_double(r.weights[i]) << " (spread " << format_double(r.spread[i]) << ")\n";
+        std::cout << "records used " << r.used_records << ", dropped " << r.dropped_records << "\n";
+        if (r.objective) std::cout << "objective J = " << format_double(*r.objective) << " rad²\n";
+      }
+      return 0;
+    };
+  });
+}
+
+}  // namespace fuselab::app

@@ -1,0 +1,99 @@
+// fuselab world corridors|gap|arena [options] --out FILE.sdf
+#include <sstream>
+
+#include "app/commands.h"
+#include "app/common.h"
+#include "core/error.h"
+#include "core/files.h"
+#include "core/format.h"
+#include "world/generators.h"
+
+namespace fuselab::app {
+namespace {
+
+std::vector<double> parse_list(const std::string& text, const std::string& flag) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    double v;
+    if (!parse_double(item, v)) throw InputError(flag, 0, "'" + item + "' is not a finite number");
+    out.push_back(v);
+  }
+  if (out.empty()) throw InputError(flag, 0, "expected a comma-separated list of numbers");
+  return out;
+}
+
+}  // namespace
+
+void register_world(CLI::App& app, Action& action) {
+  CLI::App* w = app.add_subcommand("world", "write a generated SDF world (the paper's corridors, the gap, an arena)");
+  w->require_subcommand(1);
+  static std::string out, widths, name;
+  static CorridorsOptions co;
+  static GapOptions go;
+  static ArenaOptions ao;
+
+  CLI::App* c = w->add_subcommand("corridors", "parallel corridors along +x from a start area to a goal (scenario 1)");
+  c->add_option("--widths", widths, "clear widths, wall face to wall face, south to north (m), default 0.8,1.2,2.0");
+  c->add_option("--length", co.length_m, "corridor length (m)");
+  c->add_option("--spacing", co.spacing_m, "distance between corridor centre lines (m)");
+  c->add_option("--start-depth", co.start_depth_m, "depth of the start area west of the corridors (m)");
+  c->add_option("--goal-depth", co.goal_depth_m, "depth of the goal area east of the corridors (m)");
+  c->add_option("--goal-offset", co.goal_offset_m, "goal east of the exits (m)");
+  c->add_option("--goal-id", co.goal_fiducial_id, "goal fiducial id (0-63)");
+  c->add_option("--wall-thickness", co.walls.thickness_m, "(m)");
+  c->add_option("--wall-height", co.walls.height_m, "(m)");
+  c->add_option("--name", co.world_name, "world name");
+  c->add_option("--out", out, "output SDF file")->required();
+  c->callback([&action] {
+    action = [] {
+      if (!widths.empty()) co.widths_m = parse_list(widths, "--widths");
+      write_file_atomic(out, generate_corridors(co));
+      return 0;
+    };
+  });
+
+  CLI::App* g = w->add_subcommand("gap", "a goal behind a narrow corridor through a block, with a way around (scenario 2)");
+  g->add_option("--gap-width", go.gap_width_m, "clear width of the corridor through the block (m)");
+  g->add_option("--gap-length", go.gap_length_m, "its length (m)");
+  g->add_option("--block-width", go.block_width_m, "how far the block reaches north and south of the gap (m)");
+  g->add_option("--bypass-width", go.bypass_width_m, "clear width of the way around (m)");
+  g->add_option("--start-depth", go.start_depth_m, "(m)");
+  g->add_option("--goal-depth", go.goal_depth_m, "(m)");
+  g->add_option("--goal-offset", go.goal_offset_m, "goal east of the corridor's exit (m)");
+  g->add_option("--goal-id", go.goal_fiducial_id, "goal fiducial id (0-63)");
+  g->add_option("--wall-thickness", go.walls.thickness_m, "(m)");
+  g->add_option("--wall-height", go.walls.height_m, "(m)");
+  g->add_option("--name", go.world_name, "world name");
+  g->add_option("--out", out, "output SDF file")->required();
+  g->callback([&action] {
+    action = [] {
+      write_file_atomic(out, generate_gap(go));
+      return 0;
+    };
+  });
+
+  CLI::App* a = w->add_subcommand("arena", "a walled square with random boxes and cylinders (benchmarks)");
+  a->add_option("--size", ao.size_m, "side of the arena (m)");
+  a->add_option("--obstacles", ao.obstacles, "number of obstacles");
+  a->add_option("--seed", ao.seed, "seed of their placement");
+  a->add_option("--box-min", ao.box_min_m, "(m)");
+  a->add_option("--box-max", ao.box_max_m, "(m)");
+  a->add_option("--cylinder-min", ao.cylinder_min_m, "(m)");
+  a->add_option("--cylinder-max", ao.cylinder_max_m, "(m)");
+  a->add_option("--clearance", ao.clearance_m, "gap between obstacles (m)");
+  a->add_option("--keep-clear", ao.keep_clear_radius_m, "free disc around the origin (m)");
+  a->add_option("--wall-thickness", ao.walls.thickness_m, "(m)");
+  a->add_option("--wall-height", ao.walls.height_m, "(m)");
+  a->add_option("--name", ao.world_name, "world name");
+  a->add_option("--out", out, "output SDF file")->required();
+  a->callback([&action] {
+    action = [] {
+      write_file_atomic(out, generate_arena(ao));
+      return 0;
+    };
+  });
+}
+
+}  // namespace fuselab::app

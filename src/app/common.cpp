@@ -1,0 +1,107 @@
+#include "app/common.h"
+
+#include <sstream>
+
+#include "core/angles.h"
+#include "core/error.h"
+#include "core/files.h"
+#include "core/format.h"
+#include "core/hash.h"
+#include "world/sdf_loader.h"
+
+namespace fuselab::app {
+
+void RobotOptions::add_to(CLI::App& cmd) {
+  cmd.add_option("--robot", robot, "robot URDF (default: the robot config's urdf)");
+  cmd.add_option("--robot-config", robot_config, "robot config YAML (default: config/pioneer3dx.yaml)");
+  cmd.add_option("--seed", seed, "seed of every random number in the run (default 1)");
+}
+
+void load_robot(const RobotOptions& opts, Loaded& out) {
+  const std::string cfg_path = opts.robot_config.empty() ? default_robot_config_path() : opts.robot_config;
+  out.config = load_robot_config(cfg_path);
+  out.files.push_back(cfg_path);
+  const std::string urdf = opts.robot.empty() ? resolve_data_path(out.config.urdf).string() : opts.robot;
+  out.robot = load_urdf(urdf);
+  out.files.push_back(urdf);
+}
+
+Loaded load_inputs(const std::string& world_path, const RobotOptions& opts) {
+  Loaded l;
+  l.world = load_sdf_world(world_path);
+  l.files.push_back(world_path);
+  load_robot(opts, l);
+  return l;
+}
+
+std::vector<double> parse_numbers(const std::string& text, std::size_t n, const std::string& flag, const std::string& form) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    double v;
+    if (!parse_double(item, v)) throw InputError(flag, 0, "'" + item + "' is not a finite number (expected " + form + ")");
+    out.push_back(v);
+  }
+  if (!text.empty() && text.back() == ',') out.push_back(0), out.push_back(0);  // trailing comma: wrong count below
+  if (out.size() != n) throw InputError(flag, 0, "expected " + form + ", got '" + text + "'");
+  return out;
+}
+
+Pose2 parse_pose(const std::string& text, const std::string& flag) {
+  const auto v = parse_numbers(text, 3, flag, "X,Y,YAW_DEG");
+  return Pose2{v[0], v[1], wrap_angle(deg_to_rad(v[2]))};
+}
+
+std::string& command_line() {
+  static std::string s;
+  return s;
+}
+
+nlohmann::json provenance(const std::vector<std::string>& files, std::uint64_t seed, const std::string& cmd) {
+  Hasher h;
+  for (const auto& f : files) {
+    h.add(f);
+    h.add(read_file(f));
+  }
+  Hasher a;
+  a.add(cmd);
+  return {{"fuselab_version", fuselab_version()}, {"commit", fuselab_commit()}, {"seed", seed},
+          {"inputs_hash", h.hex()}, {"arguments_hash", a.hex()}, {"inputs", files}};
+}
+
+void write_json(const std::string& path, const nlohmann::json& j) { write_file_atomic(path, j.dump(2) + "\n"); }
+
+std::string trajectory_csv(const std::vector<TrajectorySample>& t) {
+  std::string s = "t_s,x_m,y_m,yaw_rad,v_mps,omega_radps\n";
+  s.reserve(t.size() * 80);
+  for (const auto& r : t) {
+    append_double(s, r.t_s);
+    s += ',';
+    append_double(s, r.X_WR.x);
+    s += ',';
+    append_double(s, r.X_WR.y);
+    s += ',';
+    append_double(s, r.X_WR.yaw);
+    s += ',';
+    append_double(s, r.v_mps);
+    s += ',';
+    append_double(s, r.omega_radps);
+    s += '\n';
+  }
+  return s;
+}
+
+nlohmann::json outcome_json(const Outcome& o) {
+  return {{"reached_goal", o.reached_goal},
+          {"stalled", o.stalled},
+          {"final", {{"x_m", o.final_pose.x}, {"y_m", o.final_pose.y}, {"yaw_rad", o.final_pose.yaw}}},
+          {"distance_m", o.distance_m},
+          {"duration_s", o.duration_s},
+          {"collisions", o.collisions},
+          {"min_clearance_m", o.min_clearance_m}};
+}
+
+std::string default_out(const std::string& command) { return "runs/" + command; }
+
+}  // namespace fuselab::app

@@ -1,0 +1,174 @@
+#pragma once
+/// \file One simulated run: a Bullet world, the robot, its sensors, the behaviors, a command source,
+/// an online learner and a recorder, advanced by step().
+///
+/// Simulation::step() runs one control period, always in this order (DESIGN.md):
+///
+///     1. sense     laser (+ intensity), fiducial finder, sonar ring — each when its period is due
+///     2. behave    every active behavior maps the latest perception to a vector in R
+///     3. command   joystick source: stick → (v, ω) by the teleop mapping;
+///                  controller: Σ wᵢ·vᵢ → (v, ω) by the command mapping; or a fixed (v, ω)
+///     4. learn     the online learner takes (behavior vectors, command)
+///     5. record    one row per control tick (recording, joystick log, trajectory)
+///     6. actuate   (v, ω) → the drive's target, ramped and turned into wheel motors at every physics tick
+///     7. physics   N fixed steps of dt (World::step: stepSimulation(dt, 0)); no wall clock anywhere
+///
+/// Then the numeric guards (finite state, not tipped, inside the world) and the outcome bookkeeping
+/// (path length, contacts, clearance, stall, goal).
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "behaviors/behavior.h"
+#include "behaviors/command_mapping.h"
+#include "demo/joystick_log.h"
+#include "demo/joystick_source.h"
+#include "learning/online_learner.h"
+#include "learning/recording.h"
+#include "robot/diff_drive.h"
+#include "robot/robot.h"
+#include "sensors/fiducial_finder.h"
+#include "sensors/laser.h"
+#include "sensors/sonar.h"
+#include "sim/robot_config.h"
+#include "world/world.h"
+
+namespace fuselab {
+
+/// One row of trajectory.csv.
+struct TrajectorySample {
+  double t_s = 0.0;
+  Pose2 X_WR;
+  double v_mps = 0.0;        ///< ground-truth forward speed
+  double omega_radps = 0.0;  ///< ground-truth turn rate
+};
+
+/// outcome.json.
+struct Outcome {
+  bool reached_goal = false;
+  bool stalled = false;
+  Pose2 final_pose;
+  double distance_m = 0.0;   ///< path length
+  double duration_s = 0.0;
+  int collisions = 0;        ///< contacts begun between the robot and anything but the floor
+  double min_clearance_m = 0.0;  ///< smallest gap between the robot's footprint and a laser hit
+};
+
+/// A goal disc in the world (unit: m).
+struct Goal {
+  Vec2 xy_W;
+  double radius_m = 0.3;
+};
+
+/// Why a run ended.
+enum class EndReason { kRunning, kGoal, kDuration, kStalled, kSourceFinished };
+
+class Simulation {
+ public:
+  /// Builds the world and the robot at `start` (ground truth pose of R in W).
+  Simulation(const WorldDesc& world, const RobotModel& robot, const RobotConfig& config, const Pose2& start,
+             std::uint64_t seed);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // --- set-up -------------------------------------------------------------------------------------
+  /// Adds an active behavior with its weight (the controller's fusion weight; in a demonstration
+  /// it only predicts). Behaviors keep the order they were added in: the recording's column order.
+  void add_behavior(std::unique_ptr<Behavior> behavior, double weight);
+  /// The command source: a fixed (v, ω) (unit: m/s, rad/s).
+  void command_fixed(double v_mps, double omega_radps);
+  /// The command source: a joystick (scripted teacher, timeline, replay, live).
+  void command_joystick(std::unique_ptr<JoystickSource> source);
+  /// The command source: the learned controller (fusion of the behaviors + the command mapping).
+  void command_controller();
+  /// Records one row per tick (recording.csv and joystick.csv columns).
+  void enable_recording();
+  /// Runs the online learner over the behaviors in their order (reference first).
+  void enable_learning(const LearnerConfig& config);
+  void set_goal(const Goal& goal) { goal_ = goal; }
+  /// Ends the run when the robot has stalled (outcome config), as the controller's runs do.
+  void set_stop_when_stalled(bool on) { stop_when_stalled_ = on; }
+  void set_duration(double seconds) { duration_s_ = seconds; }
+
+  // --- running ------------------------------------------------------------------------------------
+  /// One control period (see the file comment). Throws RunError when a numeric guard trips.
+  void step();
+  /// Steps until the run ends (goal, duration, stall when asked, or the joystick source finished).
+  EndReason run();
+  EndReason end_reason() const { return end_; }
+
+  // --- state --------------------------------------------------------------------------------------
+  double time_s() const { return time_s_; }
+  Pose2 pose() const;  ///< ground-truth X_WR
+  double forward_speed_mps() const;
+  double turn_rate_radps() const;
+  const Perception& perception() const { return perception_; }
+  const std::vector<Vec2>& behavior_vectors() const { return vectors_; }
+  const std::vector<std::string>& behavior_names() const { return names_; }
+  const std::vector<double>& weights() const { return weights_; }
+  const Command& last_command() const { return command_; }
+  const std::vector<TrajectorySample>& trajectory() const { return trajectory_; }
+  Outcome outcome() const;
+  const RecordingWriter* recording() const { return recorder_.get(); }
+  const JoystickLog* joystick_log() const { return joystick_log_.get(); }
+  const OnlineLearner* learner() const { return learner_.get(); }
+  World& world() { return *world_; }
+  Robot& robot() { return *robot_; }
+  const RobotConfig& config() const { return config_; }
+  /// Hash of the state rounded to 1e-9 (poses, velocities, time): equal runs give equal hashes.
+  std::uint64_t state_hash() const;
+
+ private:
+  void sense();
+  void command();
+  void bookkeeping();
+  Pose2 planar(const Eigen::Isometry3d& X) const;
+  bool in_contact() const;
+
+  RobotConfig config_;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<Robot> robot_;
+  std::unique_ptr<DiffDrive> drive_;
+  std::unique_ptr<Laser> laser_;
+  std::unique_ptr<FiducialFinder> finder_;
+  std::unique_ptr<SonarRing> sonar_;
+  int laser_link_ = -1;
+  std::vector<int> sonar_links_;
+  std::vector<Eigen::Isometry3d> X_W_sonar_;
+  double next_laser_s_ = 0.0, next_sonar_s_ = 0.0;
+  Perception perception_;
+
+  std::vector<std::unique_ptr<Behavior>> behaviors_;
+  std::vector<std::string> names_;
+  std::vector<double> weights_;
+  std::vector<Vec2> vectors_;
+  CommandMapping mapping_;
+
+  enum class Source { kFixed, kJoystick, kController } source_ = Source::kFixed;
+  Command fixed_;
+  std::unique_ptr<JoystickSource> joystick_;
+  StickAxes axes_{0.0, 0.0};
+  Command command_;
+
+  std::unique_ptr<OnlineLearner> learner_;
+  std::unique_ptr<RecordingWriter> recorder_;
+  std::unique_ptr<JoystickLog> joystick_log_;
+  std::vector<TrajectorySample> trajectory_;
+  std::vector<double> extras_;
+
+  std::optional<Goal> goal_;
+  bool stop_when_stalled_ = false;
+  double duration_s_ = 1e300;
+  double time_s_ = 0.0;
+  EndReason end_ = EndReason::kRunning;
+  bool stalled_ = false, reached_goal_ = false;
+  double distance_m_ = 0.0;
+  int collisions_ = 0;
+  bool touching_ = false;
+  double min_clearance_m_ = 1e300;
+  Eigen::AlignedBox2d footprint_R_;  // the robot's collision shapes' xy box in R
+};
+
+}  // namespace fuselab
