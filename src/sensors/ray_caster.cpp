@@ -272,9 +272,16 @@ class Slicer {
 // A uniform grid over the primitives' 2-D bounds (cells hold primitive indices, CSR layout).
 // Primitives with unbounded extents (planes) are kept apart and tested by every ray.
 struct Grid {
+  // A primitive's geometry copied into each cell it touches, so that a ray reads cells sequentially.
+  struct Item {
+    double ax, ay, bx, by;
+    std::uint32_t index;
+    std::uint32_t kind;
+  };
   double x0 = 0, y0 = 0, cell = 1, inv_cell = 1;
   int nx = 0, ny = 0;
-  std::vector<std::uint32_t> start, items, unbounded;
+  std::vector<std::uint32_t> start, unbounded;
+  std::vector<Item> items;
 
   void build(const std::vector<Prim>& prims) {
     nx = ny = 0;
@@ -293,7 +300,7 @@ struct Grid {
     if (bounded == 0) return;
     const double w = std::max(hx - lx, 1e-3), h = std::max(hy - ly, 1e-3);
     // about four primitives' worth of area per cell, within sane limits
-    cell = std::clamp(std::sqrt(4.0 * w * h / static_cast<double>(bounded)), 0.2, 4.0);
+    cell = std::clamp(std::sqrt(1.0 * w * h / static_cast<double>(bounded)), 0.2, 4.0);
     nx = std::clamp(static_cast<int>(std::ceil(w / cell)), 1, 512);
     ny = std::clamp(static_cast<int>(std::ceil(h / cell)), 1, 512);
     cell = std::max(w / nx, h / ny) * (1.0 + 1e-9);
@@ -305,7 +312,7 @@ struct Grid {
       std::vector<std::uint32_t> fill;
       if (pass == 1) {
         for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
-        items.assign(start.back(), 0);
+        items.assign(start.back(), Item{0, 0, 0, 0, 0, 0});
         fill.assign(start.begin(), start.end() - 1);
       }
       for (std::size_t i = 0; i < prims.size(); ++i) {
@@ -318,7 +325,7 @@ struct Grid {
             if (p.kind == Prim::kSegment && !segment_touches_cell(p, k, j)) continue;
             const std::size_t c = static_cast<std::size_t>(j) * nx + k;
             if (pass == 0) ++start[c + 1];
-            else items[fill[c]++] = static_cast<std::uint32_t>(i);
+            else items[fill[c]++] = Item{p.ax, p.ay, p.bx, p.by, static_cast<std::uint32_t>(i), p.kind};
           }
       }
     }
@@ -387,14 +394,15 @@ PlanarRayCaster::~PlanarRayCaster() = default;
 namespace {
 
 // Tests one primitive; updates best when it is hit closer.
-inline void test_prim(const Prim& p, double ox, double oy, double oz, double dx, double dy, Best& best, int which,
-                      std::int64_t index, std::uint64_t& fallback_tests) {
-  switch (p.kind) {
+inline void test_prim(std::uint32_t kind, double pax, double pay, double pbx, double pby, const Prim& p, double ox,
+                      double oy, double oz, double dx, double dy, Best& best, int which, std::int64_t index,
+                      std::uint64_t& fallback_tests) {
+  switch (kind) {
     case Prim::kSegment: {
-      const double ex = p.bx - p.ax, ey = p.by - p.ay;
+      const double ex = pbx - pax, ey = pby - pay;
       const double den = dx * ey - dy * ex;
       if (den == 0.0) return;  // parallel: grazing along the edge, the neighbouring edges decide
-      const double qx = p.ax - ox, qy = p.ay - oy;
+      const double qx = pax - ox, qy = pay - oy;
       const double t = (qx * ey - qy * ex) / den;
       if (!(t >= 0.0 && t < best.t)) return;
       const double s = (qx * dy - qy * dx) / den;
@@ -407,7 +415,7 @@ inline void test_prim(const Prim& p, double ox, double oy, double oz, double dx,
       return;
     }
     case Prim::kCircle: {
-      const double cx = ox - p.ax, cy = oy - p.ay, r = p.bx;
+      const double cx = ox - pax, cy = oy - pay, r = pbx;
       const double b = cx * dx + cy * dy;
       const double c = cx * cx + cy * cy - r * r;
       const double disc = b * b - c;
@@ -417,7 +425,7 @@ inline void test_prim(const Prim& p, double ox, double oy, double oz, double dx,
       if (t < 0.0) t = -b + sq;  // origin inside: where the ray leaves the circle
       if (!(t >= 0.0 && t < best.t)) return;
       best.t = t, best.prim = index, best.which = which;
-      best.normal_W = Eigen::Vector3d((ox + t * dx - p.ax) / r, (oy + t * dy - p.ay) / r, 0.0);
+      best.normal_W = Eigen::Vector3d((ox + t * dx - pax) / r, (oy + t * dy - pay) / r, 0.0);
       if (c < 0.0) best.normal_W = -best.normal_W;
       return;
     }
@@ -455,7 +463,10 @@ inline void test_prim(const Prim& p, double ox, double oy, double oz, double dx,
 // Walks one ray through a grid (Amanatides–Woo), testing every primitive of each cell once.
 void walk(const Grid& g, const std::vector<Prim>& prims, std::vector<std::uint32_t>& stamp, std::uint32_t ray_id,
           double ox, double oy, double oz, double dx, double dy, Best& best, int which, std::uint64_t& fallback_tests) {
-  for (std::uint32_t i : g.unbounded) test_prim(prims[i], ox, oy, oz, dx, dy, best, which, i, fallback_tests);
+  for (std::uint32_t i : g.unbounded) {
+    const Prim& p = prims[i];
+    test_prim(p.kind, p.ax, p.ay, p.bx, p.by, p, ox, oy, oz, dx, dy, best, which, i, fallback_tests);
+  }
   if (g.nx == 0) return;
   // clip the ray to the grid's box
   double t0 = 0.0, t1 = best.t;
@@ -480,10 +491,14 @@ void walk(const Grid& g, const std::vector<Prim>& prims, std::vector<std::uint32
   for (;;) {
     const std::size_t c = static_cast<std::size_t>(iy) * g.nx + ix;
     for (std::uint32_t k = g.start[c]; k < g.start[c + 1]; ++k) {
-      const std::uint32_t i = g.items[k];
-      if (stamp[i] == ray_id) continue;
-      stamp[i] = ray_id;
-      test_prim(prims[i], ox, oy, oz, dx, dy, best, which, i, fallback_tests);
+      const Grid::Item& it = g.items[k];
+      // segments and circles are cheaper to test again than to mark; Bullet's tests are marked
+      if (it.kind == Prim::kBullet) {
+        if (stamp[it.index] == ray_id) continue;
+        stamp[it.index] = ray_id;
+      }
+      test_prim(it.kind, it.ax, it.ay, it.bx, it.by, prims[it.index], ox, oy, oz, dx, dy, best, which, it.index,
+                fallback_tests);
     }
     const double t_exit = std::min(tmx, tmy);
     if (best.t <= t_exit || t_exit > t1) return;
