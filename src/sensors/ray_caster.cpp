@@ -282,6 +282,7 @@ struct Grid {
   int nx = 0, ny = 0;
   std::vector<std::uint32_t> start, unbounded;
   std::vector<Item> items;
+  std::vector<std::uint32_t> fill;  // build scratch, kept so that rebuilding a grid reuses its memory
 
   void build(const std::vector<Prim>& prims) {
     nx = ny = 0;
@@ -309,7 +310,6 @@ struct Grid {
     start.assign(static_cast<std::size_t>(nx) * ny + 1, 0);
     // two passes: count, then fill
     for (int pass = 0; pass < 2; ++pass) {
-      std::vector<std::uint32_t> fill;
       if (pass == 1) {
         for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
         items.assign(start.back(), Item{0, 0, 0, 0, 0, 0});

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 
 #include "core/angles.h"
@@ -354,6 +355,58 @@ TEST(PlanarRayCaster, StaticSliceIsCachedAndRebuiltWhenThePlaneLeavesItsBand) {
   w.bump_structure_version();
   caster.cast({0.5, 0, 1.5}, dirs, 8.0, out);
   EXPECT_EQ(caster.stats().static_slices, 3u);
+}
+
+}  // namespace
+}  // namespace fuselab
+
+namespace fuselab {
+namespace {
+
+TEST(PlanarRayCaster, StaticTriangleMeshIsSlicedExactly) {
+  // a 1 m cube as an OBJ triangle mesh (static: a BVH triangle mesh in Bullet), its near face at x = 2.5
+  const std::string path = ::testing::TempDir() + "/fuselab_sensors_cube.obj";
+  {
+    FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs(
+        "v -0.5 -0.5 -0.5\nv 0.5 -0.5 -0.5\nv 0.5 0.5 -0.5\nv -0.5 0.5 -0.5\n"
+        "v -0.5 -0.5 0.5\nv 0.5 -0.5 0.5\nv 0.5 0.5 0.5\nv -0.5 0.5 0.5\n"
+        "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n",
+        f);
+    std::fclose(f);
+  }
+  Geometry g;
+  g.type = GeometryType::kMesh;
+  g.mesh_path = path;
+  WorldDesc d;
+  d.models.push_back(one("cube", pose(3.0, 0.0, 0.5, 0.0), g));
+  World w(d);
+  PlanarRayCaster caster(w);
+  std::vector<Eigen::Vector2d> dirs;
+  for (int i = -20; i <= 20; ++i) dirs.emplace_back(std::cos(deg_to_rad(i * 0.5)), std::sin(deg_to_rad(i * 0.5)));
+  std::vector<RayHit> fast;
+  const Eigen::Vector3d o(0, 0, 0.3);
+  caster.cast(o, dirs, 8.0, fast);
+  int hits = 0;
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    const double b = std::atan2(dirs[i].y(), dirs[i].x());
+    const double y = 2.5 * std::tan(b);
+    if (std::abs(std::abs(y) - 0.5) < 1e-3) continue;
+    const RayHit slow = bullet_ray(w.bullet(), o, o + 8.0 * Eigen::Vector3d(dirs[i].x(), dirs[i].y(), 0), kRayMask);
+    EXPECT_EQ(slow.object, fast[i].object) << i;
+    if (std::abs(y) < 0.5) {
+      ASSERT_TRUE(fast[i].hit()) << i;
+      EXPECT_NEAR(fast[i].range_m, 2.5 / std::cos(b), 1e-5) << i;
+      EXPECT_NEAR(fast[i].normal_W.x(), -1.0, 1e-9);
+      ++hits;
+    } else {
+      EXPECT_FALSE(fast[i].hit()) << i;
+    }
+  }
+  EXPECT_GT(hits, 20);
+  EXPECT_GT(caster.stats().static_primitives, 3u);
+  std::remove(path.c_str());
 }
 
 }  // namespace
