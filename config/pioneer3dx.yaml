@@ -36,7 +36,7 @@ mounts:
   sonar_link_prefix: sonar_
   ptz_pan_joint: ptz_pan_joint
   ptz_tilt_joint: ptz_tilt_joint
-  camera_link: ptz_tilt
+  camera_link: camera
 
 sensors:
   laser:

@@ -189,6 +189,12 @@
     <axis xyz="0 -1 0"/>
     <limit lower="-0.523598776" upper="1.535889742" effort="1" velocity="1.204277184"/>
   </joint>
+  <link name="camera"/>
+  <joint name="camera_joint" type="fixed">
+    <parent link="ptz_tilt"/>
+    <child link="camera"/>
+    <origin xyz="0.057 0 0" rpy="0 0 0"/>
+  </joint>
   <link name="sonar_0"/>
   <joint name="sonar_0_joint" type="fixed">
     <parent link="base_link"/>

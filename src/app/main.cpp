@@ -44,8 +44,8 @@ int main(int argc, char** argv) {
   app::register_drive(cli, action);
   app::register_world(cli, action);
   app::register_learn(cli, action);
-  // app::register_scan(cli, action);
-  // app::register_render(cli, action);
+  app::register_scan(cli, action);
+  app::register_render(cli, action);
   // app::register_demo(cli, action);
   // app::register_experiment(cli, action);
   // app::register_bench(cli, action);

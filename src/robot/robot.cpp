@@ -159,6 +159,7 @@ Robot::Robot(World& world, const RobotModel& model, const RobotBuildOptions& opt
     world_.own(std::move(table));
     mass_kg_ += m;
   }
+  world_.bump_structure_version();
   // Constraints for the simulated joints.
   joint_constraints_.assign(nj, nullptr);
   joint_axis_child_.assign(nj, Eigen::Vector3d::UnitX());

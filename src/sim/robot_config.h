@@ -32,7 +32,7 @@ struct MountConfig {
   std::string sonar_link_prefix = "sonar_";  ///< sonar_0 … sonar_{N−1}
   std::string ptz_pan_joint = "ptz_pan_joint";
   std::string ptz_tilt_joint = "ptz_tilt_joint";
-  std::string camera_link = "ptz_tilt";
+  std::string camera_link = "camera";  ///< the optical frame: x along the axis, y left, z up
 };
 
 /// How outcomes are judged (DESIGN.md: stalled = moved less than 5 cm in the last 5 s).

@@ -1,6 +1,7 @@
 #include "sim/simulation.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "core/angles.h"
@@ -21,7 +22,36 @@ Eigen::Isometry3d isometry(const Pose2& p) {
 
 double round9(double v) { return std::round(v * 1e9) / 1e9; }
 
+// The phase timer's clock (benchmarks only, see StepPhaseTimes).
+class PhaseClock {
+ public:
+  PhaseClock(bool on, StepPhaseTimes& times) : on_(on), times_(times) {
+    if (on_) last_ = std::chrono::steady_clock::now();
+  }
+  void lap(int phase) {
+    if (!on_) return;
+    const auto now = std::chrono::steady_clock::now();
+    times_.seconds[phase] += std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+
+ private:
+  bool on_;
+  StepPhaseTimes& times_;
+  std::chrono::steady_clock::time_point last_;
+};
+
 }  // namespace
+
+const char* StepPhaseTimes::name(int phase) {
+  static const char* const names[kCount] = {"sense", "behave", "command", "learn", "record", "actuate", "physics", "bookkeeping"};
+  return phase >= 0 && phase < kCount ? names[phase] : "?";
+}
+
+void Simulation::enable_phase_timer(bool on) {
+  time_phases_ = on;
+  phase_times_ = StepPhaseTimes{};
+}
 
 Simulation::Simulation(const WorldDesc& world, const RobotModel& robot, const RobotConfig& config, const Pose2& start,
                        std::uint64_t seed)
@@ -162,17 +192,22 @@ void Simulation::command() {
 }
 
 void Simulation::step() {
+  PhaseClock clock(time_phases_, phase_times_);
   // 1. sense
   sense();
+  clock.lap(StepPhaseTimes::kSense);
   // 2. behave
   for (std::size_t i = 0; i < behaviors_.size(); ++i) vectors_[i] = behaviors_[i]->compute(perception_);
+  clock.lap(StepPhaseTimes::kBehave);
   // 3. command
   command();
   const std::optional<double> angle = mapping_.inverse(command_);
   const Pose2 X_WR = pose();
   const double v_meas = forward_speed_mps(), w_meas = turn_rate_radps();
+  clock.lap(StepPhaseTimes::kCommand);
   // 4. learn
   if (learner_) learner_->add(Record{time_s_, command_.v_mps, command_.omega_radps, angle, vectors_});
+  clock.lap(StepPhaseTimes::kLearn);
   // 5. record
   trajectory_.push_back(TrajectorySample{time_s_, X_WR, v_meas, w_meas});
   if (recorder_) {
@@ -184,13 +219,18 @@ void Simulation::step() {
                       extras_);
     joystick_log_->add(time_s_, axes_);
   }
+  clock.lap(StepPhaseTimes::kRecord);
   // 6. actuate
   drive_->set_command(command_.v_mps, command_.omega_radps);
+  clock.lap(StepPhaseTimes::kActuate);
   // 7. physics
   const int n = config_.physics.substeps();
   for (int i = 0; i < n; ++i) world_->step(config_.physics.dt_s);
   time_s_ = world_->time_s();
+  clock.lap(StepPhaseTimes::kPhysics);
   bookkeeping();
+  clock.lap(StepPhaseTimes::kBookkeeping);
+  if (time_phases_) ++phase_times_.steps;
 }
 
 bool Simulation::in_contact() const {
@@ -247,6 +287,12 @@ void Simulation::bookkeeping() {
   else if (stop_when_stalled_ && stalled_) end_ = EndReason::kStalled;
   else if (source_ == Source::kJoystick && joystick_->finished()) end_ = EndReason::kSourceFinished;
   else if (time_s_ >= duration_s_ - 1e-9) end_ = EndReason::kDuration;
+}
+
+void Simulation::sense_now() {
+  next_laser_s_ = next_sonar_s_ = time_s_;
+  sense();
+  for (std::size_t i = 0; i < behaviors_.size(); ++i) vectors_[i] = behaviors_[i]->compute(perception_);
 }
 
 EndReason Simulation::run() {

@@ -61,6 +61,16 @@ struct Goal {
   double radius_m = 0.3;
 };
 
+/// Wall-clock seconds spent in each phase of Simulation::step(): a benchmark instrument, off by default.
+/// It is the only clock the simulation reads, and nothing the simulation decides depends on it.
+struct StepPhaseTimes {
+  enum Phase { kSense, kBehave, kCommand, kLearn, kRecord, kActuate, kPhysics, kBookkeeping, kCount };
+  /// Lower-case name of a phase ("sense", …, "bookkeeping").
+  static const char* name(int phase);
+  double seconds[kCount] = {};  ///< per phase, summed over the timed steps (unit: s)
+  std::uint64_t steps = 0;      ///< timed steps
+};
+
 /// Why a run ended.
 enum class EndReason { kRunning, kGoal, kDuration, kStalled, kSourceFinished };
 
@@ -95,9 +105,15 @@ class Simulation {
   // --- running ------------------------------------------------------------------------------------
   /// One control period (see the file comment). Throws RunError when a numeric guard trips.
   void step();
+  /// Takes every sensor reading and behavior vector now, without stepping (fuselab scan).
+  void sense_now();
   /// Steps until the run ends (goal, duration, stall when asked, or the joystick source finished).
   EndReason run();
   EndReason end_reason() const { return end_; }
+  /// Times every phase of step() with a steady clock from now on (on) or stops (off); resets the sums.
+  void enable_phase_timer(bool on);
+  /// The phase sums since enable_phase_timer(true).
+  const StepPhaseTimes& phase_times() const { return phase_times_; }
 
   // --- state --------------------------------------------------------------------------------------
   double time_s() const { return time_s_; }
@@ -169,6 +185,8 @@ class Simulation {
   bool touching_ = false;
   double min_clearance_m_ = 1e300;
   Eigen::AlignedBox2d footprint_R_;  // the robot's collision shapes' xy box in R
+  bool time_phases_ = false;
+  StepPhaseTimes phase_times_;
 };
 
 }  // namespace fuselab

@@ -1,0 +1,86 @@
+#include "sim/scene_builder.h"
+
+#include <cmath>
+
+namespace fuselab {
+
+std::vector<SceneItem> robot_scene(const Robot& robot) {
+  std::vector<SceneItem> items;
+  const RobotModel& m = robot.model();
+  for (std::size_t l = 0; l < m.links.size(); ++l) {
+    if (m.links[l].visuals.empty()) continue;
+    const Eigen::Isometry3d X_WL = robot.link_pose(static_cast<int>(l));
+    for (const auto& v : m.links[l].visuals) {
+      SceneItem it;
+      it.geometry = v.geometry;
+      it.X_WG = X_WL * v.X_LV;
+      it.color = v.color;
+      items.push_back(it);
+    }
+  }
+  return items;
+}
+
+SimulationScene::SimulationScene(const WorldDesc& world) : world_(scene_from_world(world)) {}
+
+const std::vector<SceneItem>& SimulationScene::update(Simulation& sim) {
+  for (const WorldBody& b : sim.world().bodies())
+    if (!b.is_static && b.rigid) {
+      const ModelDesc& model = sim.world().desc().models[static_cast<std::size_t>(b.model_index)];
+      const LinkDesc& link = model.links[static_cast<std::size_t>(b.link_index)];
+      // the body frame is the link's inertial frame (World::build)
+      const Eigen::Isometry3d X_WL = from_bt(b.rigid->getWorldTransform()) * link.X_LI.inverse();
+      update_link_pose(world_, sim.world().desc(), b.model_index, b.link_index, X_WL);
+    }
+  all_ = world_;
+  const auto robot = robot_scene(sim.robot());
+  all_.insert(all_.end(), robot.begin(), robot.end());
+  return all_;
+}
+
+Eigen::Isometry3d camera_pose(const Simulation& sim) {
+  return const_cast<Simulation&>(sim).robot().link_pose(sim.config().mounts.camera_link);
+}
+
+Image overhead_snapshot_of(Simulation& sim, SimulationScene& scene, Renderer& renderer, const std::string& title,
+                           double px_per_m) {
+  SnapshotOverlay o;
+  for (const auto& s : sim.trajectory()) o.trajectory_W.push_back(s.X_WR.position());
+  o.trajectory_W.push_back(sim.pose().position());
+  o.robot_W = sim.pose();
+  const LaserScan& scan = sim.perception().laser;
+  if (scan.time_s >= 0) {
+    LaserOverlay l;
+    l.origin_W = scan.origin_W;
+    l.bearing_rad = scan.bearing_rad;
+    l.range_m = scan.range_m;
+    l.max_range_m = scan.max_range_m;
+    o.laser = l;
+  }
+  // arrows: each behavior's weighted vector and the fused one, scaled so the longest is 1.5 m
+  Vec2 fused;
+  double longest = 1e-12;
+  for (std::size_t i = 0; i < sim.behavior_vectors().size(); ++i) {
+    const Vec2 v = sim.weights()[i] * sim.behavior_vectors()[i];
+    fused += v;
+    longest = std::max(longest, v.norm());
+    o.vectors.push_back(ArrowOverlay{sim.behavior_names()[i] + " x" + std::to_string(sim.weights()[i]).substr(0, 5), v,
+                                     overlay_color(static_cast<int>(i))});
+  }
+  if (!o.vectors.empty()) {
+    longest = std::max(longest, fused.norm());
+    o.vectors.push_back(ArrowOverlay{"fused", fused, Rgba{0, 0, 0, 1}});
+    o.arrow_m_per_unit = 1.5 / longest;
+  }
+  o.title = title;
+  OverheadOptions opt;
+  opt.px_per_m = px_per_m;
+  const Aabb b = sim.world().desc().bounds(0.0);
+  opt.x_min_m = b.min.x() - 0.5;
+  opt.y_min_m = b.min.y() - 0.5;
+  opt.x_max_m = b.max.x() + 0.5;
+  opt.y_max_m = b.max.y() + 0.5;
+  return overhead_snapshot(renderer, scene.update(sim), opt, o);
+}
+
+}  // namespace fuselab

@@ -1,0 +1,38 @@
+#pragma once
+/// \file What the renderer draws of a simulation: the world's visuals (movable bodies where they are
+/// now), the robot's URDF visuals at its current link poses, and overhead snapshots of a run.
+#include <string>
+#include <vector>
+
+#include "render/image.h"
+#include "render/renderer.h"
+#include "render/scene.h"
+#include "render/snapshot.h"
+#include "sim/simulation.h"
+
+namespace fuselab {
+
+/// The robot's visuals at its current link poses (kinematic joints at their positions).
+std::vector<SceneItem> robot_scene(const Robot& robot);
+
+/// Caches the world's scene once and refreshes what moves.
+class SimulationScene {
+ public:
+  explicit SimulationScene(const WorldDesc& world);
+  /// World (dynamic bodies at their current poses) + robot, for `sim` as it is now.
+  const std::vector<SceneItem>& update(Simulation& sim);
+
+ private:
+  std::vector<SceneItem> world_;
+  std::vector<SceneItem> all_;
+};
+
+/// An overhead snapshot of `sim` now: the world, the robot, its trajectory so far, its latest laser
+/// scan and behavior vectors (and the fused one), with `title` at the top.
+Image overhead_snapshot_of(Simulation& sim, SimulationScene& scene, Renderer& renderer, const std::string& title,
+                           double px_per_m = 40.0);
+
+/// The PTZ camera's pose in W for the robot's current pan/tilt joint positions.
+Eigen::Isometry3d camera_pose(const Simulation& sim);
+
+}  // namespace fuselab
