@@ -41,6 +41,27 @@ double part_friction(const btCollisionObjectWrapper* w, int index) {
   return s.friction >= 0 ? s.friction : static_cast<double>(w->getCollisionObject()->getFriction());
 }
 
+// btMLCPSolver with split impulses solves two LCPs per island: one for velocities (b) and one for the
+// position correction of contacts deeper than the split-impulse threshold (bSplit). When no contact is
+// that deep, bSplit is all zeros and the second LCP's solution is x = 0: this skips it (and its copy
+// of A) and sets that zero solution directly. A bSplit with any non-zero entry goes to Bullet's own
+// two solves, so the result is the same either way (checked bit for bit by the drive and state-hash tests).
+class MlcpSolver final : public btMLCPSolver {
+ public:
+  using btMLCPSolver::btMLCPSolver;
+
+ protected:
+  bool solveMLCP(const btContactSolverInfo& info) override {
+    if (m_A.rows() == 0 || !info.m_splitImpulse) return btMLCPSolver::solveMLCP(info);
+    for (int i = 0; i < m_bSplit.rows(); ++i)
+      if (m_bSplit[i] != btScalar(0)) return btMLCPSolver::solveMLCP(info);
+    if (!m_solver->solveMLCP(m_A, m_b, m_x, m_lo, m_hi, m_limitDependencies, info.m_numIterations)) return false;
+    m_xSplit.resize(m_A.rows());
+    m_xSplit.setZero();
+    return true;
+  }
+};
+
 bool contact_added(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int index0,
                    const btCollisionObjectWrapper* w1, int, int index1) {
   cp.m_combinedFriction = btScalar(std::min(10.0, part_friction(w0, index0) * part_friction(w1, index1)));
@@ -61,7 +82,7 @@ World::World(const WorldDesc& desc, const WorldConfig& config) : desc_(desc), co
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   if (config_.solver == WorldConfig::Solver::kDantzig) {
     mlcp_ = std::make_unique<btDantzigSolver>();
-    solver_ = std::make_unique<btMLCPSolver>(mlcp_.get());
+    solver_ = std::make_unique<MlcpSolver>(mlcp_.get());
   } else {
     solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
   }
