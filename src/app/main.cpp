@@ -46,9 +46,9 @@ int main(int argc, char** argv) {
   app::register_learn(cli, action);
   app::register_scan(cli, action);
   app::register_render(cli, action);
-  // app::register_demo(cli, action);
-  // app::register_experiment(cli, action);
-  // app::register_bench(cli, action);
+  app::register_demo(cli, action);
+  app::register_experiment(cli, action);
+  app::register_bench(cli, action);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,53 @@
+# The paper's first scenario (§5.3, Table 1 top): avoid + wander in three parallel corridors.
+# World: worlds/scenario1.sdf (fuselab world corridors, defaults): corridors along +x from x = 0 to
+# x = 5 m, clear widths 0.8 m (narrow, y = −3), 1.2 m (medium, y = 0) and 2.0 m (wide, y = 3); start
+# area west, goal fiducial at (7, 0). Why these widths: with the paper's fields the wander weight a
+# centred robot needs to keep going forward is w*(W) = 2(1/h − 1 + h/4)/h for half-width h = W/2
+# (the avoid sum over the readings that hit the walls against the wander sum over the free ones):
+# 8.0 for 0.8 m, 2.7 for 1.2 m, 0.5 for 2.0 m — the same steps as the paper's 7.8–14.4 / 3.2–3.8 /
+# 0.4–0.6, and a Pioneer (0.38 m across) fits the narrow one with 21 cm to spare on each side.
+name: scenario1
+description: avoid + wander; the teacher drives through the narrow, the medium or the wide corridor
+world: worlds/scenario1.sdf
+seed: 1
+repetitions: 3
+behaviors: [avoid, wander]
+methods: [paper, median, lsq]
+default_method: lsq
+learning:
+  outlier_bound: 1000
+  bootstrap_resamples: 200
+teacher:
+  delay_s: 0.2
+  noise_lin_sigma: 0.02
+  noise_ang_sigma: 0.02
+  style:
+    cruise_speed_mps: 0.3
+demonstrations:
+  - name: narrow
+    start: [-3.0, 0.0, 0]
+    route: {waypoints: [[-1.5, -3.0], [5.5, -3.0], [6.5, -1.0]], arrival_radius_m: 0.35}
+  - name: medium
+    start: [-3.0, 0.0, 0]
+    route: {waypoints: [[-1.5, 0.0], [6.2, 0.0]], arrival_radius_m: 0.35}
+  - name: wide
+    start: [-3.0, 0.0, 0]
+    route: {waypoints: [[-1.5, 3.0], [5.5, 3.0], [6.5, 1.0]], arrival_radius_m: 0.35}
+validation:
+  max_duration_s: 60
+  starts:
+    - name: narrow
+      start: [0.6, -3.0, 0]
+      judge: corridor
+      exit: [5.3, 9.0, -4.1, 4.1]
+      expect: {narrow: traversed, medium: refused, wide: refused}
+    - name: medium
+      start: [0.6, 0.0, 0]
+      judge: corridor
+      exit: [5.3, 9.0, -4.1, 4.1]
+      expect: {narrow: traversed, medium: traversed, wide: refused}
+    - name: wide
+      start: [0.6, 3.0, 0]
+      judge: corridor
+      exit: [5.3, 9.0, -4.1, 4.1]
+      expect: {narrow: traversed, medium: traversed, wide: traversed}

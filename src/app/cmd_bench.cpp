@@ -1,0 +1,572 @@
+// fuselab bench [--json] [--reps N] [--duration S] [--scaling]: the performance figures of issue 8, each
+// beside its baseline measured in the same process (docs/performance.md). Timings are wall-clock
+// medians over repetitions; nothing here feeds back into a simulation.
+#include <BulletDynamics/MLCPSolvers/btDantzigSolver.h>
+#include <BulletDynamics/MLCPSolvers/btMLCPSolver.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "app/commands.h"
+#include "app/common.h"
+#include "behaviors/behavior_factory.h"
+#include "core/error.h"
+#include "core/files.h"
+#include "core/format.h"
+#include "core/rng.h"
+#include "learning/learner_config.h"
+#include "render/band_decoder.h"
+#include "render/renderer.h"
+#include "render/scene.h"
+#include "robot/diff_drive.h"
+#include "sensors/laser.h"
+#include "world/generators.h"
+#include "world/sdf_loader.h"
+
+namespace fuselab::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// A /proc/self/status field in kB, as MB (0 when absent).
+double proc_status_mb(const std::string& key) {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind(key + ":", 0) == 0) return std::stod(line.substr(key.size() + 1)) / 1024.0;
+  return 0.0;
+}
+
+Eigen::Isometry3d isometry(const Pose2& p, double z = 0.0) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X.translation() = Eigen::Vector3d(p.x, p.y, z);
+  return X;
+}
+
+// --- the demonstration-like run ------------------------------------------------------------------
+
+struct RunSpec {
+  const WorldDesc* world = nullptr;
+  const Loaded* in = nullptr;
+  RobotConfig config;
+  Pose2 start;
+  double duration_s = 40.0;
+  bool camera = false;
+  std::uint64_t seed = 1;
+};
+
+struct RunFigures {
+  double sim_s = 0.0, wall_s = 0.0, setup_s = 0.0;
+  double frames = 0.0, ids_decoded = 0.0;
+  double laser_ticks = 0.0, laser_ticks_tilted = 0.0;  // ticks whose laser tilt is past the planar tolerance
+  StepPhaseTimes phases;
+  std::vector<Pose2> poses;  // ground-truth X_WR per tick
+  std::uint64_t hash = 0;
+};
+
+// Laser 10 Hz, sonar, avoid + wander (the learned controller drives with wander 12, the narrow
+// corridor's weight), online learner, recording; with `camera`, a PTZ frame at the camera's rate from
+// the camera link's pose, rendered and searched for fiducial bands.
+RunFigures demo_run(const RunSpec& s, Renderer* renderer) {
+  RunFigures f;
+  const auto t0 = Clock::now();
+  Simulation sim(*s.world, s.in->robot, s.config, s.start, s.seed);
+  sim.add_behavior(make_behavior("avoid", YAML::Node(), "bench"), 1.0);
+  sim.add_behavior(make_behavior("wander", YAML::Node(), "bench"), 12.0);
+  sim.command_controller();
+  sim.enable_recording();
+  sim.enable_learning(LearnerConfig{});
+  sim.set_duration(s.duration_s);
+  sim.enable_phase_timer(true);
+  std::vector<SceneItem> scene;
+  CameraView view;
+  Image image;
+  const int camera_link = s.in->robot.link_index(s.config.mounts.camera_link);
+  if (s.camera) {
+    if (camera_link < 0) throw InputError(s.config.file, 0, "mounts.camera_link: the robot has no link '" + s.config.mounts.camera_link + "'");
+    scene = scene_from_world(*s.world);
+  }
+  const int laser_link = s.in->robot.link_index(s.config.mounts.laser_link);
+  const double frame_period_s = 1.0 / s.config.camera.frame_rate_hz;
+  double next_frame_s = 0.0;
+  f.setup_s = seconds_since(t0);
+
+  const auto t1 = Clock::now();
+  while (sim.end_reason() == EndReason::kRunning) {
+    // the laser scans at the start of a tick: would it fall back to rayTest because the robot is tipped?
+    f.laser_ticks += 1;
+    f.laser_ticks_tilted += tilt_rad(sim.robot().link_pose(laser_link)) > s.config.sensors.laser.planar_tilt_tolerance_rad ? 1 : 0;
+    sim.step();
+    if (s.camera && sim.time_s() + 1e-9 >= next_frame_s) {
+      next_frame_s += frame_period_s;
+      view = CameraView::perspective(sim.robot().link_pose(camera_link), s.config.camera.wide_hfov_rad, s.config.camera.width,
+                                     s.config.camera.height);
+      renderer->render_into(scene, view, image);
+      const BandReading r = decode_fiducial_bands(image, s.config.camera.width / 2);
+      f.frames += 1;
+      f.ids_decoded += r.id >= 0 ? 1 : 0;
+    }
+  }
+  f.wall_s = seconds_since(t1);
+  f.sim_s = sim.time_s();
+  f.phases = sim.phase_times();
+  for (const auto& t : sim.trajectory()) f.poses.push_back(t.X_WR);
+  f.hash = sim.state_hash();
+  return f;
+}
+
+// --- the laser against plain rayTest ------------------------------------------------------------
+
+struct LaserFigures {
+  double planar_rays_per_s = 0.0, bullet_rays_per_s = 0.0;
+  double agree_1mm = 0.0, agree_1cm = 0.0, hit_miss_mismatch = 0.0;  // fractions of the readings
+  double max_diff_m = 0.0;  // largest range difference where both hit
+};
+
+LaserFigures laser_bench(const WorldDesc& world, const RobotConfig& config, const std::vector<Eigen::Isometry3d>& X_WL,
+                         int samples, int reps) {
+  World w(world, config.physics.world);
+  LaserConfig planar_cfg = config.sensors.laser;
+  planar_cfg.samples = samples;
+  LaserConfig bullet_cfg = planar_cfg;
+  bullet_cfg.use_bullet_raytest = true;
+  Laser planar(w, planar_cfg, 7), bullet(w, bullet_cfg, 7);
+  LaserScan a, b;
+  planar.scan(X_WL.front(), 0.0, a);  // builds the caster's grid outside the timing
+  std::vector<double> rp, rb;
+  const double rays = static_cast<double>(X_WL.size()) * samples;
+  for (int r = 0; r < reps; ++r) {
+    auto t0 = Clock::now();
+    for (const auto& X : X_WL) planar.scan(X, 0.0, a);
+    rp.push_back(rays / seconds_since(t0));
+    t0 = Clock::now();
+    for (const auto& X : X_WL) bullet.scan(X, 0.0, b);
+    rb.push_back(rays / seconds_since(t0));
+  }
+  // same hits: noise-free lasers, both hit within 1 mm (1 cm) or both miss
+  planar_cfg.noise_sigma_m = bullet_cfg.noise_sigma_m = 0.0;
+  planar_cfg.range_resolution_m = bullet_cfg.range_resolution_m = 0.0;
+  Laser pa(w, planar_cfg, 7), pb(w, bullet_cfg, 7);
+  LaserFigures f;
+  for (const auto& X : X_WL) {
+    pa.scan(X, 0.0, a);
+    pb.scan(X, 0.0, b);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const bool ha = a.range_m[i] < a.max_range_m, hb = b.range_m[i] < b.max_range_m;
+      const double d = std::abs(a.range_m[i] - b.range_m[i]);
+      f.agree_1mm += d <= 1e-3 ? 1 : 0;
+      f.agree_1cm += d <= 1e-2 ? 1 : 0;
+      f.hit_miss_mismatch += ha != hb ? 1 : 0;
+      if (ha && hb) f.max_diff_m = std::max(f.max_diff_m, d);
+    }
+  }
+  f.agree_1mm /= rays;
+  f.agree_1cm /= rays;
+  f.hit_miss_mismatch /= rays;
+  f.planar_rays_per_s = median(rp);
+  f.bullet_rays_per_s = median(rb);
+  return f;
+}
+
+// --- physics: the loaded robot against the same bodies built by hand ----------------------------
+
+struct PhysicsFigures {
+  double fuselab_steps_per_s = 0.0, raw_steps_per_s = 0.0;
+  double fuselab_distance_m = 0.0, raw_distance_m = 0.0;  // the same drive in both: a sanity check
+};
+
+constexpr double kDriveV_mps = 0.5, kDriveOmega_radps = 0.3;
+
+// fuselab: World (ground only) + Robot from the URDF + DiffDrive at its pre-tick, `steps` steps of dt.
+double fuselab_physics(const Loaded& in, int steps, double& distance_m) {
+  World w(WorldDesc{}, in.config.physics.world);
+  Robot robot(w, in.robot, in.config.build);
+  DiffDrive drive(robot, in.config.drive, 1);
+  w.set_pre_tick([&drive](double dt) { drive.pre_tick(dt); });
+  drive.set_command(kDriveV_mps, kDriveOmega_radps);
+  const Eigen::Vector3d p0 = robot.root_pose().translation();
+  const auto t0 = Clock::now();
+  for (int i = 0; i < steps; ++i) w.step(in.config.physics.dt_s);
+  const double wall = seconds_since(t0);
+  distance_m = (robot.root_pose().translation() - p0).head<2>().norm();
+  return steps / wall;
+}
+
+// Plain Bullet: a btDiscreteDynamicsWorld with the same solver (MLCP Dantzig or sequential impulse),
+// a ground plane, copies of the robot's rigid bodies (same mass, inertia, child shapes, pose, friction,
+// per-part friction table), the same hinges, and hinge motors ramped in a tick callback as DiffDrive does.
+struct RawRig {
+  const DiffDriveConfig* drive = nullptr;
+  double r_m = 0.0, b_m = 0.0, v_set = 0.0, w_set = 0.0;
+  btHingeConstraint* left = nullptr;
+  btHingeConstraint* right = nullptr;
+};
+
+void raw_tick(btDynamicsWorld* world, btScalar dt_f) {
+  auto* rig = static_cast<RawRig*>(world->getWorldUserInfo());
+  const double dt = dt_f;
+  rig->v_set += std::clamp(kDriveV_mps - rig->v_set, -rig->drive->accel_mps2 * dt, rig->drive->accel_mps2 * dt);
+  rig->w_set += std::clamp(kDriveOmega_radps - rig->w_set, -rig->drive->rot_accel_radps2 * dt, rig->drive->rot_accel_radps2 * dt);
+  const double l = (rig->v_set - rig->w_set * rig->b_m / 2) / rig->r_m, r = (rig->v_set + rig->w_set * rig->b_m / 2) / rig->r_m;
+  const btScalar impulse = btScalar(rig->drive->max_wheel_torque_Nm * dt);
+  rig->left->enableAngularMotor(true, btScalar(l), impulse);
+  rig->right->enableAngularMotor(true, btScalar(r), impulse);
+}
+
+double raw_physics(const Loaded& in, int steps, double& distance_m) {
+  // the template: the robot as fuselab builds it (shapes, masses, frames are read from it)
+  World tw(WorldDesc{}, in.config.physics.world);
+  Robot robot(tw, in.robot, in.config.build);
+  DiffDrive probe(robot, in.config.drive, 1);
+  const WorldConfig& wc = in.config.physics.world;
+
+  btDefaultCollisionConfiguration cc;
+  btCollisionDispatcher dispatcher(&cc);
+  btDbvtBroadphase broadphase;
+  std::unique_ptr<btMLCPSolverInterface> mlcp;
+  std::unique_ptr<btConstraintSolver> solver;
+  if (wc.solver == WorldConfig::Solver::kDantzig) {
+    mlcp = std::make_unique<btDantzigSolver>();
+    solver = std::make_unique<btMLCPSolver>(mlcp.get());
+  } else {
+    solver = std::make_unique<btSequentialImpulseConstraintSolver>();
+  }
+  btDiscreteDynamicsWorld world(&dispatcher, &broadphase, solver.get(), &cc);
+  world.setGravity(btVector3(0, 0, btScalar(-wc.gravity_mps2)));
+  world.getSolverInfo().m_numIterations = wc.solver_iterations;
+  if (wc.solver == WorldConfig::Solver::kDantzig) world.getSolverInfo().m_minimumSolverBatchSize = 1;
+  else if (wc.randomize_solver_order) world.getSolverInfo().m_solverMode |= SOLVER_RANDMIZE_ORDER;
+  if (wc.two_friction_directions) world.getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+
+  btStaticPlaneShape plane(btVector3(0, 0, 1), 0);
+  SurfaceTable ground_table;
+  ground_table.parts.push_back(SurfaceInfo{});
+  btCollisionObject ground;
+  ground.setCollisionShape(&plane);
+  ground.setFriction(btScalar(wc.ground_friction));
+  ground.setUserPointer(&ground_table);
+  world.addCollisionObject(&ground, kGroupFloor, kGroupDynamic | kGroupRobot);
+
+  std::vector<std::unique_ptr<btCompoundShape>> shapes;
+  std::vector<std::unique_ptr<btRigidBody>> bodies;
+  std::vector<std::unique_ptr<btHingeConstraint>> hinges;
+  for (btRigidBody* src : robot.bodies()) {
+    const auto* c = static_cast<const btCompoundShape*>(src->getCollisionShape());
+    auto compound = std::make_unique<btCompoundShape>(true);
+    for (int k = 0; k < c->getNumChildShapes(); ++k)
+      compound->addChildShape(c->getChildTransform(k), const_cast<btCollisionShape*>(c->getChildShape(k)));
+    btRigidBody::btRigidBodyConstructionInfo info(btScalar(1.0) / src->getInvMass(), nullptr, compound.get(), src->getLocalInertia());
+    info.m_startWorldTransform = src->getWorldTransform();
+    info.m_friction = src->getFriction();
+    auto rb = std::make_unique<btRigidBody>(info);
+    rb->setActivationState(DISABLE_DEACTIVATION);
+    rb->setUserPointer(src->getUserPointer());
+    rb->setCollisionFlags(rb->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+    world.addRigidBody(rb.get(), kGroupRobot, kGroupStatic | kGroupDynamic | kGroupFloor);
+    shapes.push_back(std::move(compound));
+    bodies.push_back(std::move(rb));
+  }
+  auto copy_of = [&](const btRigidBody& b) -> btRigidBody& {
+    for (std::size_t i = 0; i < robot.bodies().size(); ++i)
+      if (robot.bodies()[i] == &b) return *bodies[i];
+    throw RunError("bench: a hinge joins a body that is not the robot's");
+  };
+  RawRig rig;
+  rig.drive = &in.config.drive;
+  rig.r_m = probe.wheel_radius_m();
+  rig.b_m = probe.wheel_separation_m();
+  const btRigidBody* left_wheel = robot.body_of_link(in.robot.joints[static_cast<std::size_t>(in.robot.joint_index(in.config.drive.left_wheel_joint))].child);
+  const btRigidBody* right_wheel = robot.body_of_link(in.robot.joints[static_cast<std::size_t>(in.robot.joint_index(in.config.drive.right_wheel_joint))].child);
+  for (int i = 0; i < tw.bullet().getNumConstraints(); ++i) {
+    auto* h = dynamic_cast<btHingeConstraint*>(tw.bullet().getConstraint(i));
+    if (!h) throw RunError("bench: the robot has a joint that is not a hinge; plain-Bullet rig covers hinges only");
+    auto copy = std::make_unique<btHingeConstraint>(copy_of(h->getRigidBodyA()), copy_of(h->getRigidBodyB()), h->getAFrame(),
+                                                    h->getBFrame(), false);
+    if (h->hasLimit()) copy->setLimit(h->getLowerLimit(), h->getUpperLimit());
+    world.addConstraint(copy.get(), true);
+    if (&h->getRigidBodyA() == left_wheel) rig.left = copy.get();
+    if (&h->getRigidBodyA() == right_wheel) rig.right = copy.get();
+    hinges.push_back(std::move(copy));
+  }
+  if (!rig.left || !rig.right) throw RunError("bench: the plain-Bullet rig found no wheel hinges");
+  world.setInternalTickCallback(&raw_tick, &rig, true);
+
+  const btVector3 p0 = bodies.front()->getCenterOfMassPosition();
+  const auto t0 = Clock::now();
+  for (int i = 0; i < steps; ++i) world.stepSimulation(btScalar(in.config.physics.dt_s), 0, btScalar(in.config.physics.dt_s));
+  const double wall = seconds_since(t0);
+  const btVector3 d = bodies.front()->getCenterOfMassPosition() - p0;
+  distance_m = std::hypot(double(d.x()), double(d.y()));
+
+  for (auto& h : hinges) world.removeConstraint(h.get());
+  for (auto& b : bodies) world.removeRigidBody(b.get());
+  world.removeCollisionObject(&ground);
+  return steps / wall;
+}
+
+PhysicsFigures physics_bench(const Loaded& in, int steps, int reps) {
+  PhysicsFigures f;
+  std::vector<double> a, b;
+  for (int r = 0; r < reps; ++r) {  // interleaved, so that machine noise hits both alike
+    a.push_back(fuselab_physics(in, steps, f.fuselab_distance_m));
+    b.push_back(raw_physics(in, steps, f.raw_distance_m));
+  }
+  f.fuselab_steps_per_s = median(a);
+  f.raw_steps_per_s = median(b);
+  return f;
+}
+
+// --- camera frames ------------------------------------------------------------------------------
+
+double camera_fps(Renderer& renderer, const std::vector<SceneItem>& scene, const Eigen::Isometry3d& X_WC, double hfov_rad,
+                  int width, int height, int frames, int reps) {
+  const CameraView v = CameraView::perspective(X_WC, hfov_rad, width, height);
+  Image img;
+  renderer.render_into(scene, v, img);  // uploads the meshes outside the timing
+  std::vector<double> fps;
+  for (int r = 0; r < reps; ++r) {
+    const auto t0 = Clock::now();
+    for (int i = 0; i < frames; ++i) renderer.render_into(scene, v, img);
+    fps.push_back(frames / seconds_since(t0));
+  }
+  return median(fps);
+}
+
+// --- JSON helpers --------------------------------------------------------------------------------
+
+nlohmann::json phases_json(const std::vector<RunFigures>& runs) {
+  nlohmann::json j = nlohmann::json::object();
+  for (int p = 0; p < StepPhaseTimes::kCount; ++p) {
+    std::vector<double> ms;
+    for (const auto& r : runs) ms.push_back(1e3 * r.phases.seconds[p] / r.sim_s);
+    j[StepPhaseTimes::name(p)] = median(ms);
+  }
+  return j;
+}
+
+struct RtfFigures {
+  double rtf = 0.0, setup_s = 0.0, sim_s = 0.0;
+  std::vector<RunFigures> runs;
+};
+
+RtfFigures rtf_of(const RunSpec& spec, Renderer* renderer, int reps) {
+  RtfFigures f;
+  std::vector<double> rtf, setup;
+  for (int r = 0; r < reps; ++r) {
+    f.runs.push_back(demo_run(spec, renderer));
+    rtf.push_back(f.runs.back().sim_s / f.runs.back().wall_s);
+    setup.push_back(f.runs.back().setup_s);
+  }
+  f.rtf = median(rtf);
+  f.setup_s = median(setup);
+  f.sim_s = f.runs.front().sim_s;
+  return f;
+}
+
+// Runs `jobs` demonstration runs at once, one per thread; returns simulated seconds per wall second, all together.
+double parallel_throughput(const RunSpec& spec, int jobs) {
+  std::vector<RunFigures> out(static_cast<std::size_t>(jobs));
+  const auto t0 = Clock::now();
+  std::vector<std::thread> threads;
+  for (int j = 0; j < jobs; ++j) threads.emplace_back([&, j] { out[static_cast<std::size_t>(j)] = demo_run(spec, nullptr); });
+  for (auto& t : threads) t.join();
+  const double wall = seconds_since(t0);
+  double sim = 0.0;
+  for (const auto& r : out) sim += r.sim_s;
+  return sim / wall;
+}
+
+void print_table(const nlohmann::json& j) {
+  std::cout << "FuseLab bench (medians of " << j["settings"]["reps"] << " repetitions)\n";
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (it.value().is_object() || it.value().is_array()) continue;
+    std::cout << "  " << it.key() << ": " << it.value() << "\n";
+  }
+  std::cout << "  phase cost per simulated second (ms): ";
+  for (auto it = j["phase_ms_per_sim_s"].begin(); it != j["phase_ms_per_sim_s"].end(); ++it)
+    std::cout << it.key() << " " << format_double(std::round(it.value().get<double>() * 1000) / 1000) << "  ";
+  std::cout << "\n";
+  if (j.contains("scaling")) std::cout << "  scaling: " << j["scaling"].dump() << "\n";
+}
+
+}  // namespace
+
+void register_bench(CLI::App& app, Action& action) {
+  CLI::App* c = app.add_subcommand("bench", "performance figures beside their plain-Bullet baselines (docs/performance.md)");
+  static bool json = false, scaling = false;
+  static int reps = 5;
+  static double duration = 40.0;
+  static std::string world, start = "0.5,-3,0";
+  static RobotOptions ro;
+  c->add_flag("--json", json, "print JSON");
+  c->add_option("--reps", reps, "repetitions of each measurement (default 5); medians are reported");
+  c->add_option("--duration", duration, "simulated seconds of the demonstration-like run (default 40)");
+  c->add_option("--world", world, "world of the run (default worlds/scenario1.sdf)");
+  c->add_option("--start", start, "start pose X,Y,YAW_DEG (default 0.5,-3,0: the narrow corridor's mouth)");
+  c->add_flag("--scaling", scaling, "also measure how the figures grow: laser samples, obstacles, run length, jobs");
+  ro.add_to(*c);
+  c->callback([&action] {
+    action = [] {
+      if (reps < 1 || reps > 1000) throw InputError("--reps", 0, "must be 1..1000");
+      if (!(duration > 0) || duration > 1e5) throw InputError("--duration", 0, "must be > 0 s");
+      const Pose2 start_pose = parse_pose(start, "--start");
+      const std::string world_path = world.empty() ? (data_dir() / "worlds" / "scenario1.sdf").string() : world;
+      set_stage("loading the inputs");
+      const Loaded in = load_inputs(world_path, ro);
+      set_stage("benchmarking");
+
+      nlohmann::json j;
+      RunSpec spec;
+      spec.world = &in.world;
+      spec.in = &in;
+      spec.config = in.config;
+      spec.start = start_pose;
+      spec.duration_s = duration;
+      spec.seed = ro.seed;
+
+      // 1. the demonstration-like run, camera off (first: its peak memory is one run's)
+      const RtfFigures off = rtf_of(spec, nullptr, reps);
+      j["rtf"] = off.rtf;
+      j["run_sim_s"] = off.sim_s;
+      j["run_setup_s"] = off.setup_s;
+      j["run_state_hash"] = off.runs.front().hash;
+      bool same = true;
+      for (const auto& r : off.runs) same = same && r.hash == off.runs.front().hash;
+      j["run_repeats_identical"] = same;
+      j["phase_ms_per_sim_s"] = phases_json(off.runs);
+      j["peak_memory_mb_camera_off"] = proc_status_mb("VmHWM");
+
+      // 2. laser against rayTest at the run's laser poses
+      const Eigen::Isometry3d X_RL = [&] {
+        World w(WorldDesc{}, in.config.physics.world);
+        Robot robot(w, in.robot, in.config.build);
+        return robot.root_pose().inverse() * robot.link_pose(in.config.mounts.laser_link);
+      }();
+      std::vector<Eigen::Isometry3d> X_WL;
+      for (const Pose2& p : off.runs.front().poses) X_WL.push_back(isometry(p) * X_RL);
+      const LaserFigures lf = laser_bench(in.world, in.config, X_WL, in.config.sensors.laser.samples, reps);
+      j["laser_rays_per_s"] = lf.planar_rays_per_s;
+      j["bullet_raytest_rays_per_s"] = lf.bullet_rays_per_s;
+      j["laser_speedup_over_raytest"] = lf.planar_rays_per_s / lf.bullet_rays_per_s;
+      j["laser_raytest_agree_1mm"] = lf.agree_1mm;
+      j["laser_raytest_agree_1cm"] = lf.agree_1cm;
+      j["laser_raytest_hit_miss_mismatch"] = lf.hit_miss_mismatch;
+      j["laser_raytest_max_diff_m"] = lf.max_diff_m;
+      j["laser_scans_tilted_fraction"] = off.runs.front().laser_ticks_tilted / off.runs.front().laser_ticks;
+
+      // 3. physics of the loaded robot against plain Bullet
+      const PhysicsFigures pf = physics_bench(in, 2000, reps);
+      j["physics_steps_per_s"] = pf.fuselab_steps_per_s;
+      j["bullet_raw_steps_per_s"] = pf.raw_steps_per_s;
+      j["physics_ratio"] = pf.fuselab_steps_per_s / pf.raw_steps_per_s;
+      j["physics_drive_distance_m"] = pf.fuselab_distance_m;
+      j["bullet_raw_drive_distance_m"] = pf.raw_distance_m;
+
+      // 4. camera: frames per second, then the run with the camera at its rate
+      Renderer renderer;
+      const std::vector<SceneItem> scene = scene_from_world(in.world);
+      const Eigen::Isometry3d X_WC = [&] {
+        World w(WorldDesc{}, in.config.physics.world);
+        RobotBuildOptions b = in.config.build;
+        b.X_W_root = isometry(start_pose);
+        Robot robot(w, in.robot, b);
+        return robot.link_pose(in.config.mounts.camera_link);
+      }();
+      j["camera_fps_320x240"] = camera_fps(renderer, scene, X_WC, in.config.camera.wide_hfov_rad, 320, 240, 100, reps);
+      j["camera_fps_640x480"] = camera_fps(renderer, scene, X_WC, in.config.camera.wide_hfov_rad, 640, 480, 50, reps);
+      RunSpec cam = spec;
+      cam.camera = true;
+      const RtfFigures on = rtf_of(cam, &renderer, reps);
+      j["rtf_camera"] = on.rtf;
+      j["camera_frames_per_run"] = on.runs.front().frames;
+      j["camera_frames_with_id"] = on.runs.front().ids_decoded;
+      j["phase_ms_per_sim_s_camera"] = phases_json(on.runs);
+      j["peak_memory_mb_camera_on"] = proc_status_mb("VmHWM");
+
+      if (scaling) {
+        nlohmann::json s;
+        for (int n : {181, 361, 721}) {
+          RunSpec r = spec;
+          r.config.sensors.laser.samples = n;
+          const LaserFigures l = laser_bench(in.world, r.config, X_WL, n, reps);
+          s["laser_samples"][std::to_string(n)] = {{"rtf", rtf_of(r, nullptr, reps).rtf},
+                                                  {"laser_rays_per_s", l.planar_rays_per_s},
+                                                  {"bullet_raytest_rays_per_s", l.bullet_rays_per_s}};
+        }
+        for (int n : {10, 100, 1000}) {
+          ArenaOptions a;
+          a.obstacles = n;
+          a.size_m = n > 500 ? 40.0 : 20.0;
+          const WorldDesc arena = parse_sdf_world(generate_arena(a), "arena" + std::to_string(n));
+          RunSpec r = spec;
+          r.world = &arena;
+          r.start = Pose2{0, 0, 0};
+          std::vector<Eigen::Isometry3d> poses;
+          Rng rng(11);
+          for (int k = 0; k < 400; ++k)
+            poses.push_back(isometry(Pose2{rng.uniform(-a.size_m / 2 + 0.5, a.size_m / 2 - 0.5),
+                                           rng.uniform(-a.size_m / 2 + 0.5, a.size_m / 2 - 0.5), rng.uniform(-3.14, 3.14)}) *
+                            X_RL);
+          const LaserFigures l = laser_bench(arena, r.config, poses, r.config.sensors.laser.samples, reps);
+          s["arena_obstacles"][std::to_string(n)] = {{"rtf", rtf_of(r, nullptr, reps).rtf},
+                                                    {"laser_rays_per_s", l.planar_rays_per_s},
+                                                    {"bullet_raytest_rays_per_s", l.bullet_rays_per_s},
+                                                    {"laser_raytest_agree_1cm", l.agree_1cm}};
+        }
+        for (double d : {10.0, 40.0, 160.0}) {
+          RunSpec r = spec;
+          r.duration_s = d;
+          const RtfFigures f = rtf_of(r, nullptr, reps);
+          s["run_length_s"][format_double(d)] = {{"rtf", f.rtf}, {"setup_s", f.setup_s}};
+        }
+        for (int jobs : {1, 2, 4}) {
+          std::vector<double> t;
+          for (int k = 0; k < std::max(1, reps / 2); ++k) t.push_back(parallel_throughput(spec, jobs));
+          s["jobs"][std::to_string(jobs)] = {{"sim_s_per_wall_s", median(t)}};
+        }
+        j["scaling"] = s;
+      }
+
+      j["peak_memory_mb"] = proc_status_mb("VmHWM");
+      j["settings"] = {{"world", world_path},
+                       {"start", start},
+                       {"duration_s", duration},
+                       {"reps", reps},
+                       {"dt_s", in.config.physics.dt_s},
+                       {"control_period_s", in.config.physics.control_period_s},
+                       {"solver", in.config.physics.world.solver == WorldConfig::Solver::kDantzig ? "dantzig" : "sequential_impulse"},
+                       {"laser_samples", in.config.sensors.laser.samples},
+                       {"laser_rate_hz", in.config.sensors.laser.rate_hz},
+                       {"sonar_rate_hz", in.config.sensors.sonar.rate_hz},
+                       {"camera", {{"width", in.config.camera.width}, {"height", in.config.camera.height}, {"rate_hz", in.config.camera.frame_rate_hz}}},
+                       {"behaviors", {{"avoid", 1.0}, {"wander", 12.0}}},
+                       {"source", "controller"},
+                       {"learner", true},
+                       {"recording", true},
+                       {"hardware_threads", std::thread::hardware_concurrency()},
+                       {"renderer", renderer.gl_info()}};
+      j["provenance"] = provenance(in.files, ro.seed, command_line());
+      if (json) std::cout << j.dump(2) << "\n";
+      else print_table(j);
+      return 0;
+    };
+  });
+}
+
+}  // namespace fuselab::app

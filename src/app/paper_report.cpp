@@ -1,0 +1,216 @@
+#include "app/paper_report.h"
+
+#include <cmath>
+#include <map>
+#include <regex>
+#include <sstream>
+
+#include "app/common.h"
+#include "core/error.h"
+#include "core/files.h"
+#include "core/format.h"
+#include "experiment/report.h"
+
+namespace fuselab::app {
+namespace {
+
+// The paper's Table 1 (Avoid fixed at 1).
+const std::map<std::string, std::vector<double>> kPaper = {
+    {"narrow", {7.8, 14.4, 8.4}}, {"medium", {3.8, 3.2, 3.3}}, {"wide", {0.4, 0.6, 0.4}},
+    {"traverse", {195.5, 215.2, 195.6}}, {"avoid", {124.0, 131.9, 118.7}}};
+
+std::string fmt(double v, int digits = 2) {
+  std::ostringstream ss;
+  ss.setf(std::ios::fixed);
+  ss.precision(digits);
+  ss << v;
+  return ss.str();
+}
+
+double mean(const nlohmann::json& a) {
+  double s = 0;
+  for (const auto& v : a) s += v.get<double>();
+  return a.empty() ? 0.0 : s / static_cast<double>(a.size());
+}
+
+bool strictly_decreasing(const std::vector<double>& v) {
+  for (std::size_t i = 1; i < v.size(); ++i)
+    if (!(v[i - 1] > v[i])) return false;
+  return true;
+}
+
+}  // namespace
+
+nlohmann::json world_layout(const std::string& world_path) {
+  nlohmann::json l = nlohmann::json::object();
+  std::string text;
+  try {
+    text = read_file(world_path);
+  } catch (const InputError&) {
+    return l;
+  }
+  const std::regex corridor(R"(corridor (\d+): y_m=(\S+) width_m=(\S+))"), gap(R"(gap: .*width_m=(\S+))");
+  std::smatch m;
+  std::string::const_iterator it = text.cbegin();
+  while (std::regex_search(it, text.cend(), m, corridor)) {
+    l["corridor_width_m"].push_back(std::stod(m[3]));
+    it = m.suffix().first;
+  }
+  if (std::regex_search(text, m, gap)) l["gap_width_m"] = std::stod(m[1]);
+  return l;
+}
+
+void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& manifests,
+                    const std::vector<std::vector<nlohmann::json>>& units_per_dir) {
+  const nlohmann::json& man = manifests.front();
+  const bool paper = man["kind"] == "paper";
+  std::vector<ExperimentSummary> sums;
+  for (const auto& d : man["experiments"]) {
+    std::vector<nlohmann::json> units;
+    for (const auto& us : units_per_dir)
+      for (const auto& u : us)
+        if (u["experiment"] == d["name"]) units.push_back(u);
+    sums.push_back(summarize(d["name"], d["behaviors"], d["methods"], d["default_method"], d["demos"], d["starts"], units));
+  }
+  std::vector<const ExperimentSummary*> ptrs;
+  for (const auto& s : sums) ptrs.push_back(&s);
+  write_file_atomic(dir + "/validation.csv", validation_csv(ptrs));
+
+  // JSON: the paper's method on top, every method under by_method, success per method
+  nlohmann::json j = nlohmann::json::object();
+  nlohmann::json by_method = nlohmann::json::object();
+  nlohmann::json success = nlohmann::json::object();
+  const std::string default_method = sums.front().default_method;
+  for (const auto& s : sums) {
+    const nlohmann::json w = s.weights();
+    for (const auto& [method, per] : w.items()) {
+      by_method[method][s.name] = per;
+      if (method == "paper" || (!w.contains("paper") && method == s.default_method)) j[s.name] = per;
+      success[method][s.name] = {{"rate", s.success_rate(method)}, {"rows", s.validation_rows(method)}};
+    }
+  }
+  nlohmann::json widths = nlohmann::json::object();
+  for (const auto& d : man["experiments"]) {
+    const auto& lay = d["layout"];
+    if (lay.contains("corridor_width_m") && d["demos"].size() == lay["corridor_width_m"].size())
+      for (std::size_t i = 0; i < d["demos"].size(); ++i) widths[d["demos"][i].get<std::string>()] = lay["corridor_width_m"][i];
+    if (lay.contains("gap_width_m")) widths[d["name"].get<std::string>()] = lay["gap_width_m"];
+  }
+  j["corridor_width_m"] = widths;
+  j["default_method"] = default_method;
+  j["by_method"] = by_method;
+  j["validation_success"] = success;
+  j["provenance"] = man["provenance"];
+  write_json(dir + (paper ? "/table1.json" : "/results.json"), j);
+
+  // Markdown tables
+  std::string md;
+  md += paper ? "# Table 1: behavior weights learned through demonstration (avoid fixed at 1)\n\n"
+              : "# Results: behavior weights learned through demonstration (reference fixed at 1)\n\n";
+  for (const auto& s : sums) {
+    const nlohmann::json w = s.weights();
+    for (const auto& method : s.methods) {
+      md += "## " + s.name + ": " + (s.behaviors.size() == 2 ? s.behaviors[1] + " vs. " + s.behaviors[0] : "weights") +
+            " weight, method " + method + (method == s.default_method ? " (default)" : "") + "\n\n";
+      md += "| demonstration | width (m) |";
+      const int reps = static_cast<int>(w[method][s.demos[0]].size());
+      for (int r = 0; r < reps; ++r) md += " Exp. " + std::to_string(r + 1) + " |";
+      md += " mean |" + std::string(paper ? " paper Exp. 1 / 2 / 3 |" : "") + "\n|---|---|";
+      for (int r = 0; r < reps + 1 + (paper ? 1 : 0); ++r) md += "---|";
+      md += "\n";
+      for (const auto& d : s.demos) {
+        const std::string width = widths.contains(d) ? fmt(widths[d].get<double>(), 2)
+                                  : widths.contains(s.name) ? fmt(widths[s.name].get<double>(), 2)
+                                                            : "";
+        md += "| " + d + " | " + width + " |";
+        for (const auto& v : w[method][d]) md += v.is_number() ? " " + fmt(v.get<double>(), 1) + " |" : " " + v.dump() + " |";
+        md += s.behaviors.size() == 2 ? " " + fmt(mean(w[method][d]), 1) + " |" : " |";
+        if (paper && kPaper.count(d)) {
+          const auto& p = kPaper.at(d);
+          md += " " + fmt(p[0], 1) + " / " + fmt(p[1], 1) + " / " + fmt(p[2], 1) + " |";
+        } else if (paper) {
+          md += " |";
+        }
+        md += "\n";
+      }
+      md += "\nValidation (" + method + "): " + fmt(100 * s.success_rate(method), 0) + " % of " +
+            std::to_string(s.validation_rows(method)) + " runs as expected.\n\n" + outcome_matrix_md(s, method) + "\n";
+    }
+  }
+  write_file_atomic(dir + (paper ? "/table1.md" : "/results.md"), md);
+
+  // report.md: what was run, the results, how they compare with the paper, what differs and why
+  std::string r = paper ? "# FuseLab: the paper's experiments, reproduced\n\n" : "# FuseLab experiment report\n\n";
+  r += "Learning by demonstration with forward models of schema-based behaviors: a scripted joystick teacher drives a "
+       "simulated Pioneer 3-DX (Bullet physics, ray-cast SICK laser, sonar ring) while every behavior predicts its "
+       "potential-field vector; learners infer the weights (reference behavior fixed at 1) that make the fused vector "
+       "point where the teacher steered; the learned controller then drives alone from the validation starts.\n\n";
+  r += "## What was run\n\n";
+  for (const auto& d : man["experiments"]) {
+    r += "- **" + d["name"].get<std::string>() + "**: behaviors " + d["behaviors"].dump() + ", demonstrations " +
+         d["demos"].dump() + " × " + std::to_string(d["repetitions"].get<int>()) + " repetitions (different teacher seeds), "
+         "methods " + d["methods"].dump() + ", validation starts " + d["starts"].dump() + "; world `" +
+         d["world"].get<std::string>() + "`.\n";
+  }
+  r += "\nProvenance: FuseLab " + man["provenance"]["fuselab_version"].get<std::string>() + ", commit " +
+       man["provenance"]["commit"].get<std::string>() + ", inputs hash " + man["provenance"]["inputs_hash"].get<std::string>() +
+       ".\n\n## Results\n\nThe tables and the outcome matrices are in `" + std::string(paper ? "table1.md" : "results.md") +
+       "`; every validation run is a row of `validation.csv`; recordings are under `recordings/` and overhead snapshots "
+       "(trajectory, laser scan, behavior vectors) under `snapshots/`.\n\n";
+  r += "| experiment | method | validation success |\n|---|---|---|\n";
+  for (const auto& s : sums)
+    for (const auto& m : s.methods)
+      r += "| " + s.name + " | " + m + (m == s.default_method ? " (default)" : "") + " | " + fmt(100 * s.success_rate(m), 0) +
+           " % of " + std::to_string(s.validation_rows(m)) + " |\n";
+  r += "\n## Comparison with the paper\n\n";
+  for (const auto& s : sums) {
+    if (s.behaviors.size() != 2) continue;
+    const nlohmann::json w = s.weights();
+    for (const auto& m : s.methods) {
+      std::vector<double> means;
+      std::string list;
+      for (const auto& d : s.demos) {
+        means.push_back(mean(w[m][d]));
+        list += (list.empty() ? "" : " > ") + d + " " + fmt(means.back(), 2);
+      }
+      const bool order = strictly_decreasing(means);
+      r += "- " + s.name + ", " + m + ": mean " + s.behaviors[1] + " weight " + list + " — the paper's order (" +
+           std::string(order ? "holds" : "does NOT hold") + ").\n";
+    }
+  }
+  r += "\nThe paper's exact values depend on its geometry, laser resolution and human teacher; what must carry over is "
+       "the order of the weights and the validation outcomes. Magnitudes here differ because the corridors, the "
+       "command mapping's constants and the teacher are FuseLab's (the paper gives none of them): with the paper's "
+       "fields a centred robot in a corridor of clear width W needs a wander weight above "
+       "w*(W) = 2(1/h − 1 + h/4)/h, h = W/2 (config/scenario1.yaml), and an attract weight above the corridor's avoid sum "
+       "(≈129 for 1 m) to push through.\n\n";
+  r += "## What differs and why\n\n";
+  for (const auto& s : sums)
+    for (const auto& m : s.methods) {
+      std::map<std::string, int> fails;
+      for (const auto& u : s.units)
+        for (const auto& v : u["validations"])
+          if (v["method"] == m && !v["success"].get<bool>() && !v["expected"].get<std::string>().empty())
+            ++fails[u["demo"].get<std::string>() + "-trained from " + v["start"].get<std::string>() + ": expected " +
+                    v["expected"].get<std::string>() + ", observed " + v["observed"].get<std::string>()];
+      if (fails.empty()) continue;
+      r += "- " + s.name + ", method " + m + " failed:";
+      for (const auto& [k, n] : fails) r += " " + k + " (×" + std::to_string(n) + ");";
+      r += "\n";
+    }
+  r += "\nKnown causes, measured on these runs (docs/learning.md): the per-record ratio of the paper's rule is a ratio of "
+       "two cross products and has a heavy tail, so its mean overshoots the median (records whose commanded direction "
+       "is nearly parallel to the second behavior's vector give ratios up to the outlier bound); the angle objective of "
+       "`lsq` has a knee at the weight below which the fused vector points backward, and beyond it falls slowly towards the "
+       "bound when the teacher's steering is explained by the second behavior alone, so its global minimum can sit at the "
+       "bound.\n\n## Pictures\n\n";
+  for (const auto& s : sums)
+    for (const auto& u : s.units) {
+      const std::string stem = s.name + "_" + u["demo"].get<std::string>() + "_rep" + std::to_string(u["rep"].get<int>() + 1);
+      if (u["rep"].get<int>() != 0) continue;
+      r += "![" + stem + " demonstration](snapshots/" + stem + "_demo.png)\n\n";
+    }
+  write_file_atomic(dir + "/report.md", r);
+}
+
+}  // namespace fuselab::app

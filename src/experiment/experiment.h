@@ -1,0 +1,73 @@
+#pragma once
+/// \file An experiment (config/*.yaml, schema in docs/experiments.md): a world, the behaviors in
+/// order (the first is the reference, weight 1), demonstrations (a scripted teacher on a route) repeated
+/// with different teacher seeds, the learners, and validation starts with the outcome each
+/// demonstration's weights are expected to give there.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/pose2.h"
+#include "demo/route.h"
+#include "demo/scripted_teacher.h"
+#include "learning/learner_config.h"
+
+namespace fuselab {
+
+/// Outcomes (DESIGN.md): traversed / refused for corridor starts, reached_goal / stopped for goal starts.
+enum class Judge { kCorridor, kGoal };
+
+struct Demonstration {
+  std::string name;
+  Pose2 start;                    ///< (YAML start: [x_m, y_m, yaw_deg])
+  Route route;
+  TeacherConfig teacher;          ///< the experiment's teacher with this demonstration's overrides
+  double max_duration_s = 180.0;  ///< the demonstration fails when the teacher has not arrived by then
+  int line = 0;
+};
+
+struct ValidationStart {
+  std::string name;
+  Pose2 start;
+  Judge judge = Judge::kCorridor;
+  std::array<double, 4> exit{0, 0, 0, 0};  ///< corridor: traversed once the robot is in [x_min, x_max] × [y_min, y_max]
+  std::array<double, 3> goal{0, 0, 0};     ///< goal: reached once within r of (x, y)
+  std::vector<std::pair<std::string, std::string>> expect;  ///< demonstration name → expected outcome
+  int line = 0;
+  /// The expected outcome for demonstration `demo` ("" when none is given).
+  std::string expected(const std::string& demo) const;
+};
+
+struct Experiment {
+  std::string file;
+  std::string name;
+  std::string description;
+  std::string world;          ///< resolved path of the demonstration world
+  std::string validation_world;  ///< resolved path (the same world unless validation.world is given)
+  std::string robot_config;   ///< resolved path ("" = the default)
+  std::uint64_t seed = 1;
+  int repetitions = 3;
+  std::vector<std::string> behaviors;
+  YAML::Node behavior_config;  ///< map name → settings (may be null)
+  LearnerConfig learning;
+  std::vector<std::string> methods{"paper", "median", "lsq"};
+  std::string default_method = "lsq";
+  std::vector<Demonstration> demonstrations;
+  double validation_duration_s = 60.0;
+  std::vector<ValidationStart> validation;
+
+  const Demonstration* find_demo(const std::string& name) const;
+};
+
+/// Reads and checks an experiment (strict schema: unknown keys, wrong types, out-of-range values,
+/// missing files, unknown behaviors or methods, zero repetitions, expectations naming unknown
+/// demonstrations or outcomes are errors with file, line and field).
+Experiment load_experiment(const std::string& path);
+
+/// The outcome names: "traversed", "refused", "reached_goal", "stopped".
+bool is_outcome_name(const std::string& s, Judge judge);
+
+}  // namespace fuselab

@@ -1,0 +1,136 @@
+#include "experiment/report.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "core/error.h"
+#include "core/format.h"
+
+namespace fuselab {
+
+namespace {
+nlohmann::json outcome_j(const Outcome& o) {
+  return {{"reached_goal", o.reached_goal}, {"stalled", o.stalled},
+          {"final", {{"x_m", o.final_pose.x}, {"y_m", o.final_pose.y}, {"yaw_rad", o.final_pose.yaw}}},
+          {"distance_m", o.distance_m}, {"duration_s", o.duration_s}, {"collisions", o.collisions},
+          {"min_clearance_m", o.min_clearance_m}};
+}
+}  // namespace
+
+nlohmann::json unit_json(const std::string& experiment, const UnitResult& u) {
+  nlohmann::json j;
+  j["experiment"] = experiment;
+  j["demo"] = u.demo.demo;
+  j["rep"] = u.demo.rep;
+  j["seed"] = u.demo.seed;
+  j["arrived"] = u.demo.arrived;
+  j["outcome"] = outcome_j(u.demo.outcome);
+  j["learned"] = nlohmann::json::array();
+  for (const auto& l : u.demo.learned) j["learned"].push_back(learn_json(l));
+  j["validations"] = nlohmann::json::array();
+  for (const auto& v : u.validations)
+    j["validations"].push_back({{"method", v.method}, {"start", v.start}, {"expected", v.expected}, {"observed", v.observed},
+                                {"success", v.success}, {"weights", v.weights}, {"outcome", outcome_j(v.outcome)}});
+  return j;
+}
+
+ExperimentSummary summarize(const std::string& name, const std::vector<std::string>& behaviors,
+                            const std::vector<std::string>& methods, const std::string& default_method,
+                            const std::vector<std::string>& demos, const std::vector<std::string>& starts,
+                            std::vector<nlohmann::json> units) {
+  ExperimentSummary s{name, behaviors, methods, default_method, demos, starts, {}};
+  auto demo_index = [&](const std::string& d) {
+    return static_cast<int>(std::find(demos.begin(), demos.end(), d) - demos.begin());
+  };
+  std::sort(units.begin(), units.end(), [&](const nlohmann::json& a, const nlohmann::json& b) {
+    const int da = demo_index(a["demo"]), db = demo_index(b["demo"]);
+    return da != db ? da < db : a["rep"].get<int>() < b["rep"].get<int>();
+  });
+  std::set<std::pair<std::string, int>> seen;
+  for (const auto& u : units)
+    if (!seen.insert({u["demo"].get<std::string>(), u["rep"].get<int>()}).second)
+      throw InputError(name, 0, "two results for demonstration " + u["demo"].get<std::string>() + " rep " +
+                                    std::to_string(u["rep"].get<int>() + 1) + " (merging overlapping shards?)");
+  s.units = std::move(units);
+  return s;
+}
+
+nlohmann::json ExperimentSummary::weights() const {
+  nlohmann::json w = nlohmann::json::object();
+  for (std::size_t m = 0; m < methods.size(); ++m) {
+    nlohmann::json per = nlohmann::json::object();
+    for (const auto& d : demos) per[d] = nlohmann::json::array();
+    for (const auto& u : units) {
+      const auto& l = u["learned"][m];
+      if (behaviors.size() == 2) per[u["demo"].get<std::string>()].push_back(l["weights"][behaviors[1]]);
+      else per[u["demo"].get<std::string>()].push_back(l["weights"]);
+    }
+    w[methods[m]] = per;
+  }
+  return w;
+}
+
+int ExperimentSummary::validation_rows(const std::string& method) const {
+  int n = 0;
+  for (const auto& u : units)
+    for (const auto& v : u["validations"])
+      if (v["method"] == method && !v["expected"].get<std::string>().empty()) ++n;
+  return n;
+}
+
+double ExperimentSummary::success_rate(const std::string& method) const {
+  int n = 0, ok = 0;
+  for (const auto& u : units)
+    for (const auto& v : u["validations"])
+      if (v["method"] == method && !v["expected"].get<std::string>().empty()) {
+        ++n;
+        ok += v["success"].get<bool>() ? 1 : 0;
+      }
+  return n ? static_cast<double>(ok) / n : 0.0;
+}
+
+std::string validation_csv(const std::vector<const ExperimentSummary*>& ss) {
+  std::string out = "scenario,demo,rep,method,start,expected,observed,success\n";
+  for (const auto* s : ss)
+    for (const auto& u : s->units)
+      for (const auto& v : u["validations"])
+        out += s->name + "," + u["demo"].get<std::string>() + "," + std::to_string(u["rep"].get<int>() + 1) + "," +
+               v["method"].get<std::string>() + "," + v["start"].get<std::string>() + "," + v["expected"].get<std::string>() +
+               "," + v["observed"].get<std::string>() + "," + (v["success"].get<bool>() ? "1" : "0") + "\n";
+  return out;
+}
+
+std::string outcome_matrix_md(const ExperimentSummary& s, const std::string& method) {
+  std::string md = "| trained on \\ started in |";
+  for (const auto& st : s.starts) md += " " + st + " |";
+  md += "\n|---|";
+  for (std::size_t i = 0; i < s.starts.size(); ++i) md += "---|";
+  md += "\n";
+  for (const auto& d : s.demos) {
+    md += "| " + d + " |";
+    for (const auto& st : s.starts) {
+      std::map<std::string, int> counts;
+      int ok = 0, n = 0;
+      std::string expected;
+      for (const auto& u : s.units) {
+        if (u["demo"] != d) continue;
+        for (const auto& v : u["validations"])
+          if (v["method"] == method && v["start"] == st) {
+            ++counts[v["observed"].get<std::string>()];
+            expected = v["expected"].get<std::string>();
+            ++n;
+            ok += v["success"].get<bool>() ? 1 : 0;
+          }
+      }
+      std::string cell;
+      for (const auto& [o, c] : counts) cell += (cell.empty() ? "" : ", ") + o + " ×" + std::to_string(c);
+      if (!expected.empty()) cell += " (expected " + expected + ": " + std::to_string(ok) + "/" + std::to_string(n) + ")";
+      md += " " + cell + " |";
+    }
+    md += "\n";
+  }
+  return md;
+}
+
+}  // namespace fuselab

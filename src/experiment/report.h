@@ -1,0 +1,45 @@
+#pragma once
+/// \file Experiment results as files: one JSON per unit (so shards can be merged), and the final
+/// outputs built from all units: validation.csv, results/table1 JSON and Markdown, report.md.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "experiment/runner.h"
+
+namespace fuselab {
+
+/// A unit's results as JSON (everything the final outputs need; recordings and snapshots are files).
+nlohmann::json unit_json(const std::string& experiment, const UnitResult& u);
+
+/// The summary of one experiment's units: per method, per demonstration, the weights of every
+/// behavior but the reference, one value per repetition; and the validation rows.
+struct ExperimentSummary {
+  std::string name;
+  std::vector<std::string> behaviors;
+  std::vector<std::string> methods;
+  std::string default_method;
+  std::vector<std::string> demos;                 ///< in the experiment's order
+  std::vector<std::string> starts;                ///< validation starts in order
+  std::vector<nlohmann::json> units;              ///< unit_json of every unit, sorted by (demo, rep)
+  /// weights[method][demo] = per repetition, the weight of behaviors[1] (pairs) in rep order
+  nlohmann::json weights() const;
+  /// success rate of a method over its validation rows with an expectation (unit: fraction)
+  double success_rate(const std::string& method) const;
+  int validation_rows(const std::string& method) const;
+};
+
+/// Builds a summary from unit JSONs (any order; duplicates of one (demo, rep) are an error).
+ExperimentSummary summarize(const std::string& name, const std::vector<std::string>& behaviors,
+                            const std::vector<std::string>& methods, const std::string& default_method,
+                            const std::vector<std::string>& demos, const std::vector<std::string>& starts,
+                            std::vector<nlohmann::json> units);
+
+/// validation.csv rows (header included) for the summaries, in order.
+std::string validation_csv(const std::vector<const ExperimentSummary*>& s);
+
+/// The Markdown outcome matrix of one method: rows are demonstrations, columns the validation starts,
+/// cells the observed outcomes over repetitions (✓ where expected).
+std::string outcome_matrix_md(const ExperimentSummary& s, const std::string& method);
+
+}  // namespace fuselab

@@ -1,0 +1,215 @@
+#include "experiment/runner.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+#include "behaviors/behavior_factory.h"
+#include "core/error.h"
+#include "core/files.h"
+#include "core/format.h"
+#include "core/hash.h"
+#include "demo/scripted_teacher.h"
+#include "sim/scene_builder.h"
+#include "world/sdf_loader.h"
+
+namespace fuselab {
+
+LoadedExperiment load_experiment_inputs(const std::string& path, const std::string& robot_config_override,
+                                        const std::string& robot_override) {
+  LoadedExperiment x;
+  x.experiment = load_experiment(path);
+  x.files.push_back(path);
+  x.world = load_sdf_world(x.experiment.world);
+  x.files.push_back(x.experiment.world);
+  if (x.experiment.validation_world != x.experiment.world) {
+    x.validation_world = load_sdf_world(x.experiment.validation_world);
+    x.files.push_back(x.experiment.validation_world);
+  } else {
+    x.validation_world = x.world;
+  }
+  const std::string rc = !robot_config_override.empty() ? robot_config_override
+                         : !x.experiment.robot_config.empty() ? x.experiment.robot_config
+                                                               : default_robot_config_path();
+  x.robot_config = load_robot_config(rc);
+  x.files.push_back(rc);
+  const std::string urdf = robot_override.empty() ? resolve_data_path(x.robot_config.urdf).string() : robot_override;
+  x.robot = load_urdf(urdf);
+  x.files.push_back(urdf);
+  // a start or waypoint outside the world is an error of the experiment
+  const Aabb b = x.world.bounds(0.0);
+  for (const auto& d : x.experiment.demonstrations) {
+    if (!b.contains_xy(d.start.x, d.start.y))
+      throw InputError(path, d.line, "demonstration '" + d.name + "': the start is outside the world's walls");
+    for (const auto& w : d.route.waypoints_W)
+      if (!b.contains_xy(w.x, w.y))
+        throw InputError(path, d.line, "demonstration '" + d.name + "': a waypoint is outside the world's walls");
+  }
+  const Aabb bv = x.validation_world.bounds(0.0);
+  for (const auto& s : x.experiment.validation)
+    if (!bv.contains_xy(s.start.x, s.start.y))
+      throw InputError(path, s.line, "validation start '" + s.name + "' is outside the world's walls");
+  return x;
+}
+
+std::uint64_t unit_seed(std::uint64_t experiment_seed, std::size_t demo_index, int rep) {
+  Hasher h;
+  h.add_u64(experiment_seed);
+  h.add_u64(demo_index);
+  h.add_u64(static_cast<std::uint64_t>(rep));
+  return h.value();
+}
+
+namespace {
+
+void add_behaviors(Simulation& sim, const LoadedExperiment& x, const std::vector<double>& weights) {
+  const Experiment& e = x.experiment;
+  for (std::size_t i = 0; i < e.behaviors.size(); ++i) {
+    YAML::Node cfg;
+    if (e.behavior_config && e.behavior_config.IsMap() && e.behavior_config[e.behaviors[i]])
+      cfg = e.behavior_config[e.behaviors[i]];
+    sim.add_behavior(make_behavior(e.behaviors[i], cfg, e.file), weights.empty() ? 1.0 : weights[i]);
+  }
+}
+
+thread_local std::unique_ptr<Renderer> t_renderer;
+Renderer& thread_renderer() {
+  if (!t_renderer) t_renderer = std::make_unique<Renderer>();
+  return *t_renderer;
+}
+
+}  // namespace
+
+DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, int rep, bool snapshot) {
+  const Experiment& e = x.experiment;
+  const Demonstration& d = e.demonstrations[demo_index];
+  DemoResult r;
+  r.demo = d.name;
+  r.rep = rep;
+  r.seed = unit_seed(e.seed, demo_index, rep);
+  Simulation sim(x.world, x.robot, x.robot_config, d.start, r.seed);
+  add_behaviors(sim, x, {});
+  sim.command_joystick(std::make_unique<ScriptedTeacher>(d.route, d.teacher, x.robot_config.teleop,
+                                                         x.robot_config.physics.control_period_s, r.seed ^ 0x7eac4e5ull));
+  sim.enable_recording();
+  LearnerConfig lc = e.learning;
+  lc.seed = r.seed;
+  sim.enable_learning(lc);
+  sim.set_duration(d.max_duration_s);
+  sim.run();
+  r.arrived = sim.end_reason() == EndReason::kSourceFinished;
+  r.outcome = sim.outcome();
+  r.recording_csv = sim.recording()->text();
+  r.joystick_csv = sim.joystick_log()->to_csv();
+  for (const auto& m : e.methods) r.learned.push_back(sim.learner()->finish(parse_method(m)));
+  if (snapshot) {
+    SimulationScene scene(x.world);
+    r.snapshot = overhead_snapshot_of(sim, scene, thread_renderer(),
+                                      e.name + " demonstration " + d.name + " rep " + std::to_string(rep + 1), 40.0);
+  }
+  return r;
+}
+
+ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart& start, const std::vector<double>& weights,
+                                std::uint64_t seed, bool snapshot) {
+  const Experiment& e = x.experiment;
+  ValidationResult v;
+  v.start = start.name;
+  v.weights = weights;
+  Simulation sim(x.validation_world, x.robot, x.robot_config, start.start, seed);
+  add_behaviors(sim, x, weights);
+  sim.command_controller();
+  sim.set_stop_when_stalled(true);
+  sim.set_duration(e.validation_duration_s);
+  if (start.judge == Judge::kCorridor) {
+    // traversed: the robot reached the exit region (the run ends there); refused: it did not
+    // before the duration or a stall ended the run
+    const auto& q = start.exit;
+    bool traversed = false;
+    while (!traversed && sim.end_reason() == EndReason::kRunning) {
+      sim.step();
+      const Pose2 p = sim.pose();
+      traversed = p.x >= q[0] && p.x <= q[1] && p.y >= q[2] && p.y <= q[3];
+    }
+    v.observed = traversed ? "traversed" : "refused";
+  } else {
+    sim.set_goal(Goal{{start.goal[0], start.goal[1]}, start.goal[2]});
+    sim.run();
+    v.observed = sim.outcome().reached_goal ? "reached_goal" : "stopped";
+  }
+  v.outcome = sim.outcome();
+  if (snapshot) {
+    SimulationScene scene(x.validation_world);
+    v.snapshot = overhead_snapshot_of(sim, scene, thread_renderer(), e.name + " validation from " + start.name, 40.0);
+  }
+  return v;
+}
+
+UnitResult run_unit(const LoadedExperiment& x, std::size_t demo_index, int rep, bool snapshots) {
+  UnitResult u;
+  u.demo = run_demonstration(x, demo_index, rep, snapshots);
+  const Experiment& e = x.experiment;
+  for (std::size_t m = 0; m < e.methods.size(); ++m) {
+    for (std::size_t s = 0; s < e.validation.size(); ++s) {
+      const ValidationStart& vs = e.validation[s];
+      ValidationResult v = run_validation(x, vs, u.demo.learned[m].weights, u.demo.seed + 1000 * (m + 1) + s, snapshots);
+      v.demo = u.demo.demo;
+      v.rep = rep;
+      v.method = e.methods[m];
+      v.expected = vs.expected(v.demo);
+      v.success = !v.expected.empty() && v.expected == v.observed;
+      u.validations.push_back(std::move(v));
+    }
+  }
+  return u;
+}
+
+std::vector<UnitResult> run_experiment(const LoadedExperiment& x, const RunOptions& o) {
+  const Experiment& e = x.experiment;
+  std::vector<std::pair<std::size_t, int>> units;
+  for (std::size_t d = 0; d < e.demonstrations.size(); ++d)
+    for (int r = 0; r < e.repetitions; ++r) {
+      const std::size_t index = d * static_cast<std::size_t>(e.repetitions) + static_cast<std::size_t>(r);
+      if (static_cast<int>(index % static_cast<std::size_t>(o.shard_count)) == o.shard_index) units.emplace_back(d, r);
+    }
+  std::vector<UnitResult> results(units.size());
+  std::vector<std::exception_ptr> errors(units.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex print;
+  const auto t0 = std::chrono::steady_clock::now();  // progress display only, never the simulation
+  const bool tty = o.progress && ::isatty(2);
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t i = next++;
+      if (i >= units.size()) break;
+      try {
+        results[i] = run_unit(x, units[i].first, units[i].second, o.snapshots);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+      const std::size_t n = ++done;
+      if (tty) {
+        std::lock_guard<std::mutex> lock(print);
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::fprintf(stderr, "\r%s: %zu/%zu runs, %.1f s elapsed, ~%.1f s left   ", e.name.c_str(), n, units.size(), el,
+                     el / static_cast<double>(n) * static_cast<double>(units.size() - n));
+        if (n == units.size()) std::fprintf(stderr, "\n");
+      }
+    }
+    t_renderer.reset();
+  };
+  const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(units.size())));
+  std::vector<std::thread> pool;
+  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  for (auto& err : errors)
+    if (err) std::rethrow_exception(err);
+  return results;
+}
+
+}  // namespace fuselab

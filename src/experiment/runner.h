@@ -1,0 +1,84 @@
+#pragma once
+/// \file Running an experiment: each demonstration and repetition is one unit (demonstrate → learn
+/// with every method → validate every method's weights at every start). Units are independent, so
+/// they run in parallel (one Bullet world and one renderer per thread) and in shards; their results
+/// are gathered in unit order, so the outputs are the same whatever the number of jobs.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "experiment/experiment.h"
+#include "learning/learn_result.h"
+#include "render/image.h"
+#include "robot/robot_model.h"
+#include "sim/robot_config.h"
+#include "sim/simulation.h"
+#include "world/world_desc.h"
+
+namespace fuselab {
+
+/// An experiment with its files loaded (shared read-only by every thread).
+struct LoadedExperiment {
+  Experiment experiment;
+  WorldDesc world;
+  WorldDesc validation_world;
+  RobotConfig robot_config;
+  RobotModel robot;
+  std::vector<std::string> files;  ///< every input file, for provenance
+};
+LoadedExperiment load_experiment_inputs(const std::string& path, const std::string& robot_config_override = "",
+                                        const std::string& robot_override = "");
+
+struct DemoResult {
+  std::string demo;
+  int rep = 0;
+  std::uint64_t seed = 0;
+  bool arrived = false;            ///< the teacher reached the route's end
+  Outcome outcome;
+  std::string recording_csv;
+  std::string joystick_csv;
+  std::vector<LearnResult> learned;  ///< one per experiment method, in its order
+  Image snapshot;                    ///< overhead view at the end (empty when snapshots are off)
+};
+
+struct ValidationResult {
+  std::string demo;
+  int rep = 0;
+  std::string method;
+  std::string start;
+  std::string expected;  ///< "" when the experiment gives no expectation
+  std::string observed;
+  bool success = false;
+  std::vector<double> weights;
+  Outcome outcome;
+  Image snapshot;
+};
+
+struct UnitResult {
+  DemoResult demo;
+  std::vector<ValidationResult> validations;
+};
+
+struct RunOptions {
+  bool snapshots = true;  ///< overhead snapshots of every run
+  int jobs = 1;
+  int shard_index = 0, shard_count = 1;  ///< run units with index % count == index
+  bool progress = false;                 ///< a progress line on stderr
+};
+
+/// The seed of one demonstration repetition (a pure function of the experiment seed and indices).
+std::uint64_t unit_seed(std::uint64_t experiment_seed, std::size_t demo_index, int rep);
+
+/// One demonstration: the scripted teacher drives, behaviors predict, the learner learns, all recorded.
+DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, int rep, bool snapshot);
+/// One validation run of weights from `start`.
+ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart& start, const std::vector<double>& weights,
+                                std::uint64_t seed, bool snapshot);
+/// One unit: demonstration, learning, and the validation of every method's weights at every start.
+UnitResult run_unit(const LoadedExperiment& x, std::size_t demo_index, int rep, bool snapshots);
+
+/// Every unit of the experiment (or this shard's), in order: demo 0 rep 0, demo 0 rep 1, …
+std::vector<UnitResult> run_experiment(const LoadedExperiment& x, const RunOptions& options);
+
+}  // namespace fuselab
