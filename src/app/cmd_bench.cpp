@@ -24,6 +24,7 @@
 #include "render/band_decoder.h"
 #include "render/renderer.h"
 #include "render/scene.h"
+#include "sim/scene_builder.h"
 #include "robot/diff_drive.h"
 #include "sensors/laser.h"
 #include "world/generators.h"
@@ -94,13 +95,13 @@ RunFigures demo_run(const RunSpec& s, Renderer* renderer) {
   sim.enable_learning(LearnerConfig{});
   sim.set_duration(s.duration_s);
   sim.enable_phase_timer(true);
-  std::vector<SceneItem> scene;
+  std::unique_ptr<SimulationScene> scene;
   CameraView view;
   Image image;
   const int camera_link = s.in->robot.link_index(s.config.mounts.camera_link);
   if (s.camera) {
     if (camera_link < 0) throw InputError(s.config.file, 0, "mounts.camera_link: the robot has no link '" + s.config.mounts.camera_link + "'");
-    scene = scene_from_world(*s.world);
+    scene = std::make_unique<SimulationScene>(*s.world);
   }
   const int laser_link = s.in->robot.link_index(s.config.mounts.laser_link);
   const double frame_period_s = 1.0 / s.config.camera.frame_rate_hz;
@@ -115,9 +116,10 @@ RunFigures demo_run(const RunSpec& s, Renderer* renderer) {
     sim.step();
     if (s.camera && sim.time_s() + 1e-9 >= next_frame_s) {
       next_frame_s += frame_period_s;
-      view = CameraView::perspective(sim.robot().link_pose(camera_link), s.config.camera.wide_hfov_rad, s.config.camera.width,
-                                     s.config.camera.height);
-      renderer->render_into(scene, view, image);
+      // the PTZ is not wired into Simulation yet: the bench renders the scene (world + robot at its link
+      // poses) from the camera's optical frame itself, wide open, at the camera's frame rate
+      view = CameraView::perspective(camera_pose(sim), s.config.camera.wide_hfov_rad, s.config.camera.width, s.config.camera.height);
+      renderer->render_into(scene->update(sim), view, image);
       const BandReading r = decode_fiducial_bands(image, s.config.camera.width / 2);
       f.frames += 1;
       f.ids_decoded += r.id >= 0 ? 1 : 0;
@@ -496,6 +498,8 @@ void register_bench(CLI::App& app, Action& action) {
       j["rtf_camera"] = on.rtf;
       j["camera_frames_per_run"] = on.runs.front().frames;
       j["camera_frames_with_id"] = on.runs.front().ids_decoded;
+      // what one frame adds to the run (render of world + robot, readback, band search), from the medians
+      j["camera_ms_per_frame_in_run"] = 1e3 * (on.sim_s / on.rtf - off.sim_s / off.rtf) / on.runs.front().frames;
       j["phase_ms_per_sim_s_camera"] = phases_json(on.runs);
       j["peak_memory_mb_camera_on"] = proc_status_mb("VmHWM");
 
@@ -543,7 +547,7 @@ void register_bench(CLI::App& app, Action& action) {
         j["scaling"] = s;
       }
 
-      j["peak_memory_mb"] = proc_status_mb("VmHWM");
+      j["peak_memory_mb_process"] = proc_status_mb("VmHWM");  // the whole bench, scaling runs included
       j["settings"] = {{"world", world_path},
                        {"start", start},
                        {"duration_s", duration},
