@@ -35,7 +35,10 @@ void read_build(YamlMap& m, RobotBuildOptions& b, const std::string& file) {
   if (YAML::Node k = m.node("kinematic_joints")) {
     if (!k.IsSequence()) throw m.error("kinematic_joints", "expected a list of joint names");
     b.kinematic_joints.clear();
-    for (const auto& e : k) b.kinematic_joints.push_back(e.as<std::string>());
+    for (const auto& e : k) {
+      if (!e.IsScalar()) throw m.error("kinematic_joints", "expected a list of joint names, got a nested list or map");
+      b.kinematic_joints.push_back(e.Scalar());
+    }
   }
   for (const char* key : {"link_friction", "joint_armature_kgm2"}) {
     YAML::Node n = m.node(key);
