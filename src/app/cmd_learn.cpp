@@ -32,6 +32,8 @@ void register_learn(CLI::App& app, Action& action) {
       while (std::getline(ss, item, ','))
         if (!item.empty()) names.push_back(item);
       if (names.size() < 2) throw InputError("--behaviors", 0, "name at least two behaviors, the reference first");
+      if (cfg.bootstrap_resamples < 0)
+        throw InputError("--bootstrap", 0, "must be ≥ 0, got " + std::to_string(cfg.bootstrap_resamples));
       cfg.validate("--outlier-bound");
       const Recording rec = read_recording(recording, names);
       const LearnResult r = learn(m, names, rec.records, cfg);
