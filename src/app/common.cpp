@@ -14,7 +14,7 @@ namespace fuselab::app {
 void RobotOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--robot", robot, "robot URDF (default: the robot config's urdf)");
   cmd.add_option("--robot-config", robot_config, "robot config YAML (default: config/pioneer3dx.yaml)");
-  cmd.add_option("--seed", seed, "seed of every random number in the run (default 1)");
+  cmd.add_option("--seed", seed, "seed of every random number in the run (default 1)")->check(CLI::NonNegativeNumber);
 }
 
 void load_robot(const RobotOptions& opts, Loaded& out) {
