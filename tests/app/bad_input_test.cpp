@@ -1,0 +1,281 @@
+// End-to-end bad input through the built `fuselab` binary: every case must exit 2 with exactly one
+// line on stderr, `fuselab: ` then a message naming the problem (FILE:LINE where the format has
+// lines), and must leave nothing behind in the folder it ran in (no output file, no output folder).
+// The module tests check each parser's messages in detail; this table checks the whole path from
+// the command line to the exit code, for every kind of input a user hands FuseLab.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "fuselab_process.h"
+
+namespace fs = std::filesystem;
+using namespace fuselab::test;
+
+namespace {
+
+const std::string kBad = FUSELAB_TEST_DATA_DIR "/bad/";
+const std::string kSrc = FUSELAB_SOURCE_DIR "/";
+
+/// One bad input. In args and expect, "@bad/" stands for tests/data/bad/ and "@src/" for the source tree.
+struct BadCase {
+  const char* name;
+  std::vector<std::string> args;
+  std::string expect;          ///< a substring of the one stderr line that names the problem
+  bool existing_out = false;   ///< the run is given --out out/ which already holds out/keep.txt
+};
+
+std::string expand(std::string s) {
+  for (const auto& [key, value] : {std::pair<std::string, std::string>{"@bad/", kBad}, {"@src/", kSrc}}) {
+    for (std::size_t at; (at = s.find(key)) != std::string::npos;) s.replace(at, key.size(), value);
+  }
+  return s;
+}
+
+// A drive that would run (short, fixed command) if its inputs were good.
+std::vector<std::string> drive(std::string world, std::vector<std::string> more = {}) {
+  std::vector<std::string> a = {"drive", std::move(world), "--start", "0,0,0", "--cmd", "0.2,0", "--duration", "0.5"};
+  a.insert(a.end(), more.begin(), more.end());
+  return a;
+}
+std::vector<std::string> drive_ok(std::vector<std::string> more) { return drive("@bad/good_small.sdf", std::move(more)); }
+std::vector<std::string> learn(std::string rec, std::vector<std::string> more = {}) {
+  std::vector<std::string> a = {"learn", std::move(rec), "--behaviors", "avoid,wander"};
+  a.insert(a.end(), more.begin(), more.end());
+  return a;
+}
+// drive with a CLI argument replaced: the base command minus `flag`'s value, then flag=value.
+std::vector<std::string> drive_arg(const std::string& flag, const std::string& value) {
+  std::vector<std::string> a = {"drive", "@bad/good_small.sdf"};
+  const std::vector<std::pair<std::string, std::string>> base = {{"--start", "0,0,0"}, {"--cmd", "0.2,0"}, {"--duration", "0.5"}};
+  for (const auto& [f, v] : base) {
+    if (f == flag) continue;
+    if ((flag == "--weights" || flag == "--joystick") && f == "--cmd") continue;
+    a.push_back(f);
+    a.push_back(v);
+  }
+  a.push_back(flag);
+  a.push_back(value);
+  return a;
+}
+
+const std::vector<BadCase>& cases() {
+  static const std::vector<BadCase> c = {
+      // --- SDF worlds ------------------------------------------------------------------------------
+      {"sdf_missing_file", drive("@bad/no_such_world.sdf"), "@bad/no_such_world.sdf: cannot read file"},
+      {"sdf_is_a_directory", drive("@bad/"), "@bad/: cannot read file"},
+      {"sdf_empty", drive("@bad/empty.sdf"), "@bad/empty.sdf"},
+      {"sdf_malformed_xml", drive("@bad/malformed_xml.sdf"), "@bad/malformed_xml.sdf:"},
+      {"sdf_not_sdf", drive("@bad/not_sdf.sdf"), "@bad/not_sdf.sdf"},
+      {"sdf_box_negative", drive("@bad/box_negative.sdf"), "@bad/box_negative.sdf:9:"},
+      {"sdf_box_zero", drive("@bad/box_zero.sdf"), "@bad/box_zero.sdf:9:"},
+      {"sdf_box_nan", drive("@bad/box_nan.sdf"), "@bad/box_nan.sdf:9:"},
+      {"sdf_cylinder_negative_radius", drive("@bad/cylinder_negative_radius.sdf"), "@bad/cylinder_negative_radius.sdf:9:"},
+      {"sdf_sphere_zero_radius", drive("@bad/sphere_zero_radius.sdf"), "@bad/sphere_zero_radius.sdf:9:"},
+      {"sdf_mesh_missing", drive("@bad/mesh_missing.sdf"), "no_such_mesh.stl"},
+      {"sdf_fiducial_id_64", drive("@bad/fiducial_id_64.sdf"), "@bad/fiducial_id_64.sdf:6:"},
+      {"sdf_fiducial_id_word", drive("@bad/fiducial_id_word.sdf"), "@bad/fiducial_id_word.sdf:6:"},
+      {"sdf_fiducial_id_negative", drive("@bad/fiducial_id_negative.sdf"), "@bad/fiducial_id_negative.sdf:6:"},
+      {"sdf_unknown_element", drive("@bad/unknown_element.sdf"), "sttatic"},
+      {"sdf_collision_without_geometry", drive("@bad/collision_without_geometry.sdf"), "@bad/collision_without_geometry.sdf:7:"},
+      {"sdf_dynamic_negative_mass", drive("@bad/dynamic_negative_mass.sdf"), "@bad/dynamic_negative_mass.sdf:"},
+      {"sdf_laser_retro_word", drive("@bad/laser_retro_word.sdf"), "@bad/laser_retro_word.sdf:"},
+      // --- URDF robots -----------------------------------------------------------------------------
+      {"urdf_missing_file", drive_ok({"--robot", "@bad/no_such_robot.urdf"}), "@bad/no_such_robot.urdf: cannot read file"},
+      {"urdf_malformed", drive_ok({"--robot", "@bad/urdf_malformed.urdf"}), "@bad/urdf_malformed.urdf:"},
+      {"urdf_no_links", drive_ok({"--robot", "@bad/urdf_no_links.urdf"}), "@bad/urdf_no_links.urdf:2: URDF has no <link>"},
+      {"urdf_negative_mass", drive_ok({"--robot", "@bad/urdf_negative_mass.urdf"}), "@bad/urdf_negative_mass.urdf:4:"},
+      {"urdf_mass_word", drive_ok({"--robot", "@bad/urdf_mass_word.urdf"}), "@bad/urdf_mass_word.urdf:4:"},
+      {"urdf_inertia_not_pd", drive_ok({"--robot", "@bad/urdf_inertia_not_pd.urdf"}), "@bad/urdf_inertia_not_pd.urdf:4:"},
+      {"urdf_box_zero", drive_ok({"--robot", "@bad/urdf_box_zero.urdf"}), "@bad/urdf_box_zero.urdf:5:"},
+      {"urdf_mesh_missing", drive_ok({"--robot", "@bad/urdf_mesh_missing.urdf"}), "no_such_chassis.stl"},
+      {"urdf_joint_missing_link", drive_ok({"--robot", "@bad/urdf_joint_missing_link.urdf"}), "@bad/urdf_joint_missing_link.urdf:8:"},
+      {"urdf_revolute_no_limit", drive_ok({"--robot", "@bad/urdf_revolute_no_limit.urdf"}), "@bad/urdf_revolute_no_limit.urdf:8:"},
+      // --- robot config YAML -----------------------------------------------------------------------
+      {"config_missing_file", drive_ok({"--robot-config", "@bad/no_such_config.yaml"}), "@bad/no_such_config.yaml"},
+      {"config_unknown_section", drive_ok({"--robot-config", "@bad/config_unknown_section.yaml"}), "@bad/config_unknown_section.yaml:4:"},
+      {"config_unknown_key", drive_ok({"--robot-config", "@bad/config_unknown_key.yaml"}), "@bad/config_unknown_key.yaml:4:"},
+      {"config_wrong_type", drive_ok({"--robot-config", "@bad/config_wrong_type.yaml"}), "@bad/config_wrong_type.yaml:3:"},
+      {"config_out_of_range", drive_ok({"--robot-config", "@bad/config_out_of_range.yaml"}), "@bad/config_out_of_range.yaml:3:"},
+      {"config_nan", drive_ok({"--robot-config", "@bad/config_nan.yaml"}), "@bad/config_nan.yaml:3:"},
+      {"config_inf", drive_ok({"--robot-config", "@bad/config_inf.yaml"}), "@bad/config_inf.yaml:4:"},
+      {"config_period_not_multiple", drive_ok({"--robot-config", "@bad/config_period_not_multiple.yaml"}), "@bad/config_period_not_multiple.yaml:4:"},
+      {"config_bad_solver", drive_ok({"--robot-config", "@bad/config_bad_solver.yaml"}), "@bad/config_bad_solver.yaml:3:"},
+      {"config_malformed", drive_ok({"--robot-config", "@bad/config_malformed.yaml"}), "@bad/config_malformed.yaml:"},
+      {"config_urdf_missing", drive_ok({"--robot-config", "@bad/config_urdf_missing.yaml"}), "no_such_robot.urdf"},
+      {"config_section_scalar", drive_ok({"--robot-config", "@bad/config_section_scalar.yaml"}), "@bad/config_section_scalar.yaml:2:"},
+      {"config_zero_samples", drive_ok({"--robot-config", "@bad/config_zero_samples.yaml"}), "@bad/config_zero_samples.yaml:4:"},
+      {"config_kinematic_nested", drive_ok({"--robot-config", "@bad/config_kinematic_nested.yaml"}), "@bad/config_kinematic_nested.yaml:3:"},
+      // --- recordings (fuselab learn) and joystick timelines ---------------------------------------
+      {"rec_missing_file", learn("@bad/no_such_recording.csv"), "@bad/no_such_recording.csv: cannot read file"},
+      {"rec_empty", learn("@bad/rec_empty.csv"), "@bad/rec_empty.csv"},
+      {"rec_header_only", learn("@bad/rec_header_only.csv"), "@bad/rec_header_only.csv:"},
+      {"rec_ragged", learn("@bad/rec_ragged.csv"), "@bad/rec_ragged.csv:3:"},
+      {"rec_not_number", learn("@bad/rec_not_number.csv"), "@bad/rec_not_number.csv:3:"},
+      {"rec_nan", learn("@bad/rec_nan.csv"), "@bad/rec_nan.csv:3:"},
+      {"rec_inf", learn("@bad/rec_inf.csv"), "@bad/rec_inf.csv:3:"},
+      {"rec_missing_column", learn("@bad/rec_missing_column.csv"), "cmd_omega_radps"},
+      {"rec_behavior_absent", learn("@bad/rec_no_wander.csv"), "wander"},
+      {"rec_behavior_twice", {"learn", "@bad/rec_good.csv", "--behaviors", "avoid,avoid"}, "avoid"},
+      {"joystick_axis_out_of_range", drive_arg("--joystick", "@bad/joystick_axis_out_of_range.csv"), "@bad/joystick_axis_out_of_range.csv:3:"},
+      {"joystick_nan", drive_arg("--joystick", "@bad/joystick_nan.csv"), "@bad/joystick_nan.csv:3:"},
+      // --- command-line arguments ------------------------------------------------------------------
+      {"cli_start_count", drive_arg("--start", "1,2"), "--start:"},
+      {"cli_start_word", drive_arg("--start", "a,b,c"), "--start:"},
+      {"cli_start_nan", drive_arg("--start", "nan,0,0"), "--start:"},
+      {"cli_start_inf", drive_arg("--start", "0,inf,0"), "--start:"},
+      {"cli_start_trailing_comma", drive_arg("--start", "0,0,0,"), "--start:"},
+      {"cli_start_outside_world", drive_arg("--start", "1000,0,0"), "--start: the start is outside"},
+      {"cli_cmd_count", drive_arg("--cmd", "0.2,0,1"), "--cmd:"},
+      {"cli_cmd_nan", drive_arg("--cmd", "nan,0"), "--cmd:"},
+      {"cli_duration_negative", drive_arg("--duration", "-1"), "--duration"},
+      {"cli_duration_nan", drive_arg("--duration", "nan"), "--duration"},
+      {"cli_duration_inf", drive_arg("--duration", "inf"), "--duration"},
+      {"cli_duration_word", drive_arg("--duration", "long"), "--duration"},
+      {"cli_goal_radius_negative", drive_ok({"--goal", "3,0,-1"}), "--goal:"},
+      {"cli_goal_outside_world", drive_ok({"--goal", "0,500,1"}), "--goal:"},
+      {"cli_weights_negative", drive_arg("--weights", "avoid=-1"), "--weights:"},
+      {"cli_weights_unknown", drive_arg("--weights", "avoid=1,flee=2"), "flee"},
+      {"cli_weights_nan", drive_arg("--weights", "avoid=nan"), "--weights:"},
+      {"cli_weights_twice", drive_arg("--weights", "avoid=1,avoid=2"), "--weights:"},
+      {"cli_no_command_source", {"drive", "@bad/good_small.sdf", "--start", "0,0,0"}, "--weights"},
+      {"cli_two_command_sources", drive_ok({"--weights", "avoid=1"}), "--weights"},
+      {"cli_seed_negative", drive_ok({"--seed", "-3"}), "--seed"},
+      {"cli_seed_word", drive_ok({"--seed", "abc"}), "--seed"},
+      {"cli_out_not_empty", drive_ok({"--out", "out"}), "--out: out is not empty", true},
+      {"cli_unknown_option", drive_ok({"--sped", "3"}), "--sped"},
+      {"cli_unknown_command", {"fly", "@bad/good_small.sdf"}, "A subcommand is required"},
+      {"cli_learn_method", learn("@bad/rec_good.csv", {"--method", "magic"}), "--method"},
+      {"cli_learn_one_behavior", {"learn", "@bad/rec_good.csv", "--behaviors", "avoid"}, "--behaviors"},
+      {"cli_learn_outlier_bound_nan", learn("@bad/rec_good.csv", {"--outlier-bound", "nan"}), "--outlier-bound"},
+      {"cli_learn_outlier_bound_negative", learn("@bad/rec_good.csv", {"--outlier-bound", "-2"}), "--outlier-bound"},
+      {"cli_learn_bootstrap_negative", learn("@bad/rec_good.csv", {"--bootstrap", "-5"}), "--bootstrap"},
+      {"cli_world_widths_word", {"world", "corridors", "--widths", "1,wide", "--out", "w.sdf"}, "--widths"},
+      {"cli_world_widths_negative", {"world", "corridors", "--widths", "1,-0.5", "--out", "w.sdf"}, "width"},
+      {"cli_world_arena_size_negative", {"world", "arena", "--size", "-10", "--out", "w.sdf"}, "size"},
+      {"cli_world_arena_obstacles_negative", {"world", "arena", "--obstacles", "-4", "--out", "w.sdf"}, "obstacles"},
+      {"cli_seed_fraction", drive_ok({"--seed", "1.5"}), "--seed"},
+      {"cli_world_goal_id_64", {"world", "corridors", "--goal-id", "64", "--out", "w.sdf"}, "64"},
+  };
+  return c;
+}
+
+class BadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadInput, ExitsTwoWithOneLineNamingTheProblemAndWritesNothing) {
+  const BadCase& c = GetParam();
+  TempDir tmp;
+  const fs::path cwd = tmp.path() / "cwd", capture = tmp.path() / "capture";
+  fs::create_directories(cwd);
+  fs::create_directories(capture);
+  if (c.existing_out) {
+    fs::create_directories(cwd / "out");
+    std::ofstream(cwd / "out" / "keep.txt") << "an earlier run's file\n";
+  }
+  const std::vector<std::string> before = listing(cwd);
+
+  std::vector<std::string> args;
+  for (const auto& a : c.args) args.push_back(expand(a));
+  const Result r = run_fuselab(args, cwd, capture);
+
+  EXPECT_EQ(r.exit_code, 2) << "stderr: " << r.err;
+  ASSERT_FALSE(r.err.empty());
+  EXPECT_EQ(r.err.rfind("fuselab: ", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "not exactly one line: " << r.err;
+  EXPECT_EQ(r.err.back(), '\n');
+  const std::string expect = expand(c.expect);
+  EXPECT_NE(r.err.find(expect), std::string::npos) << "expected '" << expect << "' in: " << r.err;
+  EXPECT_EQ(r.err.find("terminate called"), std::string::npos);
+  EXPECT_EQ(listing(cwd), before) << "the failed run left files behind";
+  if (c.existing_out) {
+    EXPECT_EQ(slurp(cwd / "out" / "keep.txt"), "an earlier run's file\n");
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, BadInput, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<BadCase>& i) { return std::string(i.param.name); });
+
+TEST(BadInputTable, HasAtLeastFortyCasesWithUniqueNames) {
+  std::vector<std::string> names;
+  for (const auto& c : cases()) names.emplace_back(c.name);
+  EXPECT_GE(names.size(), 40u);
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(std::adjacent_find(names.begin(), names.end()), names.end());
+}
+
+
+// --- runs that fail: the numeric guards of Simulation::bookkeeping end the run with exit 1 ------------
+
+/// Reads the number after `key` ("x 1.25" → 1.25) in a guard's message; NaN when absent.
+double number_after(const std::string& text, const std::string& key) {
+  const std::size_t at = text.find(key);
+  if (at == std::string::npos) return std::nan("");
+  return std::strtod(text.c_str() + at + key.size(), nullptr);
+}
+
+struct GuardRun {
+  Result r;
+  std::vector<std::string> out_files;  ///< what the run left in its --out folder
+};
+
+GuardRun run_guarded(std::vector<std::string> args) {
+  TempDir tmp;
+  const fs::path cwd = tmp.path() / "cwd", capture = tmp.path() / "capture";
+  fs::create_directories(cwd);
+  fs::create_directories(capture);
+  for (auto& a : args) a = expand(a);
+  args.insert(args.end(), {"--out", "out"});
+  GuardRun g;
+  g.r = run_fuselab(args, cwd, capture);
+  if (fs::exists(cwd / "out")) g.out_files = listing(cwd / "out");
+  return g;
+}
+
+void expect_one_failure_line(const Result& r, const std::string& what) {
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.err.rfind("fuselab: run failed: " + what, 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+// good_small.sdf's only model is a 1 x 1 m box at (3, 0), so the world's bounds (its models' box grown
+// by 5 m) end at y = 0.5 + 5 = 5.5 m. Driving north at 1 m/s from the origin with the drive's 0.3 m/s²
+// ramp takes at least 3.33 s + (5.5 - 1.67 m) / 1 m/s = 7.17 s; the guard runs once per 0.1 s tick,
+// in which the robot moves at most 0.1 m.
+TEST(NumericGuards, RobotLeavingTheWorldEndsTheRunWhereItLeft) {
+  const GuardRun g = run_guarded({"drive", "@bad/good_small.sdf", "--start", "0,0,90", "--cmd", "1,0", "--duration", "30"});
+  expect_one_failure_line(g.r, "the robot left the world");
+  const double t = number_after(g.r.err, "t = "), y = number_after(g.r.err, "y ");
+  EXPECT_GE(y, 5.5);
+  EXPECT_LE(y, 5.5 + 0.1 + 1e-9);
+  EXPECT_GE(t, 7.17 - 0.1);
+  EXPECT_LE(t, 8.0);
+  EXPECT_TRUE(g.out_files.empty()) << "a failed run left " << g.out_files.size() << " files";
+}
+
+// ramp10.sdf: a 10° ramp whose top face meets the ground at x = 1.013 m. With the tip guard at 5° the
+// run ends when the robot climbs onto it; at 20° the same 12 s drive climbs it and succeeds.
+TEST(NumericGuards, RobotTiltedPastTheTipAngleEndsTheRunAtTheRamp) {
+  const GuardRun g = run_guarded({"drive", "@bad/ramp10.sdf", "--start", "0,0,0", "--cmd", "0.3,0", "--duration", "12",
+                                  "--robot-config", "@bad/config_tip5.yaml"});
+  expect_one_failure_line(g.r, "the robot tipped over");
+  const double x = number_after(g.r.err, "(x ");
+  EXPECT_GE(x, 1.013 - 0.3) << g.r.err;  // the robot frame is at the axle: the wheels reach the ramp first
+  EXPECT_LE(x, 1.013 + 0.6) << g.r.err;
+  EXPECT_TRUE(g.out_files.empty());
+
+  const GuardRun ok = run_guarded({"drive", "@bad/ramp10.sdf", "--start", "0,0,0", "--cmd", "0.3,0", "--duration", "12",
+                                   "--robot-config", "@bad/config_tip20.yaml"});
+  EXPECT_EQ(ok.r.exit_code, 0) << ok.r.err;
+  EXPECT_EQ(ok.out_files, (std::vector<std::string>{"outcome.json", "trajectory.csv", "trajectory.json"}));
+}
+
+// The NaN/Inf guard (physics blew up) cannot be reached through valid inputs: every loader rejects
+// non-finite numbers (see the table above), so it is left to the sim module's own tests.
+
+}  // namespace

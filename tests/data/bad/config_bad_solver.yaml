@@ -1,0 +1,3 @@
+# bad: an unknown solver name
+physics:
+  solver: magic

@@ -1,0 +1,3 @@
+# bad: NaN for a number
+drive:
+  max_v_mps: .nan

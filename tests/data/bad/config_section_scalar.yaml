@@ -1,0 +1,2 @@
+# bad: a section that should be a mapping is a number
+physics: 3

@@ -1,0 +1,2 @@
+# bad: the robot URDF named here does not exist
+urdf: models/no_such_robot.urdf

@@ -1,0 +1,3 @@
+# bad: a word where a number belongs
+physics:
+  dt_s: fast

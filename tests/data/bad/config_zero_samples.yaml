@@ -1,0 +1,4 @@
+# bad: a laser with no samples
+sensors:
+  laser:
+    samples: 0
