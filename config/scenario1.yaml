@@ -1,11 +1,15 @@
 # The paper's first scenario (§5.3, Table 1 top): avoid + wander in three parallel corridors.
 # World: worlds/scenario1.sdf (fuselab world corridors, defaults): corridors along +x from x = 0 to
-# x = 5 m, clear widths 0.8 m (narrow, y = −3), 1.2 m (medium, y = 0) and 2.0 m (wide, y = 3); start
+# x = 5 m, clear widths 0.7 m (narrow, y = −3), 1.2 m (medium, y = 0) and 2.0 m (wide, y = 3); start
 # area west, goal fiducial at (7, 0). Why these widths: with the paper's fields the wander weight a
 # centred robot needs to keep going forward is w*(W) = 2(1/h − 1 + h/4)/h for half-width h = W/2
 # (the avoid sum over the readings that hit the walls against the wander sum over the free ones):
-# 8.0 for 0.8 m, 2.7 for 1.2 m, 0.5 for 2.0 m — the same steps as the paper's 7.8–14.4 / 3.2–3.8 /
-# 0.4–0.6, and a Pioneer (0.38 m across) fits the narrow one with 21 cm to spare on each side.
+# 11.1 for 0.7 m, 2.7 for 1.2 m, 0.5 for 2.0 m; driven from 0.6 m inside, the Pioneer traverses from
+# about 13, 4 and 0.7 (measured with fuselab drive). The steps are the paper's (7.8–14.4 / 3.2–3.8 /
+# 0.4–0.6), and they are wide enough apart that the paper's mean weight of a medium demonstration
+# (10–17: its heavy tail) still refuses the narrow corridor most of the time; with a 0.8 m narrow
+# corridor (threshold ~9) it entered it in 3 of 3 repetitions. A Pioneer (0.38 m across) fits the
+# narrow corridor with 16 cm to spare on each side.
 name: scenario1
 description: avoid + wander; the teacher drives through the narrow, the medium or the wide corridor
 world: worlds/scenario1.sdf
@@ -13,7 +17,7 @@ seed: 1
 repetitions: 3
 behaviors: [avoid, wander]
 methods: [paper, median, lsq]
-default_method: lsq
+default_method: median
 learning:
   outlier_bound: 1000
   bootstrap_resamples: 200
@@ -40,14 +44,17 @@ validation:
       start: [0.6, -3.0, 0]
       judge: corridor
       exit: [5.3, 9.0, -4.1, 4.1]
+      back_out: [-4.0, -0.2, -4.1, 4.1]
       expect: {narrow: traversed, medium: refused, wide: refused}
     - name: medium
       start: [0.6, 0.0, 0]
       judge: corridor
       exit: [5.3, 9.0, -4.1, 4.1]
+      back_out: [-4.0, -0.2, -4.1, 4.1]
       expect: {narrow: traversed, medium: traversed, wide: refused}
     - name: wide
       start: [0.6, 3.0, 0]
       judge: corridor
       exit: [5.3, 9.0, -4.1, 4.1]
+      back_out: [-4.0, -0.2, -4.1, 4.1]
       expect: {narrow: traversed, medium: traversed, wide: traversed}

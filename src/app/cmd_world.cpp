@@ -35,7 +35,7 @@ void register_world(CLI::App& app, Action& action) {
   static ArenaOptions ao;
 
   CLI::App* c = w->add_subcommand("corridors", "parallel corridors along +x from a start area to a goal (scenario 1)");
-  c->add_option("--widths", widths, "clear widths, wall face to wall face, south to north (m), default 0.8,1.2,2.0");
+  c->add_option("--widths", widths, "clear widths, wall face to wall face, south to north (m), default 0.7,1.2,2.0");
   c->add_option("--length", co.length_m, "corridor length (m)");
   c->add_option("--spacing", co.spacing_m, "distance between corridor centre lines (m)");
   c->add_option("--start-depth", co.start_depth_m, "depth of the start area west of the corridors (m)");

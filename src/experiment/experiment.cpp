@@ -197,6 +197,13 @@ Experiment load_experiment(const std::string& path) {
           const auto x = numbers(s, "exit", 4, true);
           if (!(x[0] < x[1] && x[2] < x[3])) throw s.error("exit", "expected [x_min, x_max, y_min, y_max] with min < max");
           vs.exit = {x[0], x[1], x[2], x[3]};
+          if (s.has("back_out")) {
+            const auto b = numbers(s, "back_out", 4, true);
+            if (!(b[0] < b[1] && b[2] < b[3])) throw s.error("back_out", "expected [x_min, x_max, y_min, y_max] with min < max");
+            vs.back_out = {b[0], b[1], b[2], b[3]};
+          } else {
+            s.node("back_out");
+          }
         } else if (judge == "goal") {
           vs.judge = Judge::kGoal;
           const auto g = numbers(s, "goal", 3, true);

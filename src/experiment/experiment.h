@@ -34,6 +34,9 @@ struct ValidationStart {
   Pose2 start;
   Judge judge = Judge::kCorridor;
   std::array<double, 4> exit{0, 0, 0, 0};  ///< corridor: traversed once the robot is in [x_min, x_max] × [y_min, y_max]
+  /// corridor: refused as soon as the robot is back in this region (it backed or turned out of the
+  /// corridor's entrance); optional (x_min > x_max when absent)
+  std::array<double, 4> back_out{1, 0, 1, 0};
   std::array<double, 3> goal{0, 0, 0};     ///< goal: reached once within r of (x, y)
   std::vector<std::pair<std::string, std::string>> expect;  ///< demonstration name → expected outcome
   int line = 0;

@@ -129,11 +129,13 @@ ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart
     // traversed: the robot reached the exit region (the run ends there); refused: it did not
     // before the duration or a stall ended the run
     const auto& q = start.exit;
-    bool traversed = false;
-    while (!traversed && sim.end_reason() == EndReason::kRunning) {
+    const auto& b = start.back_out;
+    bool traversed = false, backed_out = false;
+    while (!traversed && !backed_out && sim.end_reason() == EndReason::kRunning) {
       sim.step();
       const Pose2 p = sim.pose();
       traversed = p.x >= q[0] && p.x <= q[1] && p.y >= q[2] && p.y <= q[3];
+      backed_out = p.x >= b[0] && p.x <= b[1] && p.y >= b[2] && p.y <= b[3];
     }
     v.observed = traversed ? "traversed" : "refused";
   } else {

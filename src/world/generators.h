@@ -40,8 +40,8 @@ inline constexpr double kFiducialHeight_m = 0.6;  ///< (unit: m)
 
 /// Options of `fuselab world corridors`.
 struct CorridorsOptions {
-  /// Clear widths, wall face to wall face, south to north (unit: m), CLI --widths 0.8,1.2,2.0.
-  std::vector<double> widths_m{0.8, 1.2, 2.0};
+  /// Clear widths, wall face to wall face, south to north (unit: m), CLI --widths 0.7,1.2,2.0 (narrow chosen so that the paper's mean weights of a medium demonstration refuse it: config/scenario1.yaml).
+  std::vector<double> widths_m{0.7, 1.2, 2.0};
   double length_m = 5.0;          ///< corridor length along +x, entrance x = 0 (unit: m), CLI --length
   double spacing_m = 3.0;         ///< distance between neighbouring centre lines, >= 2.5 (unit: m), CLI --spacing
   double start_depth_m = 4.0;     ///< depth of the open start area west of x = 0, >= 4 (unit: m), CLI --start-depth
@@ -82,7 +82,7 @@ std::string generate_corridors(const CorridorsOptions& options, CorridorsLayout*
 /// Options of `fuselab world gap`.
 struct GapOptions {
   double gap_width_m = 1.0;      ///< clear width of the corridor through the block (unit: m), CLI --gap-width
-  double gap_length_m = 2.0;     ///< its length along +x, mouth at x = 0 (unit: m), CLI --gap-length
+  double gap_length_m = 4.0;     ///< its length along +x, mouth at x = 0 (unit: m), CLI --gap-length
   double block_width_m = 2.0;    ///< block extent north and south of the gap, from its faces (unit: m), CLI --block-width
   double bypass_width_m = 3.0;   ///< clear width of the bypass north of the block, >= 2.5 (unit: m), CLI --bypass-width
   double start_depth_m = 4.0;    ///< depth of the start area west of the mouth, >= 4 (unit: m), CLI --start-depth

@@ -39,7 +39,7 @@ TEST(Corridors, DefaultLayoutNumbers) {
   const CorridorsLayout L = corridors_layout(CorridorsOptions{});
   ASSERT_EQ(L.corridors.size(), 3u);
   // Centre lines 3 m apart, centred on y = 0; widths narrow, medium, wide.
-  const double y[3] = {-3, 0, 3}, w[3] = {0.8, 1.2, 2.0};
+  const double y[3] = {-3, 0, 3}, w[3] = {0.7, 1.2, 2.0};
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(L.corridors[i].y_m, y[i]);
     EXPECT_EQ(L.corridors[i].width_m, w[i]);
@@ -116,7 +116,7 @@ TEST(Corridors, LayoutCommentNearTheTop) {
   const auto root = sdf.find("<sdf ");
   ASSERT_NE(comment, std::string::npos);
   EXPECT_LT(comment, root);
-  EXPECT_NE(sdf.find("corridor 0: y_m=-3 width_m=0.8 x_begin_m=0 x_end_m=5\n"), std::string::npos);
+  EXPECT_NE(sdf.find("corridor 0: y_m=-3 width_m=0.7 x_begin_m=0 x_end_m=5\n"), std::string::npos);
   EXPECT_NE(sdf.find("corridor 1: y_m=0 width_m=1.2 x_begin_m=0 x_end_m=5\n"), std::string::npos);
   EXPECT_NE(sdf.find("corridor 2: y_m=3 width_m=2 x_begin_m=0 x_end_m=5\n"), std::string::npos);
   EXPECT_NE(sdf.find("goal: x_m=7 y_m=0 fiducial_id=1"), std::string::npos);
@@ -146,7 +146,7 @@ TEST(Corridors, CustomWidthsAndNumbersRoundTrip) {
 TEST(Gap, DefaultLayoutNumbers) {
   const GapLayout L = gap_layout(GapOptions{});
   EXPECT_EQ(L.mouth_xy, Vec2(0, 0));
-  EXPECT_EQ(L.exit_xy, Vec2(2, 0));
+  EXPECT_EQ(L.exit_xy, Vec2(4, 0));
   EXPECT_EQ(L.gap_width_m, 1.0);
   // Block 2 m either side of the gap's faces at y = ±0.5; bypass 3 m north of it.
   EXPECT_EQ(L.block.y_min_m, -2.5);
@@ -156,12 +156,12 @@ TEST(Gap, DefaultLayoutNumbers) {
   EXPECT_EQ(L.interior.y_min_m, -2.5);  // closed to the south
   EXPECT_EQ(L.interior.y_max_m, 5.5);
   EXPECT_EQ(L.interior.x_min_m, -4.0);
-  EXPECT_EQ(L.interior.x_max_m, 6.0);
-  EXPECT_EQ(L.goal_xy, Vec2(4, 0));
+  EXPECT_EQ(L.interior.x_max_m, 8.0);
+  EXPECT_EQ(L.goal_xy, Vec2(6, 0));
   EXPECT_EQ(L.start_xy, Vec2(-2, 0));
   ASSERT_EQ(L.bypass_waypoints.size(), 2u);
   EXPECT_EQ(L.bypass_waypoints[0], Vec2(-1, 4));
-  EXPECT_EQ(L.bypass_waypoints[1], Vec2(3, 4));
+  EXPECT_EQ(L.bypass_waypoints[1], Vec2(5, 4));
   for (const auto& p : L.bypass_waypoints) EXPECT_FALSE(L.block.contains(p));
 }
 
@@ -175,7 +175,7 @@ TEST(Gap, GeneratedWorldReloadsToTheSameLayout) {
   EXPECT_NEAR((n.y0 + s.y1) / 2, L.mouth_xy.y, kTol);
   EXPECT_NEAR(s.x0, L.mouth_xy.x, kTol);
   EXPECT_NEAR(s.x1, L.exit_xy.x, kTol);
-  EXPECT_NEAR(n.x1 - n.x0, 2.0, kTol);
+  EXPECT_NEAR(n.x1 - n.x0, 4.0, kTol);
   // Bypass: clear between the block's north face and the north wall, at least 2.5 m.
   const Box2 north_wall = footprint(*m.at("wall_north"));
   EXPECT_NEAR(north_wall.y0 - n.y1, 3.0, kTol);
@@ -184,7 +184,7 @@ TEST(Gap, GeneratedWorldReloadsToTheSameLayout) {
   EXPECT_NEAR(footprint(*m.at("wall_south")).y1, s.y0, kTol);
   const int fi = w.find_fiducial(L.goal_fiducial_id);
   ASSERT_GE(fi, 0);
-  EXPECT_EQ(w.models[static_cast<std::size_t>(fi)].X_WM.translation(), Eigen::Vector3d(4, 0, 0.3));
+  EXPECT_EQ(w.models[static_cast<std::size_t>(fi)].X_WM.translation(), Eigen::Vector3d(6, 0, 0.3));
 }
 
 TEST(Arena, ObstaclesDoNotOverlapAndStayInside) {

@@ -115,14 +115,14 @@ TEST(World, GeneratedCorridorsMeasureTheirWidthsByRayCast) {
 TEST(World, GapAndBypassByRayCast) {
   GapLayout L;
   World w(parse_sdf_world(generate_gap(GapOptions{}, &L), "gap.sdf"));
-  // Through the gap on the axis to the fiducial at x = 4 (near face 3.9).
-  EXPECT_NEAR(ray(w, Eigen::Vector3d(-2, 0, 0.2), Eigen::Vector3d(10, 0, 0.2)), 5.9, kCylinderRayTol_m);
+  // Through the gap on the axis to the fiducial at x = 6 (near face 5.9).
+  EXPECT_NEAR(ray(w, Eigen::Vector3d(-2, 0, 0.2), Eigen::Vector3d(10, 0, 0.2)), 7.9, kCylinderRayTol_m);
   // Across the bypass: from the block's north face up to the north wall, 3 m.
   const Eigen::Vector3d b(1, L.bypass.y_min_m + 1e-3, 0.2);
   EXPECT_NEAR(ray(w, b, b + Eigen::Vector3d(0, 10, 0)), 3.0 - 1e-3, 1e-5);
-  // Along the bypass centre from the west waypoint: clear past the block to the east wall (x = 6).
+  // Along the bypass centre from the west waypoint: clear past the block to the east wall (x = 8).
   const Vec2 p = L.bypass_waypoints[0];
-  EXPECT_NEAR(ray(w, Eigen::Vector3d(p.x, p.y, 0.2), Eigen::Vector3d(20, p.y, 0.2)), 7.0, 1e-5);
+  EXPECT_NEAR(ray(w, Eigen::Vector3d(p.x, p.y, 0.2), Eigen::Vector3d(20, p.y, 0.2)), 9.0, 1e-5);
 }
 
 TEST(World, ArenaObstaclesAreOneCompoundThatRaysHit) {
