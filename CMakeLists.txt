@@ -65,14 +65,16 @@ function(fuselab_module name)
   set(FUSELAB_MODULES ${FUSELAB_MODULES} fuselab_${name} PARENT_SCOPE)
 endfunction()
 
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-  OUTPUT_VARIABLE FUSELAB_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT FUSELAB_COMMIT)
-  set(FUSELAB_COMMIT "unknown")
-endif()
+# The commit in every output's provenance: refreshed at every build, not only at configure time.
+add_custom_target(fuselab_commit_header
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/fuselab_commit.h
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/commit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/fuselab_commit.h
+  COMMENT "FuseLab commit")
 fuselab_module(core Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
+add_dependencies(fuselab_core fuselab_commit_header)
+target_include_directories(fuselab_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(fuselab_core PRIVATE
-  FUSELAB_COMMIT="${FUSELAB_COMMIT}"
   FUSELAB_SOURCE_DATA_DIR="${FUSELAB_SOURCE_DATA_DIR}"
   FUSELAB_INSTALL_DATA_DIR="${FUSELAB_INSTALL_DATA_DIR}"
   FUSELAB_VERSION="${PROJECT_VERSION}")

@@ -64,10 +64,9 @@ nlohmann::json provenance(const std::vector<std::string>& files, std::uint64_t s
     h.add(f);
     h.add(read_file(f));
   }
-  Hasher a;
-  a.add(cmd);
+  (void)cmd;  // how the outputs were asked for (--jobs, --out, --shard) does not change them
   return {{"fuselab_version", fuselab_version()}, {"commit", fuselab_commit()}, {"seed", seed},
-          {"inputs_hash", h.hex()}, {"arguments_hash", a.hex()}, {"inputs", files}};
+          {"inputs_hash", h.hex()}, {"inputs", files}};
 }
 
 void write_json(const std::string& path, const nlohmann::json& j) { write_file_atomic(path, j.dump(2) + "\n"); }

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "fuselab_commit.h"
 
 namespace fs = std::filesystem;
 
@@ -124,12 +125,6 @@ fs::path resolve_data_path(const std::string& path) {
 
 std::string fuselab_version() { return FUSELAB_VERSION; }
 
-std::string fuselab_commit() {
-#ifdef FUSELAB_COMMIT
-  return FUSELAB_COMMIT;
-#else
-  return "unknown";
-#endif
-}
+std::string fuselab_commit() { return FUSELAB_COMMIT; }
 
 }  // namespace fuselab

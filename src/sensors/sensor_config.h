@@ -26,8 +26,11 @@ struct LaserConfig {
   /// Plain per-ray btCollisionWorld::rayTest instead of the planar caster (for benchmarks and checks).
   bool use_bullet_raytest = false;
   /// The planar caster is used while the laser's z axis is within this of world up (unit: rad); beyond,
-  /// the whole scan is cast with Bullet along the tilted rays. Within it, rays are cast horizontally.
-  double planar_tilt_tolerance_rad = 0.002;
+  /// the whole scan is cast with Bullet along the tilted rays. Within it, rays are cast horizontally
+  /// (a laser on a level mount): the Pioneer pitches by a few tenths of a degree when it accelerates,
+  /// and at 0.002 rad 37 % of a run's scans went to Bullet's slower and less exact ray test (measured,
+  /// fuselab bench); at 1° a ray's height at 8 m moves by 14 cm and its range by 1.2 mm.
+  double planar_tilt_tolerance_rad = 0.017453292519943295;
 
   /// Throws InputError for zero samples, fov ≤ 0 or > 360°, range ≤ 0, negative σ, resolution < 0, rate ≤ 0.
   void validate(const std::string& file = "", int line = 0) const;
@@ -65,7 +68,7 @@ struct SonarConfig {
   /// YAML `critical_angle_deg`. 60° is a default, not a measured figure.
   double critical_angle_rad = deg_to_rad(60.0);
   /// See LaserConfig::planar_tilt_tolerance_rad (unit: rad).
-  double planar_tilt_tolerance_rad = 0.002;
+  double planar_tilt_tolerance_rad = 0.017453292519943295;
 
   void validate(const std::string& file = "", int line = 0) const;
   /// Keys: transducers, cone_deg, rays_per_cone, min_range_m, max_range_m, rate_hz, noise_sigma_m,
