@@ -55,6 +55,16 @@ camera:
   height: 240
   frame_rate_hz: 2
 
+identification:
+  mode: laser                # laser: the world's fiducial id; camera: the PTZ turns, zooms and reads the bands
+  match_radius_m: 0.3        # camera mode: a detection this close to an identified beacon takes its id
+  camera:
+    beacon_height_m: 0.45    # the three bands together (fuselab world: a 0.6 m beacon's bands)
+    beacon_center_z_m: 0.30
+    confirm_frames: 2        # consecutive frames that must agree
+    max_frames: 6
+    timeout_s: 6.0
+
 controller:
   v_fwd_mps: 0.3
   v_rev_mps: 0.15

@@ -95,6 +95,18 @@ RobotConfig load_robot_config(const std::string& path) {
     c.camera = PtzConfig::from_yaml(s);
     s.finish();
   }
+  {
+    YamlMap s(m.node("identification"), path, "identification");
+    std::string mode = "laser";
+    s.get("mode", mode);
+    if (mode != "laser" && mode != "camera") throw s.error("mode", "expected laser or camera, got '" + mode + "'");
+    c.identification.camera = mode == "camera";
+    s.get("match_radius_m", c.identification.match_radius_m, 1e-3, 10.0);
+    YamlMap cam(s.node("camera"), path, "identification.camera");
+    c.identification.camera_id = CameraIdConfig::from_yaml(cam);
+    cam.finish();
+    s.finish();
+  }
   c.controller = CommandMappingConfig::from_yaml(m.node("controller"), path, "controller");
   c.controller.validate(path, yaml_line(root));
   c.teleop = TeleopConfig::from_yaml(m.node("teleop"), path, "teleop");

@@ -10,6 +10,7 @@
 #include "demo/teleop.h"
 #include "robot/diff_drive.h"
 #include "robot/robot.h"
+#include "sensors/camera_id.h"
 #include "sensors/ptz_camera.h"
 #include "sensors/sensor_config.h"
 #include "world/world.h"
@@ -42,6 +43,16 @@ struct OutcomeConfig {
   double tip_angle_rad = 0.7853981633974483;  ///< the run fails when the robot tilts more than this (45°)
 };
 
+/// How fiducial ids are known (issue: Player's laservisualbarcode). `laser`: the world's id of the
+/// beacon the laser's bright patch lies on. `camera`: an id only once the PTZ camera has turned and
+/// zoomed onto the patch and read its colour bands from a rendered image; until then the detection
+/// has id −1 (attract ignores it). Identified beacons are remembered by their position.
+struct IdentificationConfig {
+  bool camera = false;           ///< YAML mode: laser | camera
+  double match_radius_m = 0.3;   ///< a detection within this of an identified beacon takes its id (unit: m)
+  CameraIdConfig camera_id;      ///< YAML camera: {...}
+};
+
 struct RobotConfig {
   std::string file;  ///< the YAML it came from
   std::string urdf = "models/pioneer3dx/pioneer3dx.urdf";  ///< resolved through data_dir() when relative
@@ -51,6 +62,7 @@ struct RobotConfig {
   MountConfig mounts;
   SensorsConfig sensors;
   PtzConfig camera;
+  IdentificationConfig identification;
   CommandMappingConfig controller;
   TeleopConfig teleop;
   OutcomeConfig outcome;

@@ -93,6 +93,23 @@ Simulation::Simulation(const WorldDesc& world, const RobotModel& robot, const Ro
     }
   }
   trajectory_.reserve(1024);
+
+  if (config_.identification.camera) {
+    pan_joint_ = robot.joint_index(config_.mounts.ptz_pan_joint);
+    tilt_joint_ = robot.joint_index(config_.mounts.ptz_tilt_joint);
+    if (pan_joint_ < 0 || tilt_joint_ < 0)
+      throw InputError(config_.file, 0, "identification: camera mode needs the PTZ joints '" + config_.mounts.ptz_pan_joint +
+                                            "' and '" + config_.mounts.ptz_tilt_joint + "' in the robot");
+    const RobotJoint& pj = robot.joints[static_cast<std::size_t>(pan_joint_)];
+    const RobotJoint& tj = robot.joints[static_cast<std::size_t>(tilt_joint_)];
+    PtzMount mount;
+    mount.X_RP = robot.X_root_link(pj.parent) * pj.X_PJ;
+    mount.X_PT = tj.X_PJ;
+    ptz_ = std::make_unique<PtzCamera>(config_.camera);
+    renderer_ = std::make_unique<Renderer>();
+    camera_id_ = std::make_unique<CameraIdentifier>(*ptz_, *renderer_, mount, config_.identification.camera_id);
+    camera_scene_ = scene_from_world(world);  // the camera sees the world; its own robot is behind it
+  }
 }
 
 Simulation::~Simulation() = default;
@@ -146,6 +163,7 @@ void Simulation::sense() {
     const Eigen::Isometry3d X_WL = robot_->link_pose(laser_link_);
     laser_->scan(X_WL, time_s_, perception_.laser);
     finder_->find(perception_.laser, X_WL, perception_.fiducials);
+    if (camera_id_) identify();
     next_laser_s_ += 1.0 / config_.sensors.laser.rate_hz;
     // clearance: laser hits against the footprint, in R
     const Pose2 X_WR = pose();
@@ -196,6 +214,7 @@ void Simulation::step() {
   // 1. sense
   sense();
   clock.lap(StepPhaseTimes::kSense);
+  if (camera_id_) update_camera();
   // 2. behave
   for (std::size_t i = 0; i < behaviors_.size(); ++i) vectors_[i] = behaviors_[i]->compute(perception_);
   clock.lap(StepPhaseTimes::kBehave);
@@ -231,6 +250,38 @@ void Simulation::step() {
   bookkeeping();
   clock.lap(StepPhaseTimes::kBookkeeping);
   if (time_phases_) ++phase_times_.steps;
+}
+
+void Simulation::identify() {
+  const Pose2 X_WR = pose();
+  for (FiducialDetection& det : perception_.fiducials) {
+    const Vec2 p_W = perception_.laser.origin_W.transform_point(Vec2::polar(det.bearing_rad, det.range_m));
+    int id = -1;
+    for (const Beacon& b : identified_)
+      if ((b.p_W - p_W).norm() <= config_.identification.match_radius_m) id = b.id;
+    det.id = id;
+    det.id_from_camera = id >= 0;
+    if (id < 0 && !pending_ && !camera_id_->busy()) {
+      // the identifier wants the patch in R
+      const Vec2 p_R = X_WR.inverse_transform_point(p_W);
+      FiducialDetection req = det;
+      req.bearing_rad = p_R.angle();
+      req.range_m = p_R.norm();
+      camera_id_->request(req);
+      pending_p_W_ = p_W;
+      pending_ = true;
+    }
+  }
+}
+
+void Simulation::update_camera() {
+  camera_id_->update(config_.physics.control_period_s, camera_scene_, robot_->root_pose());
+  for (const CameraIdResult& r : camera_id_->take_results()) {
+    if (r.confident && r.detection.id >= 0) identified_.push_back(Beacon{pending_p_W_, r.detection.id});
+    pending_ = false;
+  }
+  robot_->set_kinematic_position(pan_joint_, ptz_->pan_rad());
+  robot_->set_kinematic_position(tilt_joint_, ptz_->tilt_rad());
 }
 
 bool Simulation::in_contact() const {

@@ -28,6 +28,9 @@
 #include "learning/recording.h"
 #include "robot/diff_drive.h"
 #include "robot/robot.h"
+#include "render/renderer.h"
+#include "render/scene.h"
+#include "sensors/camera_id.h"
 #include "sensors/fiducial_finder.h"
 #include "sensors/laser.h"
 #include "sensors/sonar.h"
@@ -130,6 +133,10 @@ class Simulation {
   const RecordingWriter* recording() const { return recorder_.get(); }
   const JoystickLog* joystick_log() const { return joystick_log_.get(); }
   const OnlineLearner* learner() const { return learner_.get(); }
+  /// Camera mode: the PTZ state, the beacons identified so far, the last frame (null in laser mode).
+  const PtzCamera* ptz() const { return ptz_.get(); }
+  const CameraIdentifier* camera_identifier() const { return camera_id_.get(); }
+  std::size_t identified_beacons() const { return identified_.size(); }
   World& world() { return *world_; }
   Robot& robot() { return *robot_; }
   const RobotConfig& config() const { return config_; }
@@ -142,6 +149,8 @@ class Simulation {
   void bookkeeping();
   Pose2 planar(const Eigen::Isometry3d& X) const;
   bool in_contact() const;
+  void identify();         // camera mode: ids from the PTZ camera
+  void update_camera();    // camera mode: advance the look, remember what it read
 
   RobotConfig config_;
   std::unique_ptr<World> world_;
@@ -155,6 +164,19 @@ class Simulation {
   std::vector<Eigen::Isometry3d> X_W_sonar_;
   double next_laser_s_ = 0.0, next_sonar_s_ = 0.0;
   Perception perception_;
+  // camera identification mode
+  struct Beacon {
+    Vec2 p_W;
+    int id;
+  };
+  std::unique_ptr<PtzCamera> ptz_;
+  std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<CameraIdentifier> camera_id_;
+  std::vector<SceneItem> camera_scene_;
+  std::vector<Beacon> identified_;
+  Vec2 pending_p_W_;
+  bool pending_ = false;
+  int pan_joint_ = -1, tilt_joint_ = -1;
 
   std::vector<std::unique_ptr<Behavior>> behaviors_;
   std::vector<std::string> names_;

@@ -10,6 +10,7 @@
 #include <BulletDynamics/MLCPSolvers/btMLCPSolver.h>
 
 #include <algorithm>
+#include <mutex>
 #include <cmath>
 
 namespace fuselab {
@@ -46,12 +47,19 @@ double part_friction(const btCollisionObjectWrapper* w, int index) {
 // that deep, bSplit is all zeros and the second LCP's solution is x = 0: this skips it (and its copy
 // of A) and sets that zero solution directly. A bSplit with any non-zero entry goes to Bullet's own
 // two solves, so the result is the same either way (checked bit for bit by the drive and state-hash tests).
+// Bullet's btSolveDantzigLCP keeps its failure flag in a file-scope global (`s_error` in
+// btDantzigLCP.cpp): two worlds solving at once on two threads see each other's failures, fall back
+// to sequential impulses at random and lose determinism (measured: `--jobs 2` gave different weights
+// from run to run, `--jobs 1` never). Every Dantzig solve in the process therefore takes this lock.
+std::mutex g_dantzig_mutex;
+
 class MlcpSolver final : public btMLCPSolver {
  public:
   using btMLCPSolver::btMLCPSolver;
 
  protected:
   bool solveMLCP(const btContactSolverInfo& info) override {
+    std::lock_guard<std::mutex> lock(g_dantzig_mutex);
     if (m_A.rows() == 0 || !info.m_splitImpulse) return btMLCPSolver::solveMLCP(info);
     for (int i = 0; i < m_bSplit.rows(); ++i)
       if (m_bSplit[i] != btScalar(0)) return btMLCPSolver::solveMLCP(info);
