@@ -59,7 +59,7 @@ identification:
   mode: laser                # laser: the world's fiducial id; camera: the PTZ turns, zooms and reads the bands
   match_radius_m: 0.3        # camera mode: a detection this close to an identified beacon takes its id
   camera:
-    beacon_height_m: 0.45    # the three bands together (fuselab world: a 0.6 m beacon's bands)
+    beacon_height_m: 0.6     # the three bands together: a fuselab world beacon is 0.6 m tall, a third a band
     beacon_center_z_m: 0.30
     confirm_frames: 2        # consecutive frames that must agree
     max_frames: 6
