@@ -1,0 +1,241 @@
+// The paper end to end through the built binary (issue 7's "What must hold"), on a reduced run
+// (`fuselab paper --reps 1`): Table 1's order for the default method, its validation matrix and
+// success rate, identical results whatever --jobs is and whether the run is sharded and merged, the
+// --out/--force rule; and `fuselab scan` seeing the goal fiducial where the geometry puts it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../app/fuselab_process.h"
+
+namespace fuselab {
+namespace {
+
+using test::Result;
+using test::run_fuselab;
+using test::slurp;
+using test::TempDir;
+namespace fs = std::filesystem;
+
+const std::string kSource = FUSELAB_SOURCE_DIR;
+
+std::string describe(const Result& r) { return "exit " + std::to_string(r.exit_code) + ", stderr: " + r.err; }
+
+double mean(const nlohmann::json& a) {
+  double s = 0.0;
+  for (const auto& v : a) s += v.get<double>();
+  return a.empty() ? NAN : s / static_cast<double>(a.size());
+}
+
+/// validation.csv as rows of named cells.
+std::vector<std::map<std::string, std::string>> read_csv(const std::string& text) {
+  std::vector<std::map<std::string, std::string>> rows;
+  std::istringstream in(text);
+  std::string line;
+  std::vector<std::string> header;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream s(l);
+    while (std::getline(s, cell, ',')) cells.push_back(cell);
+    if (!l.empty() && l.back() == ',') cells.push_back("");
+    return cells;
+  };
+  if (!std::getline(in, line)) return rows;
+  header = split(line);
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const auto cells = split(line);
+    EXPECT_EQ(cells.size(), header.size()) << line;
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+nlohmann::json without_provenance(nlohmann::json j) {
+  j.erase("provenance");
+  return j;
+}
+
+/// One reduced paper run shared by the tests of this suite: `paper --reps 1 --jobs 2`.
+class Paper : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    tmp_ = new TempDir();
+    const Result r = run_fuselab({"paper", "--reps", "1", "--jobs", "2", "--out", out().string()}, tmp_->path(),
+                                 tmp_->path(), std::chrono::seconds(100));
+    exit_code_ = r.exit_code;
+    err_ = r.err;
+  }
+  static void TearDownTestSuite() {
+    delete tmp_;
+    tmp_ = nullptr;
+  }
+  void SetUp() override { ASSERT_EQ(exit_code_, 0) << err_; }
+  static fs::path out() { return tmp_->path() / "T1"; }
+  static nlohmann::json table1() { return nlohmann::json::parse(slurp(out() / "table1.json")); }
+
+  static TempDir* tmp_;
+  static int exit_code_;
+  static std::string err_;
+};
+TempDir* Paper::tmp_ = nullptr;
+int Paper::exit_code_ = -1;
+std::string Paper::err_;
+
+TEST_F(Paper, WritesEveryOutput) {
+  for (const char* f : {"table1.md", "table1.json", "validation.csv", "report.md"}) EXPECT_TRUE(fs::exists(out() / f)) << f;
+  // one recording per demonstration and repetition: 3 + 2
+  int recordings = 0;
+  for (const auto& e : fs::directory_iterator(out() / "recordings"))
+    if (e.path().extension() == ".csv") ++recordings;
+  EXPECT_GE(recordings, 5);
+}
+
+TEST_F(Paper, Table1OrderForTheDefaultMethod) {
+  const nlohmann::json t = table1();
+  const std::string m = t.at("default_method").get<std::string>();
+  ASSERT_TRUE(t.at("by_method").contains(m)) << m;
+  const nlohmann::json& w = t["by_method"][m];
+  const double narrow = mean(w["scenario1"]["narrow"]), medium = mean(w["scenario1"]["medium"]),
+               wide = mean(w["scenario1"]["wide"]);
+  const double traverse = mean(w["scenario2"]["traverse"]), avoid = mean(w["scenario2"]["avoid"]);
+  EXPECT_EQ(w["scenario1"]["narrow"].size(), 1u);  // --reps 1
+  EXPECT_GT(narrow, medium) << m;
+  EXPECT_GT(medium, wide) << m;
+  EXPECT_GT(wide, 0.0) << m;
+  EXPECT_GT(traverse, avoid) << m;
+  std::cerr << "[measured] " << m << ": wander narrow " << narrow << " medium " << medium << " wide " << wide
+            << "; attract traverse " << traverse << " avoid " << avoid << "\n";
+  // the top level is the paper's method, in the same shape
+  EXPECT_EQ(t["scenario1"], t["by_method"]["paper"]["scenario1"]);
+  EXPECT_EQ(t["scenario2"], t["by_method"]["paper"]["scenario2"]);
+  EXPECT_DOUBLE_EQ(t["corridor_width_m"]["narrow"].get<double>(), 0.7);
+  EXPECT_DOUBLE_EQ(t["corridor_width_m"]["medium"].get<double>(), 1.2);
+  EXPECT_DOUBLE_EQ(t["corridor_width_m"]["wide"].get<double>(), 2.0);
+}
+
+TEST_F(Paper, DefaultMethodValidationShowsThePapersPatternAndSucceeds) {
+  const std::string m = table1().at("default_method").get<std::string>();
+  const auto rows = read_csv(slurp(out() / "validation.csv"));
+  // the paper's 3×3 pattern: trained narrow traverses all; medium refuses narrow only; wide traverses wide only
+  const std::map<std::pair<std::string, std::string>, std::string> pattern = {
+      {{"narrow", "narrow"}, "traversed"}, {{"narrow", "medium"}, "traversed"}, {{"narrow", "wide"}, "traversed"},
+      {{"medium", "narrow"}, "refused"},   {{"medium", "medium"}, "traversed"}, {{"medium", "wide"}, "traversed"},
+      {{"wide", "narrow"}, "refused"},     {{"wide", "medium"}, "refused"},     {{"wide", "wide"}, "traversed"}};
+  int cells = 0, rows_m = 0, successes = 0;
+  for (const auto& r : rows) {
+    if (r.at("method") != m) continue;
+    if (!r.at("expected").empty()) {
+      ++rows_m;
+      successes += r.at("success") == "1";
+      EXPECT_EQ(r.at("success") == "1", r.at("expected") == r.at("observed")) << r.at("demo") << " from " << r.at("start");
+    }
+    if (r.at("scenario") != "scenario1") continue;
+    const auto it = pattern.find({r.at("demo"), r.at("start")});
+    ASSERT_NE(it, pattern.end()) << r.at("demo") << " " << r.at("start");
+    ++cells;
+    EXPECT_EQ(r.at("expected"), it->second) << "trained " << r.at("demo") << ", from " << r.at("start");
+    EXPECT_EQ(r.at("observed"), it->second) << "trained " << r.at("demo") << ", from " << r.at("start");
+  }
+  EXPECT_EQ(cells, 9);
+  EXPECT_EQ(rows_m, 9 + 4);  // scenario 1: 3 demos × 3 starts; scenario 2: 2 demos × 2 starts
+  EXPECT_GE(successes, 0.9 * rows_m) << successes << " of " << rows_m;
+  std::cerr << "[measured] " << m << ": " << successes << " of " << rows_m << " validation rows succeed\n";
+}
+
+TEST_F(Paper, OneJobGivesTheSameTable1BytesAsTwo) {
+  const Result r = run_fuselab({"paper", "--reps", "1", "--jobs", "1", "--out", (tmp_->path() / "J1").string()},
+                               tmp_->path(), tmp_->path(), std::chrono::seconds(100));
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_EQ(slurp(tmp_->path() / "J1" / "table1.json"), slurp(out() / "table1.json"));
+  EXPECT_EQ(slurp(tmp_->path() / "J1" / "validation.csv"), slurp(out() / "validation.csv"));
+}
+
+TEST_F(Paper, TwoShardsMergedEqualOneRun) {
+  const fs::path s1 = tmp_->path() / "S1", s2 = tmp_->path() / "S2", merged = tmp_->path() / "M";
+  for (const auto& [shard, dir] : {std::pair{"1/2", s1}, std::pair{"2/2", s2}}) {
+    const Result r = run_fuselab({"paper", "--reps", "1", "--jobs", "1", "--shard", shard, "--out", dir.string()},
+                                 tmp_->path(), tmp_->path(), std::chrono::seconds(100));
+    ASSERT_EQ(r.exit_code, 0) << shard << ": " << describe(r);
+  }
+  const Result r = run_fuselab({"merge", s1.string(), s2.string(), "--out", merged.string()}, tmp_->path(), tmp_->path());
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  const std::string a = slurp(merged / "table1.json"), b = slurp(out() / "table1.json");
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(without_provenance(nlohmann::json::parse(a)), without_provenance(nlohmann::json::parse(b)));
+  std::cerr << "[measured] merged table1.json byte-identical to the unsharded one: " << (a == b ? "yes" : "no") << "\n";
+  EXPECT_EQ(slurp(merged / "validation.csv"), slurp(out() / "validation.csv"));
+}
+
+TEST_F(Paper, AFullOutputFolderNeedsForce) {
+  const fs::path dir = tmp_->path() / "F";
+  const std::vector<std::string> args = {"paper", "--reps", "1", "--jobs", "2", "--no-snapshots", "--out", dir.string()};
+  const Result first = run_fuselab(args, tmp_->path(), tmp_->path(), std::chrono::seconds(100));
+  ASSERT_EQ(first.exit_code, 0) << describe(first);
+  const std::string table = slurp(dir / "table1.json");
+  const Result again = run_fuselab(args, tmp_->path(), tmp_->path(), std::chrono::seconds(100));
+  EXPECT_EQ(again.exit_code, 2) << describe(again);
+  // one line naming the folder, and the earlier outputs untouched
+  EXPECT_EQ(std::count(again.err.begin(), again.err.end(), '\n'), 1) << again.err;
+  EXPECT_EQ(again.err.rfind("fuselab: ", 0), 0u) << again.err;
+  EXPECT_EQ(slurp(dir / "table1.json"), table);
+  std::vector<std::string> forced = args;
+  forced.push_back("--force");
+  const Result f = run_fuselab(forced, tmp_->path(), tmp_->path(), std::chrono::seconds(100));
+  EXPECT_EQ(f.exit_code, 0) << describe(f);
+  EXPECT_EQ(slurp(dir / "table1.json"), table);  // the same inputs give the same results
+}
+
+TEST(Scan, SeesTheGoalFiducialStraightAheadAtItsGeometricRange) {
+  TempDir tmp;
+  const Result r = run_fuselab({"scan", kSource + "/worlds/scenario1.sdf", "--pose", "5.5,0,0", "--json"}, tmp.path(),
+                               tmp.path());
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  // the goal fiducial: a cylinder of radius 0.1 m centred at (7, 0) (worlds/scenario1.sdf); the
+  // laser's origin: 0.018 m ahead of base_link at x = 5.5 m, so the nearest point is 7 − 0.1 − 5.518 m
+  // straight ahead, and a ray at bearing θ meets the cylinder at D cos θ − √(r² − D² sin² θ)
+  const double r_m = 0.1, origin_x = 5.5 + 0.018, D = 7.0 - origin_x;
+  const double range = 7.0 - 0.1 - origin_x;
+  EXPECT_NEAR(j["laser"]["origin"]["x_m"].get<double>(), origin_x, 1e-4);
+  const nlohmann::json* goal = nullptr;
+  for (const auto& f : j["fiducials"])
+    if (f["id"].get<int>() == 1) goal = &f;
+  ASSERT_NE(goal, nullptr) << j["fiducials"].dump();
+  EXPECT_NEAR((*goal)["bearing_rad"].get<double>(), 0.0, 0.5 * 3.14159265358979323846 / 180.0);
+  // range_m is the mean of the bright readings: that mean from the reported bearings and the
+  // cylinder's geometry, against the reported one (laser noise σ 5 mm, 1 mm quantisation)
+  const auto& b = j["laser"]["bearing_rad"];
+  const auto& rg = j["laser"]["range_m"];
+  const auto& in = j["laser"]["intensity"];
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < in.size(); ++i)
+    if (in[i].get<double>() >= 1.0) {
+      const double th = b[i].get<double>();
+      const double s = D * std::sin(th);
+      ASSERT_LT(std::abs(s), r_m) << "a bright reading that misses the cylinder: bearing " << th;
+      const double expect = D * std::cos(th) - std::sqrt(r_m * r_m - s * s);
+      EXPECT_NEAR(rg[i].get<double>(), expect, 0.025) << "reading " << i;  // 5σ
+      sum += expect;
+      ++n;
+    }
+  // readings 1° apart within ±asin(r/D) = ±3.87°: 7 of them
+  EXPECT_EQ(n, 7);
+  ASSERT_GT(n, 0);
+  EXPECT_NEAR((*goal)["range_m"].get<double>(), sum / n, 0.01);
+  EXPECT_NEAR((*goal)["range_m"].get<double>(), range, 0.02);
+  std::cerr << "[measured] goal fiducial range " << (*goal)["range_m"].get<double>() << " m over " << n
+            << " bright readings; nearest surface at " << range << " m straight ahead\n";
+}
+
+}  // namespace
+}  // namespace fuselab
