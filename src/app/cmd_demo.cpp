@@ -39,12 +39,14 @@ void register_demo(CLI::App& app, Action& action) {
       const std::string dir = out.empty() ? default_out("demo") : out;
       prepare_output_dir(dir, force);
       set_stage("demonstrating");
-      const DemoResult r = run_demonstration(x, index, rep - 1, true);
+      const DemoResult r = run_demonstration(x, index, rep - 1, true, true);
       set_stage("writing the outputs");
       const auto prov = provenance(x.files, r.seed, command_line());
       write_file_atomic(dir + "/recording.csv", r.recording_csv);
       write_json(dir + "/recording.json", {{"provenance", prov}, {"behaviors", x.experiment.behaviors}});
       write_file_atomic(dir + "/joystick.csv", r.joystick_csv);
+      write_file_atomic(dir + "/perception.csv", r.perception_csv);
+      write_file_atomic(dir + "/perception.json", r.perception_json);
       write_json(dir + "/joystick.json", {{"provenance", prov}});
       // trajectory from the recording's pose columns is the same data; write it in the drive format too
       std::string traj = "t_s,x_m,y_m,yaw_rad,v_mps,omega_radps\n";

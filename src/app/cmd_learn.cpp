@@ -8,13 +8,17 @@
 #include "core/format.h"
 #include "learning/learn_result.h"
 #include "learning/recording.h"
+#include "sim/recompute.h"
+#include "core/yaml.h"
+#include <filesystem>
 
 namespace fuselab::app {
 
 void register_learn(CLI::App& app, Action& action) {
   CLI::App* c = app.add_subcommand("learn", "learn behavior weights from a recording (reference = first behavior)");
   static std::string recording, behaviors, method = "paper";
-  static bool json = false, per_record = false;
+  static bool json = false, per_record = false, recompute = false;
+  static std::string perception, behavior_config;
   static LearnerConfig cfg;
   c->add_option("recording", recording, "recording CSV of a demonstration")->required();
   c->add_option("--behaviors", behaviors, "behaviors, the reference first, e.g. avoid,wander")->required();
@@ -22,6 +26,9 @@ void register_learn(CLI::App& app, Action& action) {
   c->add_option("--outlier-bound", cfg.outlier_bound, "paper/median: per-record weights above this are dropped");
   c->add_option("--bootstrap", cfg.bootstrap_resamples, "bootstrap resamples for the spread (0: none)");
   c->add_flag("--json", json, "print JSON");
+  c->add_flag("--recompute", recompute, "rebuild the behavior vectors from the raw perception kept beside the recording");
+  c->add_option("--perception", perception, "with --recompute: the perception CSV (default: perception.csv beside the recording)");
+  c->add_option("--behavior-config", behavior_config, "with --recompute: YAML map of behavior name: settings (horizon_m, normalize ...)");
   c->add_flag("--per-record", per_record, "with --json: each record's weight and drop reason");
   c->callback([&action] {
     action = [] {
@@ -35,8 +42,20 @@ void register_learn(CLI::App& app, Action& action) {
       if (cfg.bootstrap_resamples < 0)
         throw InputError("--bootstrap", 0, "must be ≥ 0, got " + std::to_string(cfg.bootstrap_resamples));
       cfg.validate("--outlier-bound");
-      const Recording rec = read_recording(recording, names);
-      const LearnResult r = learn(m, names, rec.records, cfg);
+      LearnResult r;
+      if (recompute) {
+        const Recording rec = read_recording(recording, {});
+        const std::string pc =
+            !perception.empty() ? perception : (std::filesystem::path(recording).parent_path() / "perception.csv").string();
+        YAML::Node bc;
+        if (!behavior_config.empty()) bc = load_yaml_file(behavior_config);
+        r = learn(m, names, recompute_records(rec, pc, names, bc, behavior_config.empty() ? "--behaviors" : behavior_config), cfg);
+      } else {
+        if (!perception.empty() || !behavior_config.empty())
+          throw InputError(perception.empty() ? "--behavior-config" : "--perception", 0, "goes with --recompute");
+        const Recording rec = read_recording(recording, names);
+        r = learn(m, names, rec.records, cfg);
+      }
       if (json) {
         std::cout << learn_json(r, per_record).dump(2) << "\n";
       } else {

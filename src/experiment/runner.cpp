@@ -84,7 +84,7 @@ Renderer& thread_renderer() {
 
 }  // namespace
 
-DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, int rep, bool snapshot) {
+DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, int rep, bool snapshot, bool perception) {
   const Experiment& e = x.experiment;
   const Demonstration& d = e.demonstrations[demo_index];
   DemoResult r;
@@ -96,6 +96,7 @@ DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, 
   sim.command_joystick(std::make_unique<ScriptedTeacher>(d.route, d.teacher, x.robot_config.teleop,
                                                          x.robot_config.physics.control_period_s, r.seed ^ 0x7eac4e5ull));
   sim.enable_recording();
+  if (perception) sim.enable_perception_log();
   LearnerConfig lc = e.learning;
   lc.seed = r.seed;
   sim.enable_learning(lc);
@@ -105,6 +106,10 @@ DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, 
   r.outcome = sim.outcome();
   r.recording_csv = sim.recording()->text();
   r.joystick_csv = sim.joystick_log()->to_csv();
+  if (perception) {
+    r.perception_csv = sim.perception_csv();
+    r.perception_json = sim.perception_json().dump(1) + "\n";
+  }
   for (const auto& m : e.methods) r.learned.push_back(sim.learner()->finish(parse_method(m)));
   if (snapshot) {
     SimulationScene scene(x.world);

@@ -40,6 +40,8 @@ struct DemoResult {
   std::string joystick_csv;
   std::vector<LearnResult> learned;  ///< one per experiment method, in its order
   Image snapshot;                    ///< overhead view at the end (empty when snapshots are off)
+  std::string perception_csv;        ///< raw perception per tick (when asked for)
+  std::string perception_json;
 };
 
 struct ValidationResult {
@@ -71,7 +73,8 @@ struct RunOptions {
 std::uint64_t unit_seed(std::uint64_t experiment_seed, std::size_t demo_index, int rep);
 
 /// One demonstration: the scripted teacher drives, behaviors predict, the learner learns, all recorded.
-DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, int rep, bool snapshot);
+DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, int rep, bool snapshot,
+                             bool perception = false);
 /// One validation run of weights from `start`.
 ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart& start, const std::vector<double>& weights,
                                 std::uint64_t seed, bool snapshot);

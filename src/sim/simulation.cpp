@@ -238,6 +238,30 @@ void Simulation::step() {
                       extras_);
     joystick_log_->add(time_s_, axes_);
   }
+  if (perception_log_) {
+    const LaserScan& l = perception_.laser;
+    if (perception_csv_.empty()) {
+      perception_csv_ = "t_s";
+      for (std::size_t i = 0; i < l.size(); ++i) perception_csv_ += ",r" + std::to_string(i);
+      for (std::size_t i = 0; i < l.size(); ++i) perception_csv_ += ",i" + std::to_string(i);
+      for (std::size_t i = 0; i < perception_.sonar.range_m.size(); ++i) perception_csv_ += ",s" + std::to_string(i);
+      perception_csv_ += ",fiducials\n";
+    }
+    append_double(perception_csv_, time_s_);
+    for (double r : l.range_m) perception_csv_ += ',', append_double(perception_csv_, r);
+    for (double r : l.intensity) perception_csv_ += ',', append_double(perception_csv_, r);
+    for (double r : perception_.sonar.range_m) perception_csv_ += ',', append_double(perception_csv_, r);
+    perception_csv_ += ',';
+    for (std::size_t k = 0; k < perception_.fiducials.size(); ++k) {
+      const FiducialDetection& f = perception_.fiducials[k];
+      if (k) perception_csv_ += ';';
+      perception_csv_ += std::to_string(f.id) + ':';
+      append_double(perception_csv_, f.range_m);
+      perception_csv_ += ':';
+      append_double(perception_csv_, f.bearing_rad);
+    }
+    perception_csv_ += '\n';
+  }
   clock.lap(StepPhaseTimes::kRecord);
   // 6. actuate
   drive_->set_command(command_.v_mps, command_.omega_radps);
@@ -344,6 +368,15 @@ void Simulation::sense_now() {
   next_laser_s_ = next_sonar_s_ = time_s_;
   sense();
   for (std::size_t i = 0; i < behaviors_.size(); ++i) vectors_[i] = behaviors_[i]->compute(perception_);
+}
+
+nlohmann::json Simulation::perception_json() const {
+  nlohmann::json j;
+  j["laser"] = {{"bearing_rad", perception_.laser.bearing_rad}, {"max_range_m", perception_.laser.max_range_m}};
+  nlohmann::json mounts = nlohmann::json::array();
+  for (const Pose2& m : perception_.sonar.mount_R) mounts.push_back({m.x, m.y, m.yaw});
+  j["sonar"] = {{"mount_R", mounts}, {"max_range_m", perception_.sonar.max_range_m}};
+  return j;
 }
 
 EndReason Simulation::run() {

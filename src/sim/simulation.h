@@ -16,6 +16,7 @@
 /// Then the numeric guards (finite state, not tipped, inside the world) and the outcome bookkeeping
 /// (path length, contacts, clearance, stall, goal).
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -98,6 +99,13 @@ class Simulation {
   void command_controller();
   /// Records one row per tick (recording.csv and joystick.csv columns).
   void enable_recording();
+  /// Also keeps the raw perception of every tick (laser ranges and intensities, sonar, fiducials) for
+  /// `fuselab learn --recompute` (perception_csv(), perception_json()).
+  void enable_perception_log() { perception_log_ = true; }
+  /// perception.csv: t_s, r0..r{N-1} (m), i0..i{N-1}, s0..s{M-1} (m), fiducials ("id:range_m:bearing_rad;…").
+  const std::string& perception_csv() const { return perception_csv_; }
+  /// The scan geometry the CSV needs: laser bearings and max range, sonar mounts and max range.
+  nlohmann::json perception_json() const;
   /// Runs the online learner over the behaviors in their order (reference first).
   void enable_learning(const LearnerConfig& config);
   void set_goal(const Goal& goal) { goal_ = goal; }
@@ -194,6 +202,8 @@ class Simulation {
   std::unique_ptr<RecordingWriter> recorder_;
   std::unique_ptr<JoystickLog> joystick_log_;
   std::vector<TrajectorySample> trajectory_;
+  bool perception_log_ = false;
+  std::string perception_csv_;
   std::vector<double> extras_;
 
   std::optional<Goal> goal_;
