@@ -274,8 +274,13 @@ LearnResult learn_lsq(const std::vector<std::string>& names, const std::vector<R
       o.reason = DropReason::kAngleUnknown;
       continue;
     }
-    bool depends = false;
-    for (std::size_t k = 1; k < p.n; ++k) depends |= r.vectors_R[k].x != 0.0 || r.vectors_R[k].y != 0.0;
+    // The angle of f depends on the weights only if at least one non-reference vector is non-zero and,
+    // when the reference vector is zero, at least two are (one alone only scales f: for w > 0 its
+    // direction is the same whatever w is).
+    std::size_t nonzero = 0;
+    for (std::size_t k = 1; k < p.n; ++k) nonzero += (r.vectors_R[k].x != 0.0 || r.vectors_R[k].y != 0.0) ? 1 : 0;
+    const bool ref_zero = r.vectors_R[0].x == 0.0 && r.vectors_R[0].y == 0.0;
+    const bool depends = nonzero >= (ref_zero ? 2u : 1u);
     if (!depends) {
       o.reason = DropReason::kNoInformation;
       continue;
