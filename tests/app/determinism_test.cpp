@@ -55,4 +55,41 @@ TEST(Determinism, FixedCommandRunsAreByteIdentical) {
   EXPECT_EQ(a.outcome_json, b.outcome_json);
 }
 
+// A whole demonstration (scripted teacher with its noise seed, recording) and the learning on it: the
+// same experiment, demo and seed twice give byte-identical recording.csv, joystick.csv,
+// trajectory.csv and outcome.json, and `fuselab learn --json` on them prints the same weights.
+TEST(Determinism, DemonstrationAndLearningAreByteIdentical) {
+  struct Demo {
+    Result demo, learn;
+    std::string recording, joystick, trajectory, outcome;
+  };
+  auto run = [] {
+    TempDir tmp;
+    const fs::path cwd = tmp.path() / "cwd", capture = tmp.path() / "capture";
+    fs::create_directories(cwd);
+    fs::create_directories(capture);
+    Demo d;
+    d.demo = run_fuselab({"demo", FUSELAB_SOURCE_DIR "/config/scenario1.yaml", "--demo", "medium", "--rep", "2", "--seed", "5",
+                          "--out", "out"},
+                         cwd, capture);
+    d.recording = slurp(cwd / "out" / "recording.csv");
+    d.joystick = slurp(cwd / "out" / "joystick.csv");
+    d.trajectory = slurp(cwd / "out" / "trajectory.csv");
+    d.outcome = slurp(cwd / "out" / "outcome.json");
+    d.learn = run_fuselab({"learn", "out/recording.csv", "--behaviors", "avoid,wander", "--json"}, cwd, capture);
+    return d;
+  };
+  const Demo a = run(), b = run();
+  ASSERT_EQ(a.demo.exit_code, 0) << a.demo.err;
+  ASSERT_EQ(b.demo.exit_code, 0) << b.demo.err;
+  ASSERT_EQ(a.learn.exit_code, 0) << a.learn.err;
+  EXPECT_GT(std::count(a.recording.begin(), a.recording.end(), '\n'), 50);
+  EXPECT_EQ(a.recording, b.recording);
+  EXPECT_EQ(a.joystick, b.joystick);
+  EXPECT_EQ(a.trajectory, b.trajectory);
+  EXPECT_EQ(a.outcome, b.outcome);
+  EXPECT_NE(a.learn.out.find("\"weights\""), std::string::npos) << a.learn.out;
+  EXPECT_EQ(a.learn.out, b.learn.out);
+}
+
 }  // namespace
