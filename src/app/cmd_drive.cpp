@@ -10,13 +10,19 @@
 #include "core/files.h"
 #include "demo/live_joystick.h"
 #include "demo/timeline_source.h"
+#include "render/video_writer.h"
+#include "sim/scene_builder.h"
+#include "core/format.h"
+#include <cmath>
+#include <cstdio>
 
 namespace fuselab::app {
 
 void register_drive(CLI::App& app, Action& action) {
   CLI::App* c = app.add_subcommand("drive", "drive the robot headless: learned weights, a fixed command or a joystick");
   static std::string world, start, weights, cmd, joystick, goal, out;
-  static double duration = 60.0;
+  static double duration = 60.0, snapshot_every = 0.0;
+  static std::string video;
   static bool force = false;
   static RobotOptions ro;
   c->add_option("world", world, "SDF world")->required();
@@ -30,6 +36,8 @@ void register_drive(CLI::App& app, Action& action) {
   c->add_option("--duration", duration, "simulated seconds at most (default 60)");
   c->add_option("--out", out, "output folder (default runs/drive)");
   c->add_flag("--force", force, "replace the contents of a non-empty --out");
+  c->add_option("--snapshot-every", snapshot_every, "an overhead snapshot every S simulated seconds, and one at the end (DIR/snapshots/)");
+  c->add_option("--video", video, "also write the overhead frames (at the snapshot period, default 0.5 s) as an MP4 (needs ffmpeg)");
   ro.add_to(*c);
   c->callback([&action] {
     action = [] {
@@ -66,6 +74,10 @@ void register_drive(CLI::App& app, Action& action) {
           in.files.push_back(joystick);
         }
       }
+      if (snapshot_every < 0 || !std::isfinite(snapshot_every)) throw InputError("--snapshot-every", 0, "must be >= 0 s");
+      if (!video.empty() && snapshot_every == 0) snapshot_every = 0.5;
+      if (!video.empty() && !VideoWriter::ffmpeg_available())
+        throw InputError("--video", 0, "ffmpeg is not installed: install it (apt-get install ffmpeg) or drop --video");
       const std::string dir = out.empty() ? default_out("drive") : out;
       prepare_output_dir(dir, force);
 
@@ -82,7 +94,43 @@ void register_drive(CLI::App& app, Action& action) {
       if (g) sim.set_goal(*g);
       sim.set_duration(duration);
       set_stage("driving");
-      sim.run();
+      if (snapshot_every > 0) {
+        std::filesystem::create_directories(dir + "/snapshots");
+        Renderer renderer;
+        SimulationScene scene(in.world);
+        std::unique_ptr<VideoWriter> vw;
+        double next = 0.0;
+        auto shoot = [&] {
+          const Image img = overhead_snapshot_of(sim, scene, renderer, "t = " + format_double(sim.time_s()) + " s");
+          char name[64];
+          std::snprintf(name, sizeof name, "/snapshots/t%08.2f.png", sim.time_s());
+          write_png(dir + name, img);
+          if (!video.empty()) {
+            if (!vw) vw = std::make_unique<VideoWriter>(video, img.width - img.width % 2, img.height - img.height % 2, 1.0 / snapshot_every);
+            Image even = img;
+            if (img.width % 2 || img.height % 2) {
+              even.width = img.width - img.width % 2;
+              even.height = img.height - img.height % 2;
+              even.rgb.resize(static_cast<std::size_t>(even.width) * even.height * 3);
+              for (int y = 0; y < even.height; ++y)
+                std::copy_n(img.rgb.begin() + static_cast<std::ptrdiff_t>(y) * img.width * 3, even.width * 3,
+                            even.rgb.begin() + static_cast<std::ptrdiff_t>(y) * even.width * 3);
+            }
+            vw->write(even);
+          }
+        };
+        while (sim.end_reason() == EndReason::kRunning) {
+          if (sim.time_s() + 1e-9 >= next) {
+            shoot();
+            next += snapshot_every;
+          }
+          sim.step();
+        }
+        shoot();
+        if (vw) vw->close();
+      } else {
+        sim.run();
+      }
       set_stage("writing the outputs");
       const auto prov = provenance(in.files, ro.seed, command_line());
       write_file_atomic(dir + "/trajectory.csv", trajectory_csv(sim.trajectory()));
