@@ -37,6 +37,25 @@ Robot::Robot(World& world, const RobotModel& model, const RobotBuildOptions& opt
     if (j < 0) throw InputError(model_.file, 0, "kinematic joint '" + name + "' is not a joint of the robot");
     kinematic_[static_cast<std::size_t>(j)] = 1;
   }
+  // A kinematic joint moves only the links that ride on its child without further simulated joints:
+  // a body below it would keep the joint frames of the zero position.
+  for (std::size_t ji = 0; ji < nj; ++ji) {
+    if (!kinematic_[ji]) continue;
+    std::vector<int> stack{model_.joints[ji].child};
+    while (!stack.empty()) {
+      const int l = stack.back();
+      stack.pop_back();
+      for (std::size_t k = 0; k < nj; ++k) {
+        const RobotJoint& jk = model_.joints[k];
+        if (jk.parent != l) continue;
+        if (jk.type != JointType::kFixed && !kinematic_[k])
+          throw InputError(model_.file, jk.line, "kinematic joint '" + model_.joints[ji].name + "' has the simulated joint '" +
+                                                     jk.name + "' below it: make it kinematic too, or '" +
+                                                     model_.joints[ji].name + "' simulated");
+        stack.push_back(jk.child);
+      }
+    }
+  }
   // Group links: a child joins its parent's body across fixed and kinematic joints, and also when it
   // has no mass and no geometry of its own (a frame like a sensor mount).
   link_group_root_.assign(nl, -1);
@@ -180,7 +199,8 @@ Robot::Robot(World& world, const RobotModel& model, const RobotBuildOptions& opt
       Eigen::Isometry3d A = X_Cb_J, B = X_Pb_J;
       A.linear() = A.linear() * rotation_x_to(j.axis);
       B.linear() = B.linear() * rotation_x_to(j.axis);
-      auto s = std::make_unique<btSliderConstraint>(*child, *parent, to_bt(A), to_bt(B), true);
+      // A = parent, B = child: the slider's position is B's along A's x axis, the URDF's sign
+      auto s = std::make_unique<btSliderConstraint>(*parent, *child, to_bt(B), to_bt(A), true);
       s->setLowerLinLimit(btScalar(j.lower));
       s->setUpperLinLimit(btScalar(j.upper));
       s->setLowerAngLimit(0);
