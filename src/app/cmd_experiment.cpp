@@ -1,7 +1,13 @@
 // fuselab paper [--out DIR] [--jobs N] [--reps N] [--shard I/N] [--force]
 // fuselab run EXPERIMENT.yaml [--out DIR] [--jobs N] [--seed S] [--shard I/N] [--force]
 // fuselab merge DIR... --out DIR
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -21,6 +27,7 @@
 namespace fs = std::filesystem;
 
 namespace fuselab::app {
+
 namespace {
 
 struct Common {
@@ -76,21 +83,67 @@ void run_into(const std::string& dir, std::vector<LoadedExperiment>& xs, const C
     o.shard_count = sn;
     o.progress = true;
     set_stage(("running " + x.experiment.name).c_str());
-    const auto units = run_experiment(x, o);
-    set_stage("writing the outputs");
-    for (const auto& u : units) {
-      const std::string stem = x.experiment.name + "_" + u.demo.demo + "_rep" + std::to_string(u.demo.rep + 1);
-      write_json(dir + "/units/" + stem + ".json", unit_json(x.experiment.name, u));
-      write_file_atomic(dir + "/recordings/" + stem + ".csv", u.demo.recording_csv);
-      write_json(dir + "/recordings/" + stem + ".json",
-                 {{"provenance", provenance(x.files, u.demo.seed, command_line())}, {"behaviors", x.experiment.behaviors}});
-      write_file_atomic(dir + "/recordings/" + stem + "_joystick.csv", u.demo.joystick_csv);
-      if (!c.no_snapshots) {
-        write_png(dir + "/snapshots/" + stem + "_demo.png", u.demo.snapshot);
-        for (const auto& v : u.validations)
-          write_png(dir + "/snapshots/" + stem + "_" + v.method + "_from_" + v.start + ".png", v.snapshot);
+    auto write_units = [&](const std::vector<UnitResult>& units) {
+      for (const auto& u : units) {
+        const std::string stem = x.experiment.name + "_" + u.demo.demo + "_rep" + std::to_string(u.demo.rep + 1);
+        write_json(dir + "/units/" + stem + ".json", unit_json(x.experiment.name, u));
+        write_file_atomic(dir + "/recordings/" + stem + ".csv", u.demo.recording_csv);
+        write_json(dir + "/recordings/" + stem + ".json",
+                   {{"provenance", provenance(x.files, u.demo.seed, command_line())}, {"behaviors", x.experiment.behaviors}});
+        write_file_atomic(dir + "/recordings/" + stem + "_joystick.csv", u.demo.joystick_csv);
+        if (!c.no_snapshots) {
+          write_png(dir + "/snapshots/" + stem + "_demo.png", u.demo.snapshot);
+          for (const auto& v : u.validations)
+            write_png(dir + "/snapshots/" + stem + "_" + v.method + "_from_" + v.start + ".png", v.snapshot);
+        }
       }
+    };
+    if (o.jobs <= 1) {
+      write_units(run_experiment(x, o));
+      continue;
     }
+    // Several jobs run as worker processes, not threads: Bullet keeps solver state in globals (the
+    // Dantzig LCP's failure flag), which threads would have to share behind a lock. Each worker runs
+    // every jobs-th unit and writes that unit's files itself; the files are the same whoever writes them.
+    std::fflush(nullptr);
+    std::vector<pid_t> workers;
+    for (int k = 0; k < o.jobs; ++k) {
+      const pid_t pid = ::fork();
+      if (pid < 0) throw RunError(std::string("cannot start a worker process: ") + std::strerror(errno));
+      if (pid == 0) {
+        clear_workers();  // a worker has none of its own
+        set_worker_process();
+        int code = 0;
+        try {
+          RunOptions w = o;
+          w.jobs = 1;
+          w.worker_index = k;
+          w.worker_count = o.jobs;
+          w.progress = k == 0;  // one worker reports progress (its own share)
+          write_units(run_experiment(x, w));
+        } catch (const InputError& e) {
+          std::fprintf(stderr, "fuselab: %s\n", e.what());
+          code = 2;
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "fuselab: run failed: %s\n", e.what());
+          code = 1;
+        }
+        std::fflush(nullptr);
+        ::_exit(code);
+      }
+      workers.push_back(pid);
+      add_worker(pid);
+    }
+    int failed = 0;
+    for (pid_t pid : workers) {
+      int status = 0;
+      while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
+      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+      if (code != 0 && failed == 0) failed = code;
+    }
+    clear_workers();
+    if (failed != 0) throw WorkerFailed{failed};
   }
   manifest["provenance"] = provenance(files, seed, command_line());
   write_json(dir + "/manifest.json", manifest);

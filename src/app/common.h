@@ -56,6 +56,17 @@ nlohmann::json outcome_json(const Outcome& o);
 /// The default output folder runs/<command> when --out is not given.
 std::string default_out(const std::string& command);
 
+/// A worker process failed; it has printed its own one-line message: exit with its code.
+struct WorkerFailed {
+  int code;
+};
+
+/// Worker processes that a signal to this process must also stop (SIGINT/SIGTERM are passed on).
+void add_worker(int pid);
+void clear_workers();
+/// This process is a worker: on a signal it removes its temporaries and exits silently.
+void set_worker_process();
+
 /// Marks where a run is, for the message printed on SIGINT/SIGTERM.
 void set_stage(const char* stage);
 

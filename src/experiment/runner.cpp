@@ -183,6 +183,12 @@ std::vector<UnitResult> run_experiment(const LoadedExperiment& x, const RunOptio
       const std::size_t index = d * static_cast<std::size_t>(e.repetitions) + static_cast<std::size_t>(r);
       if (static_cast<int>(index % static_cast<std::size_t>(o.shard_count)) == o.shard_index) units.emplace_back(d, r);
     }
+  if (o.worker_count > 1) {
+    std::vector<std::pair<std::size_t, int>> mine;
+    for (std::size_t i = 0; i < units.size(); ++i)
+      if (static_cast<int>(i % static_cast<std::size_t>(o.worker_count)) == o.worker_index) mine.push_back(units[i]);
+    units.swap(mine);
+  }
   std::vector<UnitResult> results(units.size());
   std::vector<std::exception_ptr> errors(units.size());
   std::atomic<std::size_t> next{0}, done{0};
