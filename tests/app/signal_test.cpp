@@ -58,7 +58,10 @@ TEST(Signals, AtAnyMomentEveryFileLeftIsWhole) {
     std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
     p.send(SIGTERM);
     const Result r = p.wait(60s);
-    EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 128 + SIGTERM) << delay_ms << " ms: " << r.exit_code << " " << r.err;
+    // Done, stopped by its handler, or (on a slow machine) killed before main() installed the handler,
+    // when nothing can have been written yet.
+    EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 128 + SIGTERM || r.signal == SIGTERM)
+        << delay_ms << " ms: " << r.exit_code << " " << r.err;
     if (!fs::exists(cwd / "out")) continue;
     for (const auto& f : listing(cwd / "out")) {
       EXPECT_EQ(f.find(".tmp"), std::string::npos) << delay_ms << " ms: a temporary was left: " << f;
