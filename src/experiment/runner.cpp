@@ -49,6 +49,28 @@ LoadedExperiment load_experiment_inputs(const std::string& path, const std::stri
       if (!b.contains_xy(w.x, w.y))
         throw InputError(path, d.line, "demonstration '" + d.name + "': a waypoint is outside the world's walls");
   }
+  // a route through a wall: every leg of every route, at the robot's body height, against the world
+  {
+    World w(x.world, x.robot_config.physics.world);
+    for (const auto& d : x.experiment.demonstrations) {
+      Vec2 from = d.start.position();
+      for (const auto& to : d.route.waypoints_W) {
+        const btVector3 a(btScalar(from.x), btScalar(from.y), btScalar(0.15)), b(btScalar(to.x), btScalar(to.y), btScalar(0.15));
+        btCollisionWorld::ClosestRayResultCallback hit(a, b);
+        hit.m_collisionFilterGroup = kGroupRobot;
+        hit.m_collisionFilterMask = kRayMask;
+        w.bullet().rayTest(a, b, hit);
+        if (hit.hasHit()) {
+          const SurfaceInfo& s = World::surface(hit.m_collisionObject, -1);
+          const std::string what = s.model_index >= 0 ? "'" + x.world.models[static_cast<std::size_t>(s.model_index)].name + "'" : "an obstacle";
+          throw InputError(path, d.line, "demonstration '" + d.name + "': the route from (" + format_double(from.x) + ", " +
+                                             format_double(from.y) + ") to (" + format_double(to.x) + ", " + format_double(to.y) +
+                                             ") goes through " + what);
+        }
+        from = to;
+      }
+    }
+  }
   const Aabb bv = x.validation_world.bounds(0.0);
   for (const auto& s : x.experiment.validation)
     if (!bv.contains_xy(s.start.x, s.start.y))
