@@ -1,9 +1,10 @@
+#include "core/error.h"
+#include "core/yaml.h"
 #include "behaviors/attract.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "behaviors/yaml_get.h"
 
 namespace fuselab {
 
@@ -11,13 +12,13 @@ AttractConfig AttractConfig::from_yaml(const YAML::Node& node, const std::string
   AttractConfig c;
   YamlMap m(node, file, where);
   std::vector<double> ids;
-  yaml_get(m, "goal_ids", ids);
+  m.get("goal_ids", ids);
   for (double v : ids) {
     if (v != std::floor(v) || v < 0.0 || v > 63.0)
       throw m.error("goal_ids", "ids must be whole numbers from 0 to 63");
     c.goal_ids.push_back(static_cast<int>(v));
   }
-  yaml_get(m, "magnitude", c.magnitude, 0.0, 1e12);
+  m.get("magnitude", c.magnitude, 0.0, 1e12);
   m.finish();
   c.validate(file, m.line());
   return c;

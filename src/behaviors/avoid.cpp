@@ -1,19 +1,20 @@
+#include "core/error.h"
+#include "core/yaml.h"
 #include "behaviors/avoid.h"
 
 #include <cassert>
 #include <cmath>
 
-#include "behaviors/yaml_get.h"
 
 namespace fuselab {
 
 AvoidConfig AvoidConfig::from_yaml(const YAML::Node& node, const std::string& file, const std::string& where) {
   AvoidConfig c;
   YamlMap m(node, file, where);
-  yaml_get(m, "horizon_m", c.horizon_m, 0.0, 1e6);
-  yaml_get(m, "gain", c.gain, 0.0, 1e12);
-  yaml_get(m, "min_range_m", c.min_range_m, 0.0, 1e6);
-  yaml_get(m, "normalize", c.normalize);
+  m.get("horizon_m", c.horizon_m, 0.0, 1e6);
+  m.get("gain", c.gain, 0.0, 1e12);
+  m.get("min_range_m", c.min_range_m, 0.0, 1e6);
+  m.get("normalize", c.normalize);
   m.finish();
   c.validate(file, m.line());
   return c;

@@ -1,3 +1,5 @@
+#include "core/error.h"
+#include "core/yaml.h"
 #include "behaviors/command_mapping.h"
 
 #include <algorithm>
@@ -6,7 +8,6 @@
 #include "core/angles.h"
 #include "core/error.h"
 #include "core/format.h"
-#include "behaviors/yaml_get.h"
 
 namespace fuselab {
 
@@ -14,15 +15,15 @@ CommandMappingConfig CommandMappingConfig::from_yaml(const YAML::Node& node, con
                                                      const std::string& where) {
   CommandMappingConfig c;
   YamlMap m(node, file, where);
-  yaml_get(m, "v_fwd_mps", c.v_fwd_mps, 0.0, 100.0);
-  yaml_get(m, "v_rev_mps", c.v_rev_mps, 0.0, 100.0);
+  m.get("v_fwd_mps", c.v_fwd_mps, 0.0, 100.0);
+  m.get("v_rev_mps", c.v_rev_mps, 0.0, 100.0);
   double turn_deg = rad_to_deg(c.omega_turn_radps), max_deg = rad_to_deg(c.omega_max_radps);
-  yaml_get(m, "omega_turn_deg_s", turn_deg, 0.0, 1e4);
-  yaml_get(m, "omega_max_deg_s", max_deg, 0.0, 1e4);
+  m.get("omega_turn_deg_s", turn_deg, 0.0, 1e4);
+  m.get("omega_max_deg_s", max_deg, 0.0, 1e4);
   if (m.has("omega_turn_deg_s")) c.omega_turn_radps = deg_to_rad(turn_deg);
   if (m.has("omega_max_deg_s")) c.omega_max_radps = deg_to_rad(max_deg);
-  yaml_get(m, "k_omega", c.k_omega, 0.0, 1e4);
-  yaml_get(m, "epsilon", c.epsilon, 0.0, 1e300);
+  m.get("k_omega", c.k_omega, 0.0, 1e4);
+  m.get("epsilon", c.epsilon, 0.0, 1e300);
   m.finish();
   c.validate(file, m.line());
   return c;

@@ -1,18 +1,19 @@
+#include "core/error.h"
+#include "core/yaml.h"
 #include "behaviors/random_behavior.h"
 
 #include <cmath>
 
 #include "core/angles.h"
-#include "behaviors/yaml_get.h"
 
 namespace fuselab {
 
 RandomConfig RandomConfig::from_yaml(const YAML::Node& node, const std::string& file, const std::string& where) {
   RandomConfig c;
   YamlMap m(node, file, where);
-  yaml_get(m, "mean_interval_s", c.mean_interval_s, 0.0, 1e9);
-  yaml_get(m, "full_circle", c.full_circle);
-  yaml_get(m, "magnitude", c.magnitude, 0.0, 1e12);
+  m.get("mean_interval_s", c.mean_interval_s, 0.0, 1e9);
+  m.get("full_circle", c.full_circle);
+  m.get("magnitude", c.magnitude, 0.0, 1e12);
   m.finish();
   c.validate(file, m.line());
   return c;

@@ -1,20 +1,21 @@
+#include "core/error.h"
+#include "core/yaml.h"
 #include "behaviors/wander.h"
 
 #include <cassert>
 #include <cmath>
 
 #include "core/angles.h"
-#include "behaviors/yaml_get.h"
 
 namespace fuselab {
 
 WanderConfig WanderConfig::from_yaml(const YAML::Node& node, const std::string& file, const std::string& where) {
   WanderConfig c;
   YamlMap m(node, file, where);
-  yaml_get(m, "horizon_m", c.horizon_m, 0.0, 1e6);
-  yaml_get(m, "magnitude", c.magnitude, 0.0, 1e12);
+  m.get("horizon_m", c.horizon_m, 0.0, 1e6);
+  m.get("magnitude", c.magnitude, 0.0, 1e12);
   m.get_deg("half_fov_deg", c.half_fov_rad, 0.0, 180.0);
-  yaml_get(m, "normalize", c.normalize);
+  m.get("normalize", c.normalize);
   m.finish();
   c.validate(file, m.line());
   return c;

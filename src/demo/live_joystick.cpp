@@ -13,7 +13,6 @@
 #include "core/format.h"
 #include "core/yaml.h"
 #include "demo/teleop.h"
-#include "demo/yaml_opt.h"
 
 namespace fuselab {
 
@@ -21,13 +20,13 @@ LiveJoystickConfig LiveJoystickConfig::from_yaml(const YAML::Node& node, const s
                                                  const std::string& where) {
   LiveJoystickConfig c;
   YamlMap m(node, file, where);
-  yaml_opt(m, "device", c.device);
-  yaml_opt(m, "axis_lin", c.axis_lin, 0, 255);
-  yaml_opt(m, "axis_ang", c.axis_ang, 0, 255);
-  yaml_opt(m, "invert_lin", c.invert_lin);
-  yaml_opt(m, "invert_ang", c.invert_ang);
-  yaml_opt(m, "deadzone", c.deadzone, 0.0, 0.95);
-  yaml_opt(m, "stop_button", c.stop_button, -1, 255);
+  m.get("device", c.device);
+  m.get("axis_lin", c.axis_lin, 0, 255);
+  m.get("axis_ang", c.axis_ang, 0, 255);
+  m.get("invert_lin", c.invert_lin);
+  m.get("invert_ang", c.invert_ang);
+  m.get("deadzone", c.deadzone, 0.0, 0.95);
+  m.get("stop_button", c.stop_button, -1, 255);
   m.finish();
   if (c.axis_lin == c.axis_ang) throw m.error("axis_ang", "must differ from axis_lin");
   c.validate();

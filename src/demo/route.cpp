@@ -7,7 +7,6 @@
 #include "core/error.h"
 #include "core/format.h"
 #include "core/yaml.h"
-#include "demo/yaml_opt.h"
 
 namespace fuselab {
 namespace {
@@ -17,7 +16,7 @@ constexpr double kMinSegment_m = 1e-3;
 Route Route::from_yaml(const YAML::Node& node, const std::string& file, const std::string& where) {
   Route r;
   YamlMap m(node, file, where);
-  yaml_opt(m, "arrival_radius_m", r.arrival_radius_m, 1e-3, 1e3);
+  m.get("arrival_radius_m", r.arrival_radius_m, 1e-3, 1e3);
   if (!m.has("waypoints")) throw m.error("waypoints", "missing: give at least one [x_m, y_m]");
   const YAML::Node wps = m.node("waypoints");
   if (!wps.IsSequence() || wps.size() == 0) throw m.error("waypoints", "expected a list of [x_m, y_m] pairs");

@@ -6,7 +6,6 @@
 #include "core/error.h"
 #include "core/format.h"
 #include "core/yaml.h"
-#include "demo/yaml_opt.h"
 
 namespace fuselab {
 namespace {
@@ -28,15 +27,15 @@ double heading_factor(double err_rad, double turn_in_place_rad) {
 TeacherStyle TeacherStyle::from_yaml(const YAML::Node& node, const std::string& file, const std::string& where) {
   TeacherStyle s;
   YamlMap m(node, file, where);
-  yaml_opt(m, "cruise_speed_mps", s.cruise_speed_mps, 1e-3, 10.0);
-  yaml_opt(m, "lookahead_m", s.lookahead_m, 1e-2, 100.0);
-  yaml_opt(m, "turn_gain_per_s", s.turn_gain_per_s, 1e-3, 100.0);
+  m.get("cruise_speed_mps", s.cruise_speed_mps, 1e-3, 10.0);
+  m.get("lookahead_m", s.lookahead_m, 1e-2, 100.0);
+  m.get("turn_gain_per_s", s.turn_gain_per_s, 1e-3, 100.0);
   m.get_deg("max_turn_rate_deg_s", s.max_turn_rate_radps, 1e-3, 3600.0);
   m.get_deg("turn_in_place_deg", s.turn_in_place_rad, 1.0, 180.0);
-  yaml_opt(m, "accel_mps2", s.accel_mps2, 1e-3, 100.0);
-  yaml_opt(m, "brake_mps2", s.brake_mps2, 1e-3, 100.0);
-  yaml_opt(m, "creep_speed_mps", s.creep_speed_mps, 1e-3, 10.0);
-  yaml_opt(m, "brake_margin_m", s.brake_margin_m, 0.0, 10.0);
+  m.get("accel_mps2", s.accel_mps2, 1e-3, 100.0);
+  m.get("brake_mps2", s.brake_mps2, 1e-3, 100.0);
+  m.get("creep_speed_mps", s.creep_speed_mps, 1e-3, 10.0);
+  m.get("brake_margin_m", s.brake_margin_m, 0.0, 10.0);
   m.finish();
   s.validate();
   return s;
@@ -59,12 +58,12 @@ void TeacherStyle::validate() const {
 TeacherConfig TeacherConfig::from_yaml(const YAML::Node& node, const std::string& file, const std::string& where) {
   TeacherConfig c;
   YamlMap m(node, file, where);
-  yaml_opt(m, "delay_s", c.delay_s, 0.0, 5.0);
-  yaml_opt(m, "noise_lin_sigma", c.noise_lin_sigma, 0.0, 1.0);
-  yaml_opt(m, "noise_ang_sigma", c.noise_ang_sigma, 0.0, 1.0);
-  yaml_opt(m, "noise_tau_s", c.noise_tau_s, 1e-3, 100.0);
-  yaml_opt(m, "style_jitter", c.style_jitter, 0.0, 0.5);
-  yaml_opt(m, "stop_speed_mps", c.stop_speed_mps, 1e-4, 1.0);
+  m.get("delay_s", c.delay_s, 0.0, 5.0);
+  m.get("noise_lin_sigma", c.noise_lin_sigma, 0.0, 1.0);
+  m.get("noise_ang_sigma", c.noise_ang_sigma, 0.0, 1.0);
+  m.get("noise_tau_s", c.noise_tau_s, 1e-3, 100.0);
+  m.get("style_jitter", c.style_jitter, 0.0, 0.5);
+  m.get("stop_speed_mps", c.stop_speed_mps, 1e-4, 1.0);
   m.get_deg("stop_omega_deg_s", c.stop_omega_radps, 1e-3, 90.0);
   if (m.has("style")) c.style = TeacherStyle::from_yaml(m.node("style"), file, m.field("style"));
   m.finish();

@@ -5,14 +5,13 @@
 #include "core/error.h"
 #include "core/format.h"
 #include "core/yaml.h"
-#include "demo/yaml_opt.h"
 
 namespace fuselab {
 
 TeleopConfig TeleopConfig::from_yaml(const YAML::Node& node, const std::string& file, const std::string& where) {
   TeleopConfig cfg;
   YamlMap m(node, file, where);
-  yaml_opt(m, "v_max_mps", cfg.v_max_mps, 1e-6, 100.0);
+  m.get("v_max_mps", cfg.v_max_mps, 1e-6, 100.0);
   m.get_deg("omega_max_deg_s", cfg.omega_max_radps, 1e-6, 36000.0);
   m.finish();
   cfg.validate();

@@ -43,8 +43,7 @@ LearnerConfig LearnerConfig::from_yaml(const YAML::Node& node, const std::string
   get_opt(m, "lsq_random_starts", c.lsq_random_starts, 0, 10000);
   get_opt(m, "bootstrap_resamples", c.bootstrap_resamples, 0, 1000000);
   unsigned long long seed = c.seed;
-  if (m.has("seed")) m.get("seed", seed);
-  else (void)m.node("seed");
+  m.get("seed", seed);
   c.seed = seed;
   m.finish();
   c.validate(file, m.line());

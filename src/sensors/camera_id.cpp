@@ -19,13 +19,13 @@ void CameraIdConfig::validate(const std::string& file) const {
 
 CameraIdConfig CameraIdConfig::from_yaml(YamlMap& m) {
   CameraIdConfig c;
-  if (m.has("beacon_height_m")) m.get("beacon_height_m", c.beacon_height_m, 1e-6, 100.0);
-  if (m.has("beacon_center_z_m")) m.get("beacon_center_z_m", c.beacon_center_z_m, -100.0, 100.0);
-  if (m.has("fill_fraction")) m.get("fill_fraction", c.fill_fraction, 1e-6, 1.0);
+  m.get("beacon_height_m", c.beacon_height_m, 1e-6, 100.0);
+  m.get("beacon_center_z_m", c.beacon_center_z_m, -100.0, 100.0);
+  m.get("fill_fraction", c.fill_fraction, 1e-6, 1.0);
   m.get_deg("aim_tolerance_deg", c.aim_tolerance_rad, 1e-6, 90.0);
-  if (m.has("confirm_frames")) m.get("confirm_frames", c.confirm_frames, 1, 1000);
-  if (m.has("max_frames")) m.get("max_frames", c.max_frames, 1, 1000);
-  if (m.has("timeout_s")) m.get("timeout_s", c.timeout_s, 1e-6, 1e6);
+  m.get("confirm_frames", c.confirm_frames, 1, 1000);
+  m.get("max_frames", c.max_frames, 1, 1000);
+  m.get("timeout_s", c.timeout_s, 1e-6, 1e6);
   m.finish();
   try {
     c.validate(m.file());

@@ -44,12 +44,12 @@ PtzConfig PtzConfig::from_yaml(YamlMap& m) {
   m.get_deg("pan_speed_degps", c.pan_speed_radps, 1e-9, 1e6);
   m.get_deg("tilt_speed_degps", c.tilt_speed_radps, 1e-9, 1e6);
   m.get_deg("wide_hfov_deg", c.wide_hfov_rad, 1e-6, 179.999);
-  if (m.has("zoom_max")) m.get("zoom_max", c.zoom_max, 1.0, 1e6);
-  if (m.has("zoom_rate_per_s")) m.get("zoom_rate_per_s", c.zoom_rate_per_s, 1e-9, 1e6);
-  if (m.has("initial_zoom")) m.get("initial_zoom", c.initial_zoom, 1.0, c.zoom_max);
-  if (m.has("width")) m.get("width", c.width, 1, 4096);
-  if (m.has("height")) m.get("height", c.height, 1, 4096);
-  if (m.has("frame_rate_hz")) m.get("frame_rate_hz", c.frame_rate_hz, 1e-9, 1e6);
+  m.get("zoom_max", c.zoom_max, 1.0, 1e6);
+  m.get("zoom_rate_per_s", c.zoom_rate_per_s, 1e-9, 1e6);
+  m.get("initial_zoom", c.initial_zoom, 1.0, c.zoom_max);
+  m.get("width", c.width, 1, 4096);
+  m.get("height", c.height, 1, 4096);
+  m.get("frame_rate_hz", c.frame_rate_hz, 1e-9, 1e6);
   m.finish();
   try {
     c.validate(m.file());
