@@ -1,24 +1,95 @@
 #include "render/renderer.h"
 
-// OSMesa gives GL 1.x entry points by linking; everything newer is loaded through
-// OSMesaGetProcAddress (TOOLCHAIN.md trap 8).
+// libOSMesa is loaded with dlopen when the first Renderer is made (it maps libLLVM, ~40 MB touched at
+// load), so a run that never renders never maps it. Every GL function, GL 1.x included, comes through
+// OSMesaGetProcAddress; nothing here links against a GL symbol (TOOLCHAIN.md trap 8).
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <dlfcn.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <map>
+#include <mutex>
 
 #include "core/error.h"
 #include "world/fiducial_code.h"
 #include "world/mesh.h"
 
+#ifndef FUSELAB_OSMESA_LIBRARY
+#define FUSELAB_OSMESA_LIBRARY "libOSMesa.so.8"
+#endif
+
 namespace fuselab {
 namespace {
 
-// GL ≥ 2 functions, loaded per context.
+// The OSMesa entry points FuseLab uses, from one dlopen'ed library.
+struct OsMesaApi {
+  using CreateContextAttribs = OSMesaContext (*)(const int*, OSMesaContext);
+  using MakeCurrent = GLboolean (*)(OSMesaContext, void*, GLenum, GLsizei, GLsizei);
+  using GetCurrentContext = OSMesaContext (*)();
+  using DestroyContext = void (*)(OSMesaContext);
+  using GetProcAddress = OSMESAproc (*)(const char*);
+  void* handle = nullptr;
+  CreateContextAttribs create_context_attribs = nullptr;
+  MakeCurrent make_current = nullptr;
+  GetCurrentContext get_current_context = nullptr;
+  DestroyContext destroy_context = nullptr;
+  GetProcAddress get_proc_address = nullptr;
+};
+
+// Opens `library` and looks up the OSMesa functions; throws RunError naming the library (and the
+// missing symbol) when it cannot. The handle is closed again on failure.
+OsMesaApi open_osmesa(const std::string& library) {
+  dlerror();
+  OsMesaApi api;
+  api.handle = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!api.handle) {
+    const char* why = dlerror();
+    throw RunError("OSMesa: cannot load the OSMesa library '" + library + "' (needed to render camera images and snapshots): " +
+                   (why ? why : "unknown dlopen error"));
+  }
+  auto sym = [&](const char* name) {
+    dlerror();
+    void* p = dlsym(api.handle, name);
+    if (!p) {
+      dlclose(api.handle);
+      throw RunError("OSMesa: the library '" + library + "' has no " + name + " (is it libOSMesa?)");
+    }
+    return p;
+  };
+  // POSIX dlsym returns object pointers; converting them to function pointers is what dlsym is for.
+  api.create_context_attribs = reinterpret_cast<OsMesaApi::CreateContextAttribs>(sym("OSMesaCreateContextAttribs"));
+  api.make_current = reinterpret_cast<OsMesaApi::MakeCurrent>(sym("OSMesaMakeCurrent"));
+  api.get_current_context = reinterpret_cast<OsMesaApi::GetCurrentContext>(sym("OSMesaGetCurrentContext"));
+  api.destroy_context = reinterpret_cast<OsMesaApi::DestroyContext>(sym("OSMesaDestroyContext"));
+  api.get_proc_address = reinterpret_cast<OsMesaApi::GetProcAddress>(sym("OSMesaGetProcAddress"));
+  return api;
+}
+
+// The process's OSMesa, loaded at the first call and kept for the process's lifetime (Mesa is never
+// unloaded). A failed load throws and is tried again at the next call.
+const OsMesaApi& osmesa() {
+  static std::mutex mutex;
+  static OsMesaApi api;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (!api.handle) api = open_osmesa(osmesa_library());
+  return api;
+}
+
+// GL functions, loaded per context through OSMesaGetProcAddress (GL 1.x ones too: nothing links GL).
 #define FUSELAB_GL_FUNCTIONS(X)                                          \
+  X(decltype(&::glGetString), glGetString)                               \
+  X(decltype(&::glViewport), glViewport)                                 \
+  X(decltype(&::glClearColor), glClearColor)                             \
+  X(decltype(&::glClearDepth), glClearDepth)                             \
+  X(decltype(&::glClear), glClear)                                       \
+  X(decltype(&::glEnable), glEnable)                                     \
+  X(decltype(&::glDisable), glDisable)                                   \
+  X(decltype(&::glDepthFunc), glDepthFunc)                               \
+  X(decltype(&::glFinish), glFinish)                                     \
   X(PFNGLCREATESHADERPROC, glCreateShader)                               \
   X(PFNGLSHADERSOURCEPROC, glShaderSource)                               \
   X(PFNGLCOMPILESHADERPROC, glCompileShader)                             \
@@ -53,9 +124,9 @@ struct GlFunctions {
 #define FUSELAB_GL_DECLARE(type, name) type name = nullptr;
   FUSELAB_GL_FUNCTIONS(FUSELAB_GL_DECLARE)
 #undef FUSELAB_GL_DECLARE
-  void load() {
+  void load(const OsMesaApi& api) {
 #define FUSELAB_GL_LOAD(type, name)                                                     \
-  name = reinterpret_cast<type>(OSMesaGetProcAddress(#name));                          \
+  name = reinterpret_cast<type>(api.get_proc_address(#name));                          \
   if (!name) throw RunError("OSMesa: OpenGL function " #name " is not available");
     FUSELAB_GL_FUNCTIONS(FUSELAB_GL_LOAD)
 #undef FUSELAB_GL_LOAD
@@ -259,6 +330,7 @@ Eigen::Matrix4f perspective_matrix(double hfov, double aspect, double n, double 
 }  // namespace
 
 struct Renderer::Impl {
+  const OsMesaApi* api = nullptr;
   OSMesaContext ctx = nullptr;
   GlFunctions gl;
   std::vector<std::uint8_t> buffer;  // RGBA, bottom-up rows
@@ -274,10 +346,10 @@ struct Renderer::Impl {
       buffer.assign(4 * static_cast<std::size_t>(w) * h, 0);
       buf_w = w;
       buf_h = h;
-      if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, w, h))
+      if (!api->make_current(ctx, buffer.data(), GL_UNSIGNED_BYTE, w, h))
         throw RunError("OSMesa: cannot make the context current");
-    } else if (OSMesaGetCurrentContext() != ctx) {
-      if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, w, h))
+    } else if (api->get_current_context() != ctx) {
+      if (!api->make_current(ctx, buffer.data(), GL_UNSIGNED_BYTE, w, h))
         throw RunError("OSMesa: cannot make the context current");
     }
   }
@@ -425,33 +497,45 @@ Instance make_instance(const Eigen::Isometry3d& X_WG, const Eigen::Matrix3d& S, 
 
 }  // namespace
 
+std::string osmesa_library() {
+  const char* env = std::getenv("FUSELAB_OSMESA_LIBRARY");
+  return env && *env ? std::string(env) : std::string(FUSELAB_OSMESA_LIBRARY);
+}
+
+void check_osmesa_library(const std::string& library) {
+  const OsMesaApi api = open_osmesa(library);
+  dlclose(api.handle);  // a probe: the process's own OSMesa (osmesa()) keeps its own reference
+}
+
 Renderer::Renderer(const RenderOptions& options) : options_(options), impl_(std::make_unique<Impl>()) {
   const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0,
                          OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                          OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
-  impl_->ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+  impl_->api = &osmesa();  // loads libOSMesa at the first Renderer; RunError naming it when it cannot
+  impl_->ctx = impl_->api->create_context_attribs(attribs, nullptr);
   if (!impl_->ctx) throw RunError("OSMesa: cannot create a GL 3.3 core context");
   try {
     impl_->make_current(16, 16);
-    impl_->gl.load();
+    impl_->gl.load(*impl_->api);
     impl_->build_program();
     impl_->gl.glGenBuffers(1, &impl_->instance_vbo);
   } catch (...) {
-    OSMesaDestroyContext(impl_->ctx);
+    impl_->api->destroy_context(impl_->ctx);
     throw;
   }
 }
 
 Renderer::~Renderer() {
   if (!impl_ || !impl_->ctx) return;
-  if (OSMesaGetCurrentContext() == impl_->ctx) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-  OSMesaDestroyContext(impl_->ctx);  // frees the context's buffers, arrays and program
+  const OsMesaApi& api = *impl_->api;
+  if (api.get_current_context() == impl_->ctx) api.make_current(nullptr, nullptr, 0, 0, 0);
+  api.destroy_context(impl_->ctx);  // frees the context's buffers, arrays and program
 }
 
 std::string Renderer::gl_info() const {
   impl_->make_current(impl_->buf_w, impl_->buf_h);
-  const auto* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  const auto* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  const auto* r = reinterpret_cast<const char*>(impl_->gl.glGetString(GL_RENDERER));
+  const auto* v = reinterpret_cast<const char*>(impl_->gl.glGetString(GL_VERSION));
   return std::string(r ? r : "?") + " / " + (v ? v : "?");
 }
 
@@ -560,13 +644,13 @@ void Renderer::render_into(const std::vector<SceneItem>& scene, const CameraView
   gl.glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(im.instances.size() * sizeof(Instance)),
                   im.instances.empty() ? nullptr : im.instances.data(), GL_STREAM_DRAW);
 
-  glViewport(0, 0, view.width, view.height);
-  glClearColor(options_.background[0], options_.background[1], options_.background[2], 1.0f);
-  glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDisable(GL_CULL_FACE);
+  gl.glViewport(0, 0, view.width, view.height);
+  gl.glClearColor(options_.background[0], options_.background[1], options_.background[2], 1.0f);
+  gl.glClearDepth(1.0);
+  gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl.glEnable(GL_DEPTH_TEST);
+  gl.glDepthFunc(GL_LESS);
+  gl.glDisable(GL_CULL_FACE);
   gl.glUseProgram(im.program);
   gl.glUniformMatrix4fv(im.u_view_proj, 1, GL_FALSE, view_proj.data());  // Eigen is column-major, as GL
   gl.glUniform3fv(im.u_eye, 1, eye_W.data());
@@ -581,7 +665,7 @@ void Renderer::render_into(const std::vector<SceneItem>& scene, const CameraView
                                            static_cast<GLsizei>(groups[i].second.size()), first[i]);
   }
   gl.glBindVertexArray(0);
-  glFinish();
+  gl.glFinish();
 
   // OSMesa's rows are bottom-up (TOOLCHAIN.md trap 8): flip while dropping alpha.
   out.width = view.width;

@@ -1,6 +1,9 @@
 #pragma once
 /// \file Offscreen OpenGL rendering with OSMesa (llvmpipe, no display needed).
 ///
+/// libOSMesa is not linked: the first Renderer loads it with dlopen (osmesa_library()), so a process
+/// that never renders never maps it (nor the libLLVM it pulls in, ~40 MB of resident memory).
+///
 /// A Renderer owns one OSMesa core-profile context and its meshes (unit box, cylinder, sphere and plane,
 /// and every mesh file it has drawn, uploaded once). Contexts are per thread: give each worker thread
 /// its own Renderer and use a Renderer from one thread at a time (render() makes its context current
@@ -27,9 +30,19 @@ struct RenderOptions {
   int cylinder_segments = 32;                  ///< facets around a cylinder
 };
 
+/// The OSMesa library the first Renderer loads: $FUSELAB_OSMESA_LIBRARY when set and not empty, else
+/// the library CMake found at configure time (its soname, e.g. "libOSMesa.so.8").
+std::string osmesa_library();
+
+/// Loads `library` as OSMesa the way a Renderer does (dlopen, then every OSMesa function the renderer
+/// needs) and unloads it again. Throws RunError naming the library, and the missing function if any,
+/// when it cannot.
+void check_osmesa_library(const std::string& library);
+
 class Renderer {
  public:
-  /// Creates the OSMesa context (GL 3.3 core asked; llvmpipe gives 4.5). Throws RunError when OSMesa
+  /// Creates the OSMesa context (GL 3.3 core asked; llvmpipe gives 4.5), loading libOSMesa first if no
+  /// Renderer has yet. Throws RunError naming the library when it cannot be loaded, and when OSMesa
   /// cannot create a context or compile the shaders.
   explicit Renderer(const RenderOptions& options = {});
   ~Renderer();

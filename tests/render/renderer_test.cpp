@@ -3,9 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <thread>
+
+#include <unistd.h>
 
 #include "core/error.h"
 
@@ -242,6 +246,64 @@ TEST(Renderer, ImageSizeChangesBetweenRenders) {
   EXPECT_NEAR(a.cx, 80, 1);
   EXPECT_NEAR(b.cx, 320, 1);
   EXPECT_NEAR(b.cy, 240, 1);
+}
+
+// --- OSMesa is loaded at run time (dlopen), not linked ------------------------------------------
+
+std::string run_error_of(const std::string& library) {
+  try {
+    check_osmesa_library(library);
+  } catch (const RunError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(OsMesaLoading, TheConfiguredLibraryLoads) {
+  EXPECT_NE(osmesa_library().find("OSMesa"), std::string::npos) << osmesa_library();
+  EXPECT_NO_THROW(check_osmesa_library(osmesa_library()));
+}
+
+TEST(OsMesaLoading, AMissingLibraryIsARunErrorNamingIt) {
+  const std::string missing = "/nonexistent/fuselab/libOSMesa.so.8";
+  const std::string msg = run_error_of(missing);
+  EXPECT_NE(msg.find("cannot load"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(missing), std::string::npos) << msg;
+}
+
+TEST(OsMesaLoading, ALibraryThatIsNotOsMesaIsARunErrorNamingTheMissingFunction) {
+  const std::string msg = run_error_of("libc.so.6");  // loads, but has no OSMesa functions
+  EXPECT_NE(msg.find("libc.so.6"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("OSMesaCreateContextAttribs"), std::string::npos) << msg;
+}
+
+// The fuselab binary under the dynamic loader's trace (LD_DEBUG=files lists every library it opens,
+// dlopen included): a camera-off drive must not open libOSMesa, a render must.
+std::string loader_trace(const std::string& args) {
+  const auto log = std::filesystem::temp_directory_path() / ("fuselab_ld_trace_" + std::to_string(::getpid()) + ".txt");
+  const std::string cmd = std::string("LD_DEBUG=files '") + FUSELAB_BINARY + "' " + args + " >/dev/null 2>'" + log.string() + "'";
+  const int rc = std::system(cmd.c_str());
+  std::ifstream f(log);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  std::filesystem::remove(log);
+  EXPECT_EQ(rc, 0) << cmd << "\n" << ss.str().substr(0, 2000);
+  return ss.str();
+}
+
+TEST(OsMesaLoading, ACameraOffRunNeverOpensOsMesaARenderDoes) {
+  if (!std::filesystem::exists(FUSELAB_BINARY)) GTEST_SKIP() << "build the fuselab target first: " << FUSELAB_BINARY;
+  const std::string src = FUSELAB_SOURCE_DIR;
+  const auto out = std::filesystem::temp_directory_path() / "fuselab_osmesa_load_test";
+  const std::string drive = loader_trace("drive '" + src + "/worlds/scenario1.sdf' --start 0.5,-3,0 --weights avoid=1,wander=12 --duration 2 --out '" +
+                                         out.string() + "' --force");
+  EXPECT_NE(drive.find("libc.so"), std::string::npos) << "LD_DEBUG gave no trace";
+  EXPECT_EQ(drive.find("OSMesa"), std::string::npos);
+  EXPECT_EQ(drive.find("libLLVM"), std::string::npos);
+  const std::string render = loader_trace("render '" + src + "/worlds/scenario1.sdf' --pose 0.5,-3,0 --out '" + out.string() + ".png'");
+  EXPECT_NE(render.find("libOSMesa"), std::string::npos);
+  std::filesystem::remove_all(out);
+  std::filesystem::remove(out.string() + ".png");
 }
 
 }  // namespace
