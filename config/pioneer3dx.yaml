@@ -4,11 +4,12 @@
 urdf: models/pioneer3dx/pioneer3dx.urdf
 
 physics:
-  dt_s: 0.01                 # physics step: the longest at which the drive tests pass
+  dt_s: 0.02                 # physics step: the longest at which the drive tests pass (docs/robot.md)
   control_period_s: 0.1      # one control tick (sense, behave, command, learn, record): the laser's 10 Hz
   gravity_mps2: 9.81
   solver: dantzig            # exact mixed-LCP solve per island (sequential_impulse: Bullet's default)
   solver_iterations: 10
+  global_cfm: 1.0e-6         # constraint force mixing (s/kg): keeps the LCP regular, no Dantzig fallbacks (docs/robot.md)
   ground_friction: 0.9
 
 robot:

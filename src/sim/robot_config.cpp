@@ -20,6 +20,7 @@ void read_physics(YamlMap& m, PhysicsConfig& p) {
   m.get("gravity_mps2", p.world.gravity_mps2, 0.0, 100.0);
   m.get("solver_iterations", p.world.solver_iterations, 1, 1000);
   m.get("ground_friction", p.world.ground_friction, 0.0, 10.0);
+  m.get("global_cfm", p.world.global_cfm, 0.0, 1.0);
   std::string solver = p.world.solver == WorldConfig::Solver::kDantzig ? "dantzig" : "sequential_impulse";
   m.get("solver", solver);
   if (solver == "dantzig") p.world.solver = WorldConfig::Solver::kDantzig;

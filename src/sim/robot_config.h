@@ -17,11 +17,11 @@
 
 namespace fuselab {
 
-/// The fixed-step schedule. The physics step is a model parameter: 0.01 s is the longest step at
-/// which the drive tests pass (tests/robot/drive_test.cpp) and leaves ~10 µs of CPU per step for
-/// real time × 1000; the control period is the laser's 10 Hz.
+/// The fixed-step schedule. The physics step is a model parameter: at 0.02 s (with the world's
+/// constraint force mixing) the drive tests (tests/robot/drive_test.cpp) give the same figures as at
+/// 0.01 s, at half the physics cost (docs/robot.md); the control period is the laser's 10 Hz.
 struct PhysicsConfig {
-  double dt_s = 0.01;               ///< physics step (unit: s)
+  double dt_s = 0.02;               ///< physics step (unit: s)
   double control_period_s = 0.1;    ///< one Simulation::step() (unit: s); a whole number of dt
   WorldConfig world;                ///< solver and ground
   int substeps() const;             ///< control_period_s / dt_s

@@ -98,6 +98,7 @@ World::World(const WorldDesc& desc, const WorldConfig& config) : desc_(desc), co
                                                         collision_config_.get());
   dynamics_->setGravity(btVector3(0, 0, btScalar(-config_.gravity_mps2)));
   dynamics_->getSolverInfo().m_numIterations = config_.solver_iterations;
+  dynamics_->getSolverInfo().m_globalCfm = btScalar(config_.global_cfm);
   if (config_.solver == WorldConfig::Solver::kDantzig) {
     dynamics_->getSolverInfo().m_minimumSolverBatchSize = 1;  // one small matrix per island
   } else if (config_.randomize_solver_order) {
@@ -119,6 +120,11 @@ World::~World() {
     if (auto* rb = btRigidBody::upcast(o)) dynamics_->removeRigidBody(rb);
     else dynamics_->removeCollisionObject(o);
   }
+}
+
+int World::solver_fallbacks() const {
+  if (config_.solver != WorldConfig::Solver::kDantzig) return 0;
+  return static_cast<const MlcpSolver*>(solver_.get())->getNumFallbacks();
 }
 
 void World::tick_callback(btDynamicsWorld* w, btScalar dt) {

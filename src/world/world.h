@@ -53,6 +53,14 @@ struct WorldConfig {
   /// parked robot crept 9 mm in 3 s; with kDantzig 0.994 m and 0 mm (docs/robot.md).
   enum class Solver { kDantzig, kSequentialImpulse };
   Solver solver = Solver::kDantzig;
+  /// Constraint force mixing (Bullet's m_globalCfm; unit: s/kg): cfm/dt is added to the diagonal of
+  /// every island's LCP matrix (and softens sequential-impulse rows the same way). With 0 the matrix
+  /// is singular whenever a wheel's manifold holds two points (redundant rows): measured, the Dantzig
+  /// solve then failed on 13 % of steps of the drive tests and 21 % of a corridor drive, each failure
+  /// falling back to 10 sequential-impulse iterations (a parked robot crept 5.4 cm in 30 s at dt 0.02 s).
+  /// 1e-6 removes every failure; under the robot's 130 N weight it lets a contact give 0.13 mm/s
+  /// before the position correction, and a parked robot sinks 0.01 mm.
+  double global_cfm = 1e-6;
   /// Sequential impulses only: solve in a (deterministic) shuffled order, so the first wheel in the
   /// list is not favoured (in a fixed order a straight drive yawed 2.5° in 5 s).
   bool randomize_solver_order = true;
@@ -85,6 +93,9 @@ class World {
 
   /// One physics step of exactly dt (stepSimulation(dt, 0): no internal sub-stepping, no clock).
   void step(double dt_s);
+  /// Dantzig solves that failed and fell back to sequential impulses since construction (0 for the
+  /// sequential-impulse solver).
+  int solver_fallbacks() const;
   /// Simulated time since construction (unit: seconds).
   double time_s() const { return time_s_; }
   /// Incremented whenever a body is added, removed, or a static body moved; sensors' caches key on it.

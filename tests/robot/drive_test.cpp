@@ -1,5 +1,6 @@
 // Differential drive against the analytic kinematics: straight line, spin, arc, the acceleration
-// ramp, a wall, determinism. Physics dt 0.01 s (the default, docs/robot.md).
+// ramp, a wall, determinism. Physics dt 0.02 s: the model's step (config/pioneer3dx.yaml,
+// docs/robot.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,7 +13,7 @@
 namespace fuselab {
 namespace {
 
-constexpr double kDt = 0.01;
+constexpr double kDt = 0.02;  // PhysicsConfig's default dt_s
 
 struct Rig {
   WorldDesc desc;
@@ -56,6 +57,16 @@ TEST(DiffDrive, StandsStillOnTheGround) {
   EXPECT_NEAR(rig.pos().y(), 0.0, 0.002);
 }
 
+TEST(DiffDrive, StaysParkedForHalfAMinuteAndTheExactSolverNeverFallsBack) {
+  // Without constraint force mixing the Dantzig solve failed every other step here once the wheels'
+  // manifolds held two points each, and the sequential-impulse fallback let the robot creep 5.4 cm.
+  Rig rig;
+  rig.run(30.0);
+  EXPECT_LT(std::hypot(rig.pos().x(), rig.pos().y()), 0.001);
+  EXPECT_NEAR(rig.pos().z(), 0.0, 0.001);
+  EXPECT_EQ(rig.world->solver_fallbacks(), 0);
+}
+
 TEST(DiffDrive, StraightAtHalfAMetrePerSecond) {
   Rig rig;
   rig.drive->set_command(0.5, 0.0);
@@ -65,8 +76,8 @@ TEST(DiffDrive, StraightAtHalfAMetrePerSecond) {
   rig.run(5.0);
   const Eigen::Vector3d p1 = rig.pos();
   const double dist = p1.x() - p0.x();
-  EXPECT_NEAR(dist, 2.5, 0.02 * 2.5);
-  EXPECT_LT(std::abs(p1.y()), 0.02);
+  EXPECT_NEAR(dist, 2.5, 0.01 * 2.5);
+  EXPECT_LT(std::abs(p1.y()), 0.01);
   EXPECT_LT(std::abs(rad_to_deg(rig.yaw() - yaw0)), 1.0);
   EXPECT_LT(std::abs(rad_to_deg(rig.yaw())), 1.0);
 }
@@ -75,11 +86,16 @@ TEST(DiffDrive, RampFollowsTheAccelerationLimit) {
   Rig rig;
   rig.drive->set_command(0.5, 0.0);
   // after t s at 0.3 m/s² from rest: v = 0.3 t, x = 0.15 t²
-  rig.run(1.0);
-  const double v1 = rig.robot->root_linear_velocity().x();
-  EXPECT_NEAR(v1, 0.3, 0.03);
+  // The chassis rocks on its caster while it accelerates (its instantaneous velocity carries ±0.03 m/s
+  // of pitching at any dt), so the speed at t = 1 s is the mean over 0.9–1.1 s: 0.3 m/s.
+  rig.run(0.9);
+  const double x09 = rig.pos().x();
+  rig.run(0.1);
   EXPECT_NEAR(rig.pos().x(), 0.15, 0.02);
-  rig.run(2.0);
+  rig.run(0.1);
+  const double v1 = (rig.pos().x() - x09) / 0.2;
+  EXPECT_NEAR(v1, 0.3, 0.015);
+  rig.run(1.9);  // t = 3 s
   EXPECT_NEAR(rig.robot->root_linear_velocity().x(), 0.5, 0.01);
 }
 
@@ -88,15 +104,16 @@ TEST(DiffDrive, SpinsInPlaceAtOneRadianPerSecond) {
   rig.drive->set_command(0.0, 1.0);
   rig.run(2.0);
   const double rate = rig.robot->root_angular_velocity().z();
-  EXPECT_NEAR(rate, 1.0, 0.03);
+  EXPECT_NEAR(rate, 1.0, 0.01);
   // mean rate over 3 s of unwrapped yaw
   double yaw_prev = rig.yaw(), total = 0.0;
-  for (int i = 0; i < 300; ++i) {
+  const int n = static_cast<int>(std::lround(3.0 / kDt));
+  for (int i = 0; i < n; ++i) {
     rig.run(kDt);
     total += wrap_angle(rig.yaw() - yaw_prev);
     yaw_prev = rig.yaw();
   }
-  EXPECT_NEAR(total / 3.0, 1.0, 0.03);
+  EXPECT_NEAR(total / 3.0, 1.0, 0.01);
   EXPECT_LT(std::hypot(rig.pos().x(), rig.pos().y()), 0.05);
 }
 
@@ -121,7 +138,8 @@ TEST(DiffDrive, ArcKeepsItsRadius) {
   }
   const Eigen::Vector3d s = A.colPivHouseholderQr().solve(b);
   const double r = std::sqrt(s(0) * s(0) / 4 + s(1) * s(1) / 4 - s(2));
-  EXPECT_NEAR(r, 1.0, 0.03);
+  EXPECT_NEAR(r, 1.0, 0.01);
+  EXPECT_EQ(rig.world->solver_fallbacks(), 0);
 }
 
 TEST(DiffDrive, StopsAtAWallWithoutTunnellingOrTipping) {
@@ -149,7 +167,7 @@ TEST(DiffDrive, StopsAtAWallWithoutTunnellingOrTipping) {
   }
   // the front of the top plate (x = −0.03 + 0.2275 ahead of base_link) stops at the wall face x = 1.95;
   // a contact is found at the end of the step that made it, so the deepest transient penetration is
-  // one step of travel at top speed (1.2 m/s × 0.01 s)
+  // one step of travel at top speed (1.2 m/s × kDt)
   const double front = 0.2275 - 0.03;
   EXPECT_LT(max_x, 1.95 - front + 1.2 * kDt + 0.001);
   EXPECT_GT(rig.pos().x(), 1.95 - front - 0.05);

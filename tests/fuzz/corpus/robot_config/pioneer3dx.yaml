@@ -4,11 +4,12 @@
 urdf: models/pioneer3dx/pioneer3dx.urdf
 
 physics:
-  dt_s: 0.01                 # physics step: the longest at which the drive tests pass
+  dt_s: 0.02                 # physics step: the longest at which the drive tests pass (docs/robot.md)
   control_period_s: 0.1      # one control tick (sense, behave, command, learn, record): the laser's 10 Hz
   gravity_mps2: 9.81
   solver: dantzig            # exact mixed-LCP solve per island (sequential_impulse: Bullet's default)
   solver_iterations: 10
+  global_cfm: 1.0e-6         # constraint force mixing (s/kg): keeps the LCP regular, no Dantzig fallbacks (docs/robot.md)
   ground_friction: 0.9
 
 robot:
@@ -36,7 +37,7 @@ mounts:
   sonar_link_prefix: sonar_
   ptz_pan_joint: ptz_pan_joint
   ptz_tilt_joint: ptz_tilt_joint
-  camera_link: ptz_tilt
+  camera_link: camera
 
 sensors:
   laser:
@@ -54,6 +55,16 @@ camera:
   width: 320
   height: 240
   frame_rate_hz: 2
+
+identification:
+  mode: laser                # laser: the world's fiducial id; camera: the PTZ turns, zooms and reads the bands
+  match_radius_m: 0.3        # camera mode: a detection this close to an identified beacon takes its id
+  camera:
+    beacon_height_m: 0.6     # the three bands together: a fuselab world beacon is 0.6 m tall, a third a band
+    beacon_center_z_m: 0.30
+    confirm_frames: 2        # consecutive frames that must agree
+    max_frames: 6
+    timeout_s: 6.0
 
 controller:
   v_fwd_mps: 0.3
