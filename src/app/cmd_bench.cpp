@@ -68,13 +68,19 @@ struct RunSpec {
   RobotConfig config;
   Pose2 start;
   double duration_s = 40.0;
-  bool camera = false;
+  // kIdentify: Simulation's own camera identification mode (robot config `identification: {mode:
+  // camera}`): the PTZ turns and zooms onto each bright laser patch and reads its bands at the camera's
+  // frame rate while a look is under way. kContinuous: the bench renders a frame from the camera link
+  // at the camera's rate all run long (wide open) and searches it for bands.
+  enum class Camera { kOff, kIdentify, kContinuous } camera = Camera::kOff;
   std::uint64_t seed = 1;
 };
 
 struct RunFigures {
   double sim_s = 0.0, wall_s = 0.0, setup_s = 0.0;
-  double frames = 0.0, ids_decoded = 0.0;
+  double frames = 0.0, ids_decoded = 0.0;  // frames rendered, frames whose bands read an id
+  double looks = 0.0, beacons_identified = 0.0;  // identify: finished looks, beacons with a confirmed id
+  double frame_scene_s = 0.0, frame_render_s = 0.0, frame_decode_s = 0.0;  // continuous: wall time of each part
   double laser_ticks = 0.0, laser_ticks_tilted = 0.0;  // ticks whose laser tilt is past the planar tolerance
   StepPhaseTimes phases;
   std::vector<Pose2> poses;  // ground-truth X_WR per tick
@@ -82,12 +88,13 @@ struct RunFigures {
 };
 
 // Laser 10 Hz, sonar, avoid + wander (the learned controller drives with wander 12, the narrow
-// corridor's weight), online learner, recording; with `camera`, a PTZ frame at the camera's rate from
-// the camera link's pose, rendered and searched for fiducial bands.
+// corridor's weight), online learner, recording; the camera as RunSpec::camera says.
 RunFigures demo_run(const RunSpec& s, Renderer* renderer) {
   RunFigures f;
   const auto t0 = Clock::now();
-  Simulation sim(*s.world, s.in->robot, s.config, s.start, s.seed);
+  RobotConfig config = s.config;
+  config.identification.camera = s.camera == RunSpec::Camera::kIdentify;
+  Simulation sim(*s.world, s.in->robot, config, s.start, s.seed);
   sim.add_behavior(make_behavior("avoid", YAML::Node(), "bench"), 1.0);
   sim.add_behavior(make_behavior("wander", YAML::Node(), "bench"), 12.0);
   sim.command_controller();
@@ -95,16 +102,17 @@ RunFigures demo_run(const RunSpec& s, Renderer* renderer) {
   sim.enable_learning(LearnerConfig{});
   sim.set_duration(s.duration_s);
   sim.enable_phase_timer(true);
+  const bool continuous = s.camera == RunSpec::Camera::kContinuous;
   std::unique_ptr<SimulationScene> scene;
   CameraView view;
   Image image;
-  const int camera_link = s.in->robot.link_index(s.config.mounts.camera_link);
-  if (s.camera) {
-    if (camera_link < 0) throw InputError(s.config.file, 0, "mounts.camera_link: the robot has no link '" + s.config.mounts.camera_link + "'");
+  const int camera_link = s.in->robot.link_index(config.mounts.camera_link);
+  if (continuous) {
+    if (camera_link < 0) throw InputError(config.file, 0, "mounts.camera_link: the robot has no link '" + config.mounts.camera_link + "'");
     scene = std::make_unique<SimulationScene>(*s.world);
   }
-  const int laser_link = s.in->robot.link_index(s.config.mounts.laser_link);
-  const double frame_period_s = 1.0 / s.config.camera.frame_rate_hz;
+  const int laser_link = s.in->robot.link_index(config.mounts.laser_link);
+  const double frame_period_s = 1.0 / config.camera.frame_rate_hz;
   double next_frame_s = 0.0;
   f.setup_s = seconds_since(t0);
 
@@ -112,15 +120,22 @@ RunFigures demo_run(const RunSpec& s, Renderer* renderer) {
   while (sim.end_reason() == EndReason::kRunning) {
     // the laser scans at the start of a tick: would it fall back to rayTest because the robot is tipped?
     f.laser_ticks += 1;
-    f.laser_ticks_tilted += tilt_rad(sim.robot().link_pose(laser_link)) > s.config.sensors.laser.planar_tilt_tolerance_rad ? 1 : 0;
+    f.laser_ticks_tilted += tilt_rad(sim.robot().link_pose(laser_link)) > config.sensors.laser.planar_tilt_tolerance_rad ? 1 : 0;
     sim.step();
-    if (s.camera && sim.time_s() + 1e-9 >= next_frame_s) {
+    if (continuous && sim.time_s() + 1e-9 >= next_frame_s) {
       next_frame_s += frame_period_s;
-      // the PTZ is not wired into Simulation yet: the bench renders the scene (world + robot at its link
-      // poses) from the camera's optical frame itself, wide open, at the camera's frame rate
-      view = CameraView::perspective(camera_pose(sim), s.config.camera.wide_hfov_rad, s.config.camera.width, s.config.camera.height);
-      renderer->render_into(scene->update(sim), view, image);
-      const BandReading r = decode_fiducial_bands(image, s.config.camera.width / 2);
+      // a frame of the world + robot at its link poses from the camera's optical frame, wide open
+      const auto c0 = Clock::now();
+      view = CameraView::perspective(camera_pose(sim), config.camera.wide_hfov_rad, config.camera.width, config.camera.height);
+      const std::vector<SceneItem>& items = scene->update(sim);
+      const auto c1 = Clock::now();
+      renderer->render_into(items, view, image);
+      const auto c2 = Clock::now();
+      const BandReading r = decode_fiducial_bands(image, config.camera.width / 2);
+      const auto c3 = Clock::now();
+      f.frame_scene_s += std::chrono::duration<double>(c1 - c0).count();
+      f.frame_render_s += std::chrono::duration<double>(c2 - c1).count();
+      f.frame_decode_s += std::chrono::duration<double>(c3 - c2).count();
       f.frames += 1;
       f.ids_decoded += r.id >= 0 ? 1 : 0;
     }
@@ -128,6 +143,12 @@ RunFigures demo_run(const RunSpec& s, Renderer* renderer) {
   f.wall_s = seconds_since(t1);
   f.sim_s = sim.time_s();
   f.phases = sim.phase_times();
+  if (const CameraIdentifier* id = sim.camera_identifier()) {
+    f.frames = id->frames_rendered();
+    f.looks = id->looks_finished();
+    f.ids_decoded = id->frames_read();
+    f.beacons_identified = static_cast<double>(sim.identified_beacons());
+  }
   for (const auto& t : sim.trajectory()) f.poses.push_back(t.X_WR);
   f.hash = sim.state_hash();
   return f;
@@ -414,13 +435,15 @@ void register_bench(CLI::App& app, Action& action) {
   static bool json = false, scaling = false;
   static int reps = 5;
   static double duration = 40.0;
-  static std::string world, start = "0.5,-3,0";
+  static std::string world, start = "0.5,-3,0", camera_start = "0.6,0,0";
   static RobotOptions ro;
   c->add_flag("--json", json, "print JSON");
   c->add_option("--reps", reps, "repetitions of each measurement (default 5); medians are reported");
   c->add_option("--duration", duration, "simulated seconds of the demonstration-like run (default 40)");
   c->add_option("--world", world, "world of the run (default worlds/scenario1.sdf)");
   c->add_option("--start", start, "start pose X,Y,YAW_DEG (default 0.5,-3,0: the narrow corridor's mouth)");
+  c->add_option("--camera-start", camera_start,
+                 "start pose of the camera-identification run (default 0.6,0,0: the medium corridor's mouth, facing the goal beacon)");
   c->add_flag("--scaling", scaling, "also measure how the figures grow: laser samples, obstacles, run length, jobs");
   ro.add_to(*c);
   c->callback([&action] {
@@ -492,15 +515,61 @@ void register_bench(CLI::App& app, Action& action) {
       }();
       j["camera_fps_320x240"] = camera_fps(renderer, scene, X_WC, in.config.camera.wide_hfov_rad, 320, 240, 100, reps);
       j["camera_fps_640x480"] = camera_fps(renderer, scene, X_WC, in.config.camera.wide_hfov_rad, 640, 480, 50, reps);
+      // rtf_camera: Simulation's camera identification mode, the camera rendering at its rate only while
+      // it reads a beacon the laser found (the way a run with `identification: {mode: camera}` goes)
+      // from --camera-start, where the laser sees the goal beacon; beside it the same run camera off, interleaved
       RunSpec cam = spec;
-      cam.camera = true;
-      const RtfFigures on = rtf_of(cam, &renderer, reps);
+      cam.start = parse_pose(camera_start, "--camera-start");
+      RunSpec cam_off = cam;
+      cam.camera = RunSpec::Camera::kIdentify;
+      RtfFigures on, on_off;
+      {
+        std::vector<double> a, b, setup;
+        for (int r = 0; r < reps; ++r) {
+          on_off.runs.push_back(demo_run(cam_off, nullptr));
+          on.runs.push_back(demo_run(cam, nullptr));
+          a.push_back(on.runs.back().sim_s / on.runs.back().wall_s);
+          b.push_back(on_off.runs.back().sim_s / on_off.runs.back().wall_s);
+          setup.push_back(on.runs.back().setup_s);
+        }
+        on.rtf = median(a);
+        on_off.rtf = median(b);
+        on.setup_s = median(setup);
+        on.sim_s = on.runs.front().sim_s;
+        on_off.sim_s = on_off.runs.front().sim_s;
+      }
       j["rtf_camera"] = on.rtf;
+      j["rtf_camera_run_camera_off"] = on_off.rtf;  // the same run (--camera-start) without the camera
+      j["camera_identify_ms_per_frame_in_run"] =
+          on.runs.front().frames > 0 ? 1e3 * (on.sim_s / on.rtf - on_off.sim_s / on_off.rtf) / on.runs.front().frames : 0.0;
+      j["run_setup_s_camera"] = on.setup_s;  // includes the Simulation's own Renderer (OSMesa context, shaders)
       j["camera_frames_per_run"] = on.runs.front().frames;
-      j["camera_frames_with_id"] = on.runs.front().ids_decoded;
-      // what one frame adds to the run (render of world + robot, readback, band search), from the medians
-      j["camera_ms_per_frame_in_run"] = 1e3 * (on.sim_s / on.rtf - off.sim_s / off.rtf) / on.runs.front().frames;
+      j["camera_frames_with_id"] = on.runs.front().ids_decoded;  // frames whose bands read an id
+      j["camera_looks_per_run"] = on.runs.front().looks;
+      j["camera_beacons_identified_per_run"] = on.runs.front().beacons_identified;
+      // the camera does not move the robot: the same state at the end as the camera-off run
+      j["camera_run_same_state_as_camera_off"] = on.runs.front().hash == on_off.runs.front().hash;
       j["phase_ms_per_sim_s_camera"] = phases_json(on.runs);
+      // rtf_camera_continuous: a frame every camera period all run long, rendered and searched by the bench
+      RunSpec cont = spec;
+      cont.camera = RunSpec::Camera::kContinuous;
+      const RtfFigures cf = rtf_of(cont, &renderer, reps);
+      const RunFigures& c0 = cf.runs.front();
+      j["rtf_camera_continuous"] = cf.rtf;
+      j["camera_continuous_frames_per_run"] = c0.frames;
+      j["camera_continuous_frames_with_id"] = c0.ids_decoded;
+      // what one frame adds to the run (scene of world + robot, render, readback, band search), from the medians
+      j["camera_ms_per_frame_in_run"] = 1e3 * (cf.sim_s / cf.rtf - off.sim_s / off.rtf) / c0.frames;
+      {
+        std::vector<double> sc, re, de;
+        for (const auto& r : cf.runs) {
+          sc.push_back(1e3 * r.frame_scene_s / r.frames);
+          re.push_back(1e3 * r.frame_render_s / r.frames);
+          de.push_back(1e3 * r.frame_decode_s / r.frames);
+        }
+        j["camera_continuous_ms_per_frame"] = {{"scene", median(sc)}, {"render", median(re)}, {"decode", median(de)}};
+      }
+      j["phase_ms_per_sim_s_camera_continuous"] = phases_json(cf.runs);
       j["peak_memory_mb_camera_on"] = proc_status_mb("VmHWM");
 
       if (scaling) {
@@ -550,6 +619,7 @@ void register_bench(CLI::App& app, Action& action) {
       j["peak_memory_mb_process"] = proc_status_mb("VmHWM");  // the whole bench, scaling runs included
       j["settings"] = {{"world", world_path},
                        {"start", start},
+                       {"camera_start", camera_start},
                        {"duration_s", duration},
                        {"reps", reps},
                        {"dt_s", in.config.physics.dt_s},

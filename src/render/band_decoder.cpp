@@ -37,6 +37,41 @@ const std::array<Chroma, 4>& references() {
   return refs;
 }
 
+// classify_band_pixel with a fast, exact reject of dark and grey pixels and a memo of the rest: the
+// same label for every pixel, at a fraction of the cost when most pixels are sky, floor and walls.
+class PixelClassifier {
+ public:
+  explicit PixelClassifier(const BandDecoderConfig& cfg) : cfg_(cfg) {
+    // min_diff_[mx]: the smallest mx − mn that passes classify_band_pixel's brightness and saturation
+    // tests (the same double expressions, so the same answers); 256 when none does.
+    for (int mx = 0; mx < 256; ++mx) {
+      int d = 256;
+      if (!(mx < cfg.min_brightness || mx == 0))
+        for (d = 0; d <= mx; ++d)
+          if (!(static_cast<double>(d) / mx < cfg.min_saturation)) break;
+      min_diff_[static_cast<std::size_t>(mx)] = static_cast<std::int16_t>(d > mx ? 256 : d);
+    }
+    memo_key_.fill(0);
+  }
+  int operator()(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+    const int mx = std::max({r, g, b}), mn = std::min({r, g, b});
+    if (mx - mn < min_diff_[static_cast<std::size_t>(mx)]) return -1;
+    const std::uint32_t key = (1u << 24) | (std::uint32_t{r} << 16) | (std::uint32_t{g} << 8) | b;
+    const std::size_t slot = (key * 2654435761u) >> 20;  // 12 bits
+    if (memo_key_[slot] != key) {
+      memo_key_[slot] = key;
+      memo_label_[slot] = static_cast<std::int8_t>(classify_band_pixel(r, g, b, cfg_));
+    }
+    return memo_label_[slot];
+  }
+
+ private:
+  const BandDecoderConfig& cfg_;
+  std::array<std::int16_t, 256> min_diff_{};
+  std::array<std::uint32_t, 4096> memo_key_{};
+  std::array<std::int8_t, 4096> memo_label_{};
+};
+
 struct Run {
   int label;
   int begin;  // first row
@@ -150,6 +185,18 @@ BandReading decode_band_column(const Image& image, int x, double expected_height
   return out;
 }
 
+std::vector<int> band_pixel_counts(const Image& image, const BandDecoderConfig& cfg) {
+  std::vector<int> count(static_cast<std::size_t>(std::max(0, image.width)), 0);
+  if (image.empty()) return count;
+  PixelClassifier classify(cfg);
+  for (int y = 0; y < image.height; ++y) {
+    const std::uint8_t* p = image.at(0, y);
+    for (int x = 0; x < image.width; ++x, p += 3)
+      if (classify(p[0], p[1], p[2]) >= 0) ++count[static_cast<std::size_t>(x)];
+  }
+  return count;
+}
+
 BandReading decode_fiducial_bands(const Image& image, int near_x, double expected_height_px,
                                   const BandDecoderConfig& cfg) {
   BandReading out;
@@ -158,12 +205,7 @@ BandReading decode_fiducial_bands(const Image& image, int near_x, double expecte
     return out;
   }
   // Band pixels per column.
-  std::vector<int> count(static_cast<std::size_t>(image.width), 0);
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
-      const std::uint8_t* p = image.at(x, y);
-      if (classify_band_pixel(p[0], p[1], p[2], cfg) >= 0) ++count[static_cast<std::size_t>(x)];
-    }
+  const std::vector<int> count = band_pixel_counts(image, cfg);
   const int peak = *std::max_element(count.begin(), count.end());
   if (peak < 3 * cfg.min_band_px) {
     out.reason = "no beacon in view";

@@ -11,6 +11,7 @@
 /// sampled columns agree and none disagrees.
 #include <array>
 #include <string>
+#include <vector>
 
 #include "render/image.h"
 
@@ -48,6 +49,10 @@ int classify_band_pixel(std::uint8_t r, std::uint8_t g, std::uint8_t b, const Ba
 /// Decodes one image column top to bottom. `expected_height_px` ≤ 0: no height check.
 BandReading decode_band_column(const Image& image, int x, double expected_height_px = 0.0,
                                const BandDecoderConfig& cfg = {});
+
+/// For every column of `image`, the number of its pixels that classify_band_pixel gives a band colour
+/// (the same counts as calling it on every pixel, faster: dark and grey pixels are rejected by table).
+std::vector<int> band_pixel_counts(const Image& image, const BandDecoderConfig& cfg = {});
 
 /// Finds the beacon nearest column `near_x` and decodes several columns through its middle.
 BandReading decode_fiducial_bands(const Image& image, int near_x, double expected_height_px = 0.0,

@@ -519,10 +519,25 @@ Renderer::Renderer(const RenderOptions& options) : options_(options), impl_(std:
     impl_->gl.load(*impl_->api);
     impl_->build_program();
     impl_->gl.glGenBuffers(1, &impl_->instance_vbo);
+    warm_up();
   } catch (...) {
     impl_->api->destroy_context(impl_->ctx);
     throw;
   }
+}
+
+void Renderer::warm_up() {
+  // llvmpipe compiles a shader's machine code at its first draw (5-40 ms), not at glLinkProgram: draw
+  // every primitive mesh once into a tiny image now, so that a run's first camera frame costs what
+  // the others do. Leaves no state behind that a render depends on (render_into sets all of it).
+  std::vector<SceneItem> items(4);
+  items[0].geometry.type = GeometryType::kBox;
+  items[1].geometry.type = GeometryType::kCylinder;
+  items[2].geometry.type = GeometryType::kSphere;
+  items[3].geometry.type = GeometryType::kPlane;
+  for (std::size_t i = 0; i < items.size(); ++i) items[i].X_WG.translation() << 3.0, 0.5 * static_cast<double>(i) - 0.75, 0.0;
+  Image scratch;
+  render_into(items, CameraView::perspective(Eigen::Isometry3d::Identity(), 1.0, 16, 16), scratch);
 }
 
 Renderer::~Renderer() {

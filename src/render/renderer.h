@@ -42,8 +42,10 @@ void check_osmesa_library(const std::string& library);
 class Renderer {
  public:
   /// Creates the OSMesa context (GL 3.3 core asked; llvmpipe gives 4.5), loading libOSMesa first if no
-  /// Renderer has yet. Throws RunError naming the library when it cannot be loaded, and when OSMesa
-  /// cannot create a context or compile the shaders.
+  /// Renderer has yet, and draws each primitive once into a 16×16 image so that llvmpipe compiles its
+  /// shader code now rather than in the first frame (~1.3 ms + ~10 ms; the first Renderer of a process
+  /// also pays ~70 ms of library loading). Throws RunError naming the library when it cannot be
+  /// loaded, and when OSMesa cannot create a context or compile the shaders.
   explicit Renderer(const RenderOptions& options = {});
   ~Renderer();
   Renderer(const Renderer&) = delete;
@@ -62,6 +64,7 @@ class Renderer {
   int uploaded_mesh_count() const;
 
  private:
+  void warm_up();  // draws each primitive once, so that llvmpipe compiles its shaders at construction
   struct Impl;
   RenderOptions options_;
   std::unique_ptr<Impl> impl_;

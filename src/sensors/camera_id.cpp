@@ -101,6 +101,8 @@ void CameraIdentifier::finish(bool confident, const std::string& reason) {
     res.reason = reason;
   }
   results_.push_back(res);
+  ++looks_;
+  looks_confident_ += confident ? 1 : 0;
   state_ = CameraIdState::kIdle;
 }
 
@@ -135,11 +137,13 @@ void CameraIdentifier::update(double dt_s, const std::vector<SceneItem>& scene, 
   CameraView view = CameraView::perspective(X_WR * ptz_.X_RC(mount_), ptz_.hfov_rad(), pc.width, pc.height);
   renderer_.render_into(scene, view, frame_);
   ++frames_;
+  ++total_frames_;
   Eigen::Vector2d px(0.5 * pc.width, 0.5 * pc.height);
   view.project(p_W_target_, px);
   const double expected_px = view.focal_px() * config_.beacon_height_m / dist_m;
   reading_ = decode_fiducial_bands(frame_, static_cast<int>(std::lround(px.x())), expected_px, config_.decoder);
   if (reading_.ok) {
+    ++frames_read_;
     if (last_id_ >= 0 && reading_.id != last_id_) disagreed_ = true;
     if (reading_.id == last_id_) {
       ++streak_;

@@ -77,6 +77,14 @@ class CameraIdentifier {
   const Image& last_frame() const { return frame_; }
   /// The reading of the last frame.
   const BandReading& last_reading() const { return reading_; }
+  /// Frames rendered since construction, all looks together.
+  int frames_rendered() const { return total_frames_; }
+  /// Frames since construction whose bands read an id (confirmed or not).
+  int frames_read() const { return frames_read_; }
+  /// Looks finished since construction (confident or not).
+  int looks_finished() const { return looks_; }
+  /// Looks finished since construction that confirmed an id.
+  int looks_confident() const { return looks_confident_; }
 
  private:
   void start_next(const Eigen::Isometry3d& X_WR);
@@ -96,6 +104,10 @@ class CameraIdentifier {
   double elapsed_s_ = 0.0;
   double since_frame_s_ = 0.0;
   int frames_ = 0;
+  int total_frames_ = 0;
+  int frames_read_ = 0;
+  int looks_ = 0;
+  int looks_confident_ = 0;
   int last_id_ = -1;
   int streak_ = 0;
   double agreement_sum_ = 0.0;

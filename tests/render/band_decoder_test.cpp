@@ -110,5 +110,58 @@ TEST(BandDecoder, RenderedBeaconsAreReadAtOneToEightMetres) {
   EXPECT_GE(right, 0.99 * tries) << right << " of " << tries;
 }
 
+// band_pixel_counts' table reject and memo must give classify_band_pixel's answer for every colour:
+// all 2^24 of them, in 1-pixel-high images of 4096 colours (so each column count is one pixel's answer).
+void expect_counts_match_classify_for_every_colour(const BandDecoderConfig& cfg) {
+  Image img(4096, 1, {0, 0, 0});
+  long mismatches = 0, bands = 0;
+  for (int r = 0; r < 256; ++r)
+    for (int g0 = 0; g0 < 256; g0 += 16) {
+      for (int x = 0; x < 4096; ++x) {
+        std::uint8_t* p = img.at(x, 0);
+        p[0] = static_cast<std::uint8_t>(r);
+        p[1] = static_cast<std::uint8_t>(g0 + x / 256);
+        p[2] = static_cast<std::uint8_t>(x % 256);
+      }
+      const std::vector<int> counts = band_pixel_counts(img, cfg);
+      ASSERT_EQ(counts.size(), 4096u);
+      for (int x = 0; x < 4096; ++x) {
+        const std::uint8_t* p = img.at(x, 0);
+        const int want = classify_band_pixel(p[0], p[1], p[2], cfg) >= 0 ? 1 : 0;
+        mismatches += counts[static_cast<std::size_t>(x)] != want;
+        bands += want;
+      }
+    }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(bands, 0);  // some colours are bands, some are not: both branches were exercised
+  EXPECT_LT(bands, 1L << 24);
+}
+
+TEST(BandPixelCounts, SameAsClassifyingEveryPixelForEveryColour) {
+  expect_counts_match_classify_for_every_colour(BandDecoderConfig{});
+  BandDecoderConfig loose;
+  loose.min_brightness = 0;
+  loose.min_saturation = 0.1;
+  loose.max_color_distance = 0.6;
+  loose.color_margin = 0.05;
+  expect_counts_match_classify_for_every_colour(loose);
+}
+
+TEST(BandPixelCounts, CountsPerColumn) {
+  Image img = synthetic(27, 30, 15);  // bands in columns [60, 100), rows [30, 75)
+  const std::vector<int> counts = band_pixel_counts(img);
+  ASSERT_EQ(static_cast<int>(counts.size()), img.width);
+  for (int x = 0; x < img.width; ++x) {
+    int want = 0;  // the plain definition: classify every pixel of the column
+    for (int y = 0; y < img.height; ++y) want += classify_band_pixel(img.at(x, y)[0], img.at(x, y)[1], img.at(x, y)[2]) >= 0;
+    EXPECT_EQ(counts[static_cast<std::size_t>(x)], want) << x;
+    if (x < 60 || x >= 100) {
+      EXPECT_EQ(want, 0) << x;  // grey background
+    }
+  }
+  EXPECT_GT(counts[80], 40);
+  EXPECT_TRUE(band_pixel_counts(Image{}).empty());
+}
+
 }  // namespace
 }  // namespace fuselab
