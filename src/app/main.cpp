@@ -6,7 +6,9 @@
 #include <atomic>
 #include <csignal>
 #include <cstring>
+#include <functional>
 #include <iostream>
+#include <utility>
 
 #include "app/commands.h"
 #include "app/common.h"
@@ -85,7 +87,18 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return cli.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "fuselab: " << e.what() << " (see fuselab --help)\n";
+    // CLI11 checks required arguments before it reports what it did not recognise, so a mistyped
+    // command or option would be reported as a missing one: name the unrecognised word instead.
+    std::string what = e.what();
+    const auto subs = cli.get_subcommands();
+    if (subs.empty() && argc > 1 && argv[1][0] != '-') {
+      what = std::string("unknown command '") + argv[1] + "'; the commands are";
+      const std::function<bool(const CLI::App*)> all = [](const CLI::App*) { return true; };
+      for (const CLI::App* sub : std::as_const(cli).get_subcommands(all)) what += " " + sub->get_name();
+    } else if (!subs.empty() && !subs.front()->remaining().empty()) {
+      what = subs.front()->get_name() + ": unrecognised argument '" + subs.front()->remaining().front() + "'";
+    }
+    std::cerr << "fuselab: " << what << " (see fuselab --help)\n";
     return 2;
   }
   try {
