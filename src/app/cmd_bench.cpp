@@ -81,6 +81,7 @@ struct RunFigures {
   double frames = 0.0, ids_decoded = 0.0;  // frames rendered, frames whose bands read an id
   double looks = 0.0, beacons_identified = 0.0;  // identify: finished looks, beacons with a confirmed id
   double frame_scene_s = 0.0, frame_render_s = 0.0, frame_decode_s = 0.0;  // continuous: wall time of each part
+  std::vector<std::pair<CameraView, std::vector<SceneItem>>> frame_views;  // continuous: what each frame drew
   double laser_ticks = 0.0, laser_ticks_tilted = 0.0;  // ticks whose laser tilt is past the planar tolerance
   StepPhaseTimes phases;
   std::vector<Pose2> poses;  // ground-truth X_WR per tick
@@ -137,6 +138,7 @@ RunFigures demo_run(const RunSpec& s, Renderer* renderer) {
       f.frame_render_s += std::chrono::duration<double>(c2 - c1).count();
       f.frame_decode_s += std::chrono::duration<double>(c3 - c2).count();
       f.frames += 1;
+      f.frame_views.emplace_back(view, items);
       f.ids_decoded += r.id >= 0 ? 1 : 0;
     }
   }
@@ -570,6 +572,18 @@ void register_bench(CLI::App& app, Action& action) {
         j["camera_continuous_ms_per_frame"] = {{"scene", median(sc)}, {"render", median(re)}, {"decode", median(de)}};
       }
       j["phase_ms_per_sim_s_camera_continuous"] = phases_json(cf.runs);
+      // the run's own frames again, back to back (render only): what the views cost without the run around
+      // them, to compare with camera_fps_320x240 (one view, down the corridor from the start pose)
+      {
+        std::vector<double> fps;
+        Image img;
+        for (int r = 0; r < reps; ++r) {
+          const auto t0 = Clock::now();
+          for (const auto& [v, items] : c0.frame_views) renderer.render_into(items, v, img);
+          fps.push_back(static_cast<double>(c0.frame_views.size()) / seconds_since(t0));
+        }
+        j["camera_fps_run_views_back_to_back"] = median(fps);
+      }
       j["peak_memory_mb_camera_on"] = proc_status_mb("VmHWM");
 
       if (scaling) {

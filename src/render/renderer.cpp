@@ -530,14 +530,17 @@ void Renderer::warm_up() {
   // llvmpipe compiles a shader's machine code at its first draw (5-40 ms), not at glLinkProgram: draw
   // every primitive mesh once into a tiny image now, so that a run's first camera frame costs what
   // the others do. Leaves no state behind that a render depends on (render_into sets all of it).
-  std::vector<SceneItem> items(4);
-  items[0].geometry.type = GeometryType::kBox;
-  items[1].geometry.type = GeometryType::kCylinder;
-  items[2].geometry.type = GeometryType::kSphere;
-  items[3].geometry.type = GeometryType::kPlane;
+  std::vector<SceneItem> items(4);  // the plane first: it is then drawn last with GL_LEQUAL, a shader variant too
+  items[0].geometry.type = GeometryType::kPlane;
+  items[1].geometry.type = GeometryType::kBox;
+  items[2].geometry.type = GeometryType::kCylinder;
+  items[3].geometry.type = GeometryType::kSphere;
+  items[0].geometry.plane_size = {4.0, 4.0};
   for (std::size_t i = 0; i < items.size(); ++i) items[i].X_WG.translation() << 3.0, 0.5 * static_cast<double>(i) - 0.75, 0.0;
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  X_WC.translation().z() = 0.5;
   Image scratch;
-  render_into(items, CameraView::perspective(Eigen::Isometry3d::Identity(), 1.0, 16, 16), scratch);
+  render_into(items, CameraView::perspective(X_WC, 1.0, 16, 16), scratch);
 }
 
 Renderer::~Renderer() {
@@ -605,9 +608,22 @@ void Renderer::render_into(const std::vector<SceneItem>& scene, const CameraView
 
   // Instances grouped by mesh, in scene order (so that equal depths resolve the same way every time).
   std::vector<std::pair<const GpuMesh*, std::vector<Instance>>> groups;
+  bool first_group_plane_in_range = false;  // see the draw order below
   auto add = [&](const Geometry& g, const Eigen::Isometry3d& X_WG, const Rgba& color, bool grid) {
     const GpuMesh* m = &im.mesh_for(g, options_.cylinder_segments);
-    const Instance in = make_instance(X_WG, geometry_scale(g), color, grid);
+    const Eigen::Matrix3d S = geometry_scale(g);
+    const Instance in = make_instance(X_WG, S, color, grid);
+    if (groups.empty() && g.type == GeometryType::kPlane) {
+      // every corner of the plane nearer than 0.99 of the far distance (the depth is linear over it)
+      const double far_m = ortho ? view.z_top_m - view.z_bottom_m : view.far_m;
+      first_group_plane_in_range = true;
+      for (const double u : {-0.5, 0.5})
+        for (const double v : {-0.5, 0.5}) {
+          const Eigen::Vector3d p_W = X_WG * (S * Eigen::Vector3d(u, v, 0.0));
+          const double depth_m = ortho ? view.z_top_m - p_W.z() : (p_W - view.X_WC.translation()).dot(view.X_WC.linear().col(0));
+          if (!(depth_m < 0.99 * far_m)) first_group_plane_in_range = false;
+        }
+    }
     for (auto& grp : groups)
       if (grp.first == m) {
         grp.second.push_back(in);
@@ -674,10 +690,23 @@ void Renderer::render_into(const std::vector<SceneItem>& scene, const CameraView
   gl.glUniform3fv(im.u_light, 1, light.data());
   gl.glUniform1i(im.u_ortho, ortho ? 1 : 0);
   gl.glUniform1f(im.u_grid, static_cast<float>(options_.grid_spacing_m > 0 ? options_.grid_spacing_m : 1.0));
-  for (std::size_t i = 0; i < groups.size(); ++i) {
+  // Draw order. With GL_LESS the nearest fragment wins and, at equal depth, the one drawn first. A
+  // ground plane drawn first is shaded everywhere and then mostly covered (walls, obstacles): when the
+  // first group is one plane, draw it last with GL_LEQUAL instead, so that it is shaded only where it
+  // is seen. Same pixels: the plane still wins exactly where it is nearest or ties (as the first drawn
+  // did), and the rest resolve among themselves in their own order. The one case where LEQUAL differs
+  // from LESS, a plane fragment at depth 1.0 (the far plane) over an empty pixel, cannot happen: every
+  // corner of the plane is nearer than 0.99 of the far distance (else the plane stays first).
+  const bool plane_last = first_group_plane_in_range && groups.size() > 1 && groups.front().second.size() == 1;
+  auto draw = [&](std::size_t i) {
     gl.glBindVertexArray(groups[i].first->vao);
     gl.glDrawElementsInstancedBaseInstance(GL_TRIANGLES, groups[i].first->index_count, GL_UNSIGNED_INT, nullptr,
                                            static_cast<GLsizei>(groups[i].second.size()), first[i]);
+  };
+  for (std::size_t i = plane_last ? 1 : 0; i < groups.size(); ++i) draw(i);
+  if (plane_last) {
+    gl.glDepthFunc(GL_LEQUAL);
+    draw(0);
   }
   gl.glBindVertexArray(0);
   gl.glFinish();

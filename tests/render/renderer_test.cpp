@@ -248,6 +248,41 @@ TEST(Renderer, ImageSizeChangesBetweenRenders) {
   EXPECT_NEAR(b.cy, 240, 1);
 }
 
+// A scene whose first item is a ground plane is drawn with the plane last (GL_LEQUAL, fewer shaded
+// pixels). The image must be the one of the plain order, plane first with GL_LESS: forced here by a
+// far-away sphere in front of the list, which keeps every group in scene order.
+TEST(Renderer, PlaneDrawnLastGivesTheSameImageAsPlaneFirst) {
+  SceneItem plane;
+  plane.geometry.type = GeometryType::kPlane;
+  plane.geometry.plane_size = {20.0, 20.0};
+  std::vector<SceneItem> s = {plane};
+  // boxes standing on the floor, and flat boxes whose top faces lie in the floor (exact depth ties)
+  s.push_back(box_at({4, 0.5, 0.5}, {1, 1, 1}, kRed));
+  s.push_back(box_at({6, -1.5, 0.25}, {0.5, 2, 0.5}, {0.2f, 0.3f, 0.9f, 1.0f}));
+  s.push_back(box_at({3, -1, -0.05}, {2, 2, 0.1}, {0.1f, 0.9f, 0.1f, 1.0f}));
+  s.push_back(box_at({2, 1.5, -0.5}, {1, 1, 1}, {0.9f, 0.9f, 0.1f, 1.0f}));
+  SceneItem far_sphere;
+  far_sphere.geometry.type = GeometryType::kSphere;
+  far_sphere.geometry.radius = 0.1;
+  far_sphere.X_WG.translation() << -500, 0, 0;  // behind the camera
+  std::vector<SceneItem> plain = {far_sphere};
+  plain.insert(plain.end(), s.begin(), s.end());
+  Renderer r;
+  int views = 0;
+  for (const double tilt_deg : {-10.0, -35.0, -70.0})
+    for (const double yaw_deg : {-20.0, 0.0, 25.0}) {
+      Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+      X_WC.linear() = (Eigen::AngleAxisd(deg_to_rad(yaw_deg), Eigen::Vector3d::UnitZ()) *
+                       Eigen::AngleAxisd(deg_to_rad(-tilt_deg), Eigen::Vector3d::UnitY())).toRotationMatrix();
+      X_WC.translation() << 0, 0, 1.5;
+      const CameraView v = CameraView::perspective(X_WC, deg_to_rad(70), 160, 120);
+      const Image a = r.render(s, v), b = r.render(plain, v);
+      EXPECT_EQ(a.rgb, b.rgb) << "tilt " << tilt_deg << " yaw " << yaw_deg;
+      ++views;
+    }
+  EXPECT_EQ(views, 9);
+}
+
 // --- OSMesa is loaded at run time (dlopen), not linked ------------------------------------------
 
 std::string run_error_of(const std::string& library) {
