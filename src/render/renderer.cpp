@@ -75,7 +75,14 @@ const OsMesaApi& osmesa() {
   static std::mutex mutex;
   static OsMesaApi api;
   std::lock_guard<std::mutex> lock(mutex);
-  if (!api.handle) api = open_osmesa(osmesa_library());
+  if (!api.handle) {
+    // llvmpipe reads LP_NUM_THREADS when the first context is made. Its default, one rasterizer
+    // thread per core, wins in a tight loop of frames but loses in a run, where a frame comes every
+    // 0.5 s and waking the sleeping threads costs more than they save (320x240 in a run: 1.10-1.14 ms
+    // a frame with 2 threads, 0.96 on the calling thread; docs in renderer.h). Set only when unset.
+    if (!std::getenv("LP_NUM_THREADS")) setenv("LP_NUM_THREADS", "0", 0);
+    api = open_osmesa(osmesa_library());
+  }
   return api;
 }
 

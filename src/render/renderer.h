@@ -3,6 +3,9 @@
 ///
 /// libOSMesa is not linked: the first Renderer loads it with dlopen (osmesa_library()), so a process
 /// that never renders never maps it (nor the libLLVM it pulls in, ~40 MB of resident memory).
+/// llvmpipe then rasterizes on the calling thread (LP_NUM_THREADS=0, set when the environment does
+/// not set it): a camera frame now and then in a run is cheaper without waking its worker threads;
+/// set LP_NUM_THREADS (e.g. to the core count) before the first Renderer for long bursts of frames.
 ///
 /// A Renderer owns one OSMesa core-profile context and its meshes (unit box, cylinder, sphere and plane,
 /// and every mesh file it has drawn, uploaded once). Contexts are per thread: give each worker thread
