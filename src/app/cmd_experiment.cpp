@@ -1,15 +1,19 @@
 // fuselab paper [--out DIR] [--jobs N] [--reps N] [--shard I/N] [--force]
 // fuselab run EXPERIMENT.yaml [--out DIR] [--jobs N] [--seed S] [--shard I/N] [--force]
 // fuselab merge DIR... --out DIR
+#include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <new>
 #include <iostream>
 #include <regex>
 #include <thread>
@@ -62,7 +66,40 @@ nlohmann::json descriptor(const LoadedExperiment& x) {
   return d;
 }
 
+// One unit's files: its result, recording, joystick log and snapshots.
+void write_unit(const std::string& dir, const LoadedExperiment& x, const UnitResult& u, bool snapshots) {
+  const std::string stem = x.experiment.name + "_" + u.demo.demo + "_rep" + std::to_string(u.demo.rep + 1);
+  write_json(dir + "/units/" + stem + ".json", unit_json(x.experiment.name, u));
+  write_file_atomic(dir + "/recordings/" + stem + ".csv", u.demo.recording_csv);
+  write_json(dir + "/recordings/" + stem + ".json",
+             {{"provenance", provenance(x.files, u.demo.seed, command_line())}, {"behaviors", x.experiment.behaviors}});
+  write_file_atomic(dir + "/recordings/" + stem + "_joystick.csv", u.demo.joystick_csv);
+  if (snapshots) {
+    write_png(dir + "/snapshots/" + stem + "_demo.png", u.demo.snapshot);
+    for (const auto& v : u.validations)
+      write_png(dir + "/snapshots/" + stem + "_" + v.method + "_from_" + v.start + ".png", v.snapshot);
+  }
+}
+
+// One unit of the whole run: which experiment, which demonstration, which repetition.
+struct UnitRef {
+  std::size_t experiment = 0, demo = 0;
+  int rep = 0;
+};
+
+// Counters shared by the worker processes (an anonymous shared mapping made before fork): the next unit
+// to take and the number done. Lock-free atomics work across processes on one machine.
+struct SharedQueue {
+  std::atomic<std::size_t> next{0}, done{0};
+};
+static_assert(std::atomic<std::size_t>::is_always_lock_free, "the worker queue needs lock-free atomics");
+
 // Runs the experiments (or one shard of them) and writes units, recordings and snapshots into dir.
+// Every unit of every experiment goes into one queue; with several jobs, worker processes (not threads:
+// Bullet keeps solver state in globals, the Dantzig LCP's failure flag, which threads would have to share
+// behind a lock) take the next unit from it as soon as they are free, and each writes its units' files
+// itself. A unit's results depend only on its experiment, demonstration and repetition (its seed), so
+// the files are the same bytes whichever worker runs it and in whatever order.
 void run_into(const std::string& dir, std::vector<LoadedExperiment>& xs, const Common& c, const std::string& kind) {
   int si = 0, sn = 1;
   parse_shard(c.shard, si, sn);
@@ -72,55 +109,57 @@ void run_into(const std::string& dir, std::vector<LoadedExperiment>& xs, const C
   nlohmann::json manifest{{"kind", kind}, {"shard", c.shard}, {"experiments", nlohmann::json::array()}};
   std::vector<std::string> files;
   std::uint64_t seed = 0;
-  for (auto& x : xs) {
+  std::vector<UnitRef> units;
+  for (std::size_t k = 0; k < xs.size(); ++k) {
+    const LoadedExperiment& x = xs[k];
     manifest["experiments"].push_back(descriptor(x));
     files.insert(files.end(), x.files.begin(), x.files.end());
     seed = seed * 31 + x.experiment.seed;
-    RunOptions o;
-    o.jobs = c.jobs > 0 ? c.jobs : default_jobs();
-    o.snapshots = !c.no_snapshots;
-    o.shard_index = si;
-    o.shard_count = sn;
-    o.progress = true;
+    for (const auto& [d, r] : shard_units(x.experiment, si, sn)) units.push_back({k, d, r});
+  }
+  const bool snapshots = !c.no_snapshots;
+  const bool tty = ::isatty(2) != 0;
+  const auto t0 = std::chrono::steady_clock::now();  // progress display only, never the simulation
+  auto report = [&](std::size_t n) {
+    if (!tty) return;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::fprintf(stderr, "\r%s: %zu/%zu runs, %.1f s elapsed, ~%.1f s left   %s", kind.c_str(), n, units.size(), el,
+                 el / static_cast<double>(n) * static_cast<double>(units.size() - n), n == units.size() ? "\n" : "");
+  };
+  auto run_one = [&](const UnitRef& u) {
+    const LoadedExperiment& x = xs[u.experiment];
     set_stage(("running " + x.experiment.name).c_str());
-    auto write_units = [&](const std::vector<UnitResult>& units) {
-      for (const auto& u : units) {
-        const std::string stem = x.experiment.name + "_" + u.demo.demo + "_rep" + std::to_string(u.demo.rep + 1);
-        write_json(dir + "/units/" + stem + ".json", unit_json(x.experiment.name, u));
-        write_file_atomic(dir + "/recordings/" + stem + ".csv", u.demo.recording_csv);
-        write_json(dir + "/recordings/" + stem + ".json",
-                   {{"provenance", provenance(x.files, u.demo.seed, command_line())}, {"behaviors", x.experiment.behaviors}});
-        write_file_atomic(dir + "/recordings/" + stem + "_joystick.csv", u.demo.joystick_csv);
-        if (!c.no_snapshots) {
-          write_png(dir + "/snapshots/" + stem + "_demo.png", u.demo.snapshot);
-          for (const auto& v : u.validations)
-            write_png(dir + "/snapshots/" + stem + "_" + v.method + "_from_" + v.start + ".png", v.snapshot);
-        }
-      }
-    };
-    if (o.jobs <= 1) {
-      write_units(run_experiment(x, o));
-      continue;
+    write_unit(dir, x, run_unit(x, u.demo, u.rep, snapshots), snapshots);
+  };
+  const int jobs = std::min<int>(c.jobs > 0 ? c.jobs : default_jobs(), static_cast<int>(std::max<std::size_t>(1, units.size())));
+  if (jobs <= 1) {
+    for (std::size_t i = 0; i < units.size(); ++i) {
+      run_one(units[i]);
+      report(i + 1);
     }
-    // Several jobs run as worker processes, not threads: Bullet keeps solver state in globals (the
-    // Dantzig LCP's failure flag), which threads would have to share behind a lock. Each worker runs
-    // every jobs-th unit and writes that unit's files itself; the files are the same whoever writes them.
+  } else {
+    void* mem = ::mmap(nullptr, sizeof(SharedQueue), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    if (mem == MAP_FAILED) throw RunError(std::string("cannot share the work queue between workers: ") + std::strerror(errno));
+    auto* queue = new (mem) SharedQueue;
     std::fflush(nullptr);
     std::vector<pid_t> workers;
-    for (int k = 0; k < o.jobs; ++k) {
+    for (int k = 0; k < jobs; ++k) {
       const pid_t pid = ::fork();
-      if (pid < 0) throw RunError(std::string("cannot start a worker process: ") + std::strerror(errno));
+      if (pid < 0) {
+        for (pid_t w : workers) ::kill(w, SIGTERM);
+        throw RunError(std::string("cannot start a worker process: ") + std::strerror(errno));
+      }
       if (pid == 0) {
         clear_workers();  // a worker has none of its own
         set_worker_process();
         int code = 0;
         try {
-          RunOptions w = o;
-          w.jobs = 1;
-          w.worker_index = k;
-          w.worker_count = o.jobs;
-          w.progress = k == 0;  // one worker reports progress (its own share)
-          write_units(run_experiment(x, w));
+          for (;;) {
+            const std::size_t i = queue->next.fetch_add(1);
+            if (i >= units.size()) break;
+            run_one(units[i]);
+            report(queue->done.fetch_add(1) + 1);
+          }
         } catch (const InputError& e) {
           std::fprintf(stderr, "fuselab: %s\n", e.what());
           code = 2;
@@ -143,6 +182,8 @@ void run_into(const std::string& dir, std::vector<LoadedExperiment>& xs, const C
       if (code != 0 && failed == 0) failed = code;
     }
     clear_workers();
+    queue->~SharedQueue();
+    ::munmap(mem, sizeof(SharedQueue));
     if (failed != 0) throw WorkerFailed{failed};
   }
   manifest["provenance"] = provenance(files, seed, command_line());

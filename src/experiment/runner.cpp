@@ -197,14 +197,19 @@ UnitResult run_unit(const LoadedExperiment& x, std::size_t demo_index, int rep, 
   return u;
 }
 
-std::vector<UnitResult> run_experiment(const LoadedExperiment& x, const RunOptions& o) {
-  const Experiment& e = x.experiment;
+std::vector<std::pair<std::size_t, int>> shard_units(const Experiment& e, int shard_index, int shard_count) {
   std::vector<std::pair<std::size_t, int>> units;
   for (std::size_t d = 0; d < e.demonstrations.size(); ++d)
     for (int r = 0; r < e.repetitions; ++r) {
       const std::size_t index = d * static_cast<std::size_t>(e.repetitions) + static_cast<std::size_t>(r);
-      if (static_cast<int>(index % static_cast<std::size_t>(o.shard_count)) == o.shard_index) units.emplace_back(d, r);
+      if (static_cast<int>(index % static_cast<std::size_t>(shard_count)) == shard_index) units.emplace_back(d, r);
     }
+  return units;
+}
+
+std::vector<UnitResult> run_experiment(const LoadedExperiment& x, const RunOptions& o) {
+  const Experiment& e = x.experiment;
+  std::vector<std::pair<std::size_t, int>> units = shard_units(e, o.shard_index, o.shard_count);
   if (o.worker_count > 1) {
     std::vector<std::pair<std::size_t, int>> mine;
     for (std::size_t i = 0; i < units.size(); ++i)

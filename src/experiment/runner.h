@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "experiment/experiment.h"
@@ -81,6 +82,10 @@ ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart
                                 std::uint64_t seed, bool snapshot);
 /// One unit: demonstration, learning, and the validation of every method's weights at every start.
 UnitResult run_unit(const LoadedExperiment& x, std::size_t demo_index, int rep, bool snapshots);
+
+/// The units (demonstration index, repetition) of this shard, in order: demo 0 rep 0, demo 0 rep 1, …
+/// (unit index d·repetitions + r, kept when index % shard_count == shard_index).
+std::vector<std::pair<std::size_t, int>> shard_units(const Experiment& e, int shard_index, int shard_count);
 
 /// Every unit of the experiment (or this shard's), in order: demo 0 rep 0, demo 0 rep 1, …
 std::vector<UnitResult> run_experiment(const LoadedExperiment& x, const RunOptions& options);
