@@ -86,6 +86,7 @@ struct RunFigures {
   StepPhaseTimes phases;
   std::vector<Pose2> poses;  // ground-truth X_WR per tick
   std::uint64_t hash = 0;
+  int solver_fallbacks = 0;  // Dantzig solves that fell back to sequential impulses
 };
 
 // Laser 10 Hz, sonar, avoid + wander (the learned controller drives with wander 12, the narrow
@@ -153,6 +154,7 @@ RunFigures demo_run(const RunSpec& s, Renderer* renderer) {
   }
   for (const auto& t : sim.trajectory()) f.poses.push_back(t.X_WR);
   f.hash = sim.state_hash();
+  f.solver_fallbacks = sim.world().solver_fallbacks();
   return f;
 }
 
@@ -275,6 +277,7 @@ double raw_physics(const Loaded& in, int steps, double& distance_m) {
   btDiscreteDynamicsWorld world(&dispatcher, &broadphase, solver.get(), &cc);
   world.setGravity(btVector3(0, 0, btScalar(-wc.gravity_mps2)));
   world.getSolverInfo().m_numIterations = wc.solver_iterations;
+  world.getSolverInfo().m_globalCfm = btScalar(wc.global_cfm);
   if (wc.solver == WorldConfig::Solver::kDantzig) world.getSolverInfo().m_minimumSolverBatchSize = 1;
   else if (wc.randomize_solver_order) world.getSolverInfo().m_solverMode |= SOLVER_RANDMIZE_ORDER;
   if (wc.two_friction_directions) world.getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
@@ -476,6 +479,7 @@ void register_bench(CLI::App& app, Action& action) {
       bool same = true;
       for (const auto& r : off.runs) same = same && r.hash == off.runs.front().hash;
       j["run_repeats_identical"] = same;
+      j["run_solver_fallbacks"] = off.runs.front().solver_fallbacks;
       j["phase_ms_per_sim_s"] = phases_json(off.runs);
       j["peak_memory_mb_camera_off"] = proc_status_mb("VmHWM");
 
