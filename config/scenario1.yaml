@@ -5,7 +5,8 @@
 # centred robot needs to keep going forward is w*(W) = 2(1/h − 1 + h/4)/h for half-width h = W/2
 # (the avoid sum over the readings that hit the walls against the wander sum over the free ones):
 # 11.1 for 0.7 m, 2.7 for 1.2 m, 0.5 for 2.0 m; driven from 0.6 m inside, the Pioneer traverses from
-# about 13, 4 and 0.7 (measured with fuselab drive). The steps are the paper's (7.8–14.4 / 3.2–3.8 /
+# about 13, 3.5 and 0.6 (measured with fuselab drive; at the threshold the outcome flips back and
+# forth: 2 traverses the medium one, 3 does not). The steps are the paper's (7.8–14.4 / 3.2–3.8 /
 # 0.4–0.6), and they are wide enough apart that the paper's mean weight of a medium demonstration
 # (10–17: its heavy tail) still refuses the narrow corridor most of the time; with a 0.8 m narrow
 # corridor (threshold ~9) it entered it in 3 of 3 repetitions. A Pioneer (0.38 m across) fits the

@@ -5,7 +5,7 @@
 # (y 2.5..5.5); goal fiducial (id 1) at (6, 0), start area west. Why 1.0 m: inside it the avoid sum
 # of a centred robot is about 129 (the readings within 2 m of walls 0.5 m away), and at the mouth the
 # block's face adds to it: from 1.2 m before the mouth the Pioneer pushes through with an attract
-# weight of 160, not with 140 (measured with fuselab drive) — between the paper's "avoid corridor"
+# weight of 145, not with 140 (measured with fuselab drive) — between the paper's "avoid corridor"
 # 119–132 and "traverse" 196–215. Why 4 m long: the teacher's records inside the corridor are the
 # ones that say "attract beats avoid here"; with a 2 m corridor the approach and the goal area
 # outnumbered them and every method learned weights below the threshold. The goal counts as reached
