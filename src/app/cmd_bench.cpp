@@ -4,7 +4,12 @@
 #include <BulletDynamics/MLCPSolvers/btDantzigSolver.h>
 #include <BulletDynamics/MLCPSolvers/btMLCPSolver.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -407,16 +412,45 @@ RtfFigures rtf_of(const RunSpec& spec, Renderer* renderer, int reps) {
   return f;
 }
 
-// Runs `jobs` demonstration runs at once, one per thread; returns simulated seconds per wall second, all together.
+// Runs `jobs` demonstration runs at once, one per worker process, as `fuselab paper --jobs` does
+// (threads would share the process-wide lock around Bullet's Dantzig solve, world.cpp); returns
+// simulated seconds per wall second, all together.
 double parallel_throughput(const RunSpec& spec, int jobs) {
-  std::vector<RunFigures> out(static_cast<std::size_t>(jobs));
+  std::fflush(nullptr);
   const auto t0 = Clock::now();
-  std::vector<std::thread> threads;
-  for (int j = 0; j < jobs; ++j) threads.emplace_back([&, j] { out[static_cast<std::size_t>(j)] = demo_run(spec, nullptr); });
-  for (auto& t : threads) t.join();
-  const double wall = seconds_since(t0);
+  std::vector<std::pair<pid_t, int>> workers;  // pid, read end of its pipe
+  for (int j = 0; j < jobs; ++j) {
+    int fd[2];
+    if (::pipe(fd) != 0) throw RunError(std::string("bench: cannot make a pipe: ") + std::strerror(errno));
+    const pid_t pid = ::fork();
+    if (pid < 0) throw RunError(std::string("bench: cannot start a worker process: ") + std::strerror(errno));
+    if (pid == 0) {
+      ::close(fd[0]);
+      double sim_s = -1.0;
+      try {
+        sim_s = demo_run(spec, nullptr).sim_s;
+      } catch (...) {
+      }
+      const ssize_t n = ::write(fd[1], &sim_s, sizeof sim_s);
+      ::_exit(n == static_cast<ssize_t>(sizeof sim_s) && sim_s >= 0.0 ? 0 : 1);
+    }
+    ::close(fd[1]);
+    workers.emplace_back(pid, fd[0]);
+  }
   double sim = 0.0;
-  for (const auto& r : out) sim += r.sim_s;
+  bool ok = true;
+  for (const auto& [pid, fd] : workers) {
+    double sim_s = -1.0;
+    ok = ok && ::read(fd, &sim_s, sizeof sim_s) == static_cast<ssize_t>(sizeof sim_s) && sim_s >= 0.0;
+    ::close(fd);
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    ok = ok && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    sim += sim_s;
+  }
+  const double wall = seconds_since(t0);
+  if (!ok) throw RunError("bench: a parallel run's worker process failed");
   return sim / wall;
 }
 
