@@ -1,6 +1,7 @@
 #include "learning/online_learner.h"
 
 #include <cassert>
+#include <utility>
 
 namespace fuselab {
 
@@ -9,13 +10,13 @@ OnlineLearner::OnlineLearner(std::vector<std::string> names, const LearnerConfig
   cfg_.validate();
 }
 
-void OnlineLearner::add(const Record& record) {
+void OnlineLearner::add(Record record) {
   assert(record.vectors_R.size() == names_.size());
-  records_.push_back(record);
   if (names_.size() == 2) {
     last_ = pair_weight(record, cfg_);
     acc_.add(last_);
   }
+  records_.push_back(std::move(record));
 }
 
 std::optional<double> OnlineLearner::paper_estimate() const {

@@ -18,8 +18,10 @@ class OnlineLearner {
   /// \param names the behaviors, in the experiment's order (the first is the reference)
   explicit OnlineLearner(std::vector<std::string> names, const LearnerConfig& cfg = {});
 
-  /// Takes one tick's record (one vector per behavior; an invariant). O(1) apart from keeping it.
-  void add(const Record& record);
+  /// Takes one tick's record (one vector per behavior; an invariant). O(1) apart from keeping it
+  /// (median and lsq need every record at the end): the record is moved in, so its vectors are the
+  /// only allocation.
+  void add(Record record);
   /// Records taken so far.
   std::size_t size() const { return records_.size(); }
   /// The paper's running estimate of the second behavior's weight; nullopt while no record was
