@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ struct BadCase {
   std::string expect;          ///< a substring of the one stderr line that names the problem
   bool existing_out = false;   ///< the run is given --out out/ which already holds out/keep.txt
 };
+
+// How gtest names a case in its output (instead of the struct's bytes).
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
 
 std::string expand(std::string s) {
   for (const auto& [key, value] : {std::pair<std::string, std::string>{"@bad/", kBad}, {"@src/", kSrc}}) {

@@ -1,6 +1,8 @@
 // The experiment files: the paper's two scenarios load with what config/scenario{1,2}.yaml say, and a
 // table of bad experiments each throws InputError naming the file and the line of the fault.
 #include <gtest/gtest.h>
+
+#include <ostream>
 #include <stdlib.h>
 
 #include <filesystem>
@@ -171,6 +173,9 @@ struct BadCase {
   const char* message;  ///< a word the message must contain
   bool via_inputs;      ///< only load_experiment_inputs (which loads the world) can tell
 };
+
+// How gtest names a case in its output (instead of the struct's bytes).
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
 
 class BadExperiment : public ::testing::TestWithParam<BadCase> {};
 

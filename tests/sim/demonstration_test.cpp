@@ -6,6 +6,8 @@
 // The routes, starts and teacher settings are read from the experiment files themselves (plain
 // yaml-cpp; the experiment loader is a module above sim), so these tests follow the scenarios.
 #include <gtest/gtest.h>
+
+#include <ostream>
 #include <stdlib.h>
 #include <yaml-cpp/yaml.h>
 
@@ -122,6 +124,9 @@ struct DemoCase {
   const char* experiment;
   const char* demo;
 };
+
+// How gtest names a case in its output (instead of the struct's bytes).
+void PrintTo(const DemoCase& c, std::ostream* os) { *os << c.experiment << "/" << c.demo; }
 
 class Demonstrations : public ::testing::TestWithParam<DemoCase> {};
 
