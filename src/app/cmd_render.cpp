@@ -1,4 +1,6 @@
 // fuselab render WORLD.sdf --pose X,Y,YAW_DEG [--pan DEG] [--tilt DEG] [--zoom F] [--overhead] --out FILE.png
+#include <algorithm>
+
 #include "app/commands.h"
 #include "app/common.h"
 #include "core/angles.h"
@@ -20,8 +22,9 @@ void register_render(CLI::App& app, Action& action) {
   c->add_option("--pan", pan_deg, "pan, counter-clockwise positive (left), degrees (VC-C4: -98..98)");
   c->add_option("--tilt", tilt_deg, "tilt, positive up, degrees (VC-C4: -30..88)");
   c->add_option("--zoom", zoom, "zoom factor F >= 1: horizontal fov 2 atan(tan(22.5°)/F)");
-  c->add_option("--width", width, "image width (default: the camera config's)");
-  c->add_option("--height", height, "image height (default: the camera config's)");
+  c->add_option("--width", width, "image width (default: the camera config's; --overhead: 40 px/m)");
+  c->add_option("--height", height,
+                "image height (default: the camera config's; --overhead: the world with a 0.5 m margin fits both)");
   c->add_flag("--overhead", overhead, "an orthographic view from above instead of the camera");
   c->add_option("--out", out, "output PNG")->required();
   ro.add_to(*c);
@@ -61,7 +64,15 @@ void register_render(CLI::App& app, Action& action) {
       SimulationScene scene(in.world);
       Image img;
       if (overhead) {
-        img = overhead_snapshot_of(sim, scene, renderer, "");
+        // the view covers the world's bounds and a 0.5 m margin (overhead_snapshot_of): the largest
+        // resolution at which it fits the requested size, 40 px/m when none is given
+        double px_per_m = 40.0;
+        if (width > 0 || height > 0) {
+          const Aabb b = in.world.bounds(0.0);
+          const double ex = b.max.x() - b.min.x() + 1.0, ey = b.max.y() - b.min.y() + 1.0;
+          px_per_m = std::min(width > 0 ? width / ex : 1e9, height > 0 ? height / ey : 1e9);
+        }
+        img = overhead_snapshot_of(sim, scene, renderer, "", px_per_m);
       } else {
         img = renderer.render(scene.update(sim), CameraView::perspective(camera_pose(sim), ptz.hfov_rad(), w, h));
       }
