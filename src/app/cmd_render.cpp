@@ -1,6 +1,4 @@
 // fuselab render WORLD.sdf --pose X,Y,YAW_DEG [--pan DEG] [--tilt DEG] [--zoom F] [--overhead] --out FILE.png
-#include <algorithm>
-
 #include "app/commands.h"
 #include "app/common.h"
 #include "core/angles.h"
@@ -64,15 +62,7 @@ void register_render(CLI::App& app, Action& action) {
       SimulationScene scene(in.world);
       Image img;
       if (overhead) {
-        // the view covers the world's bounds and a 0.5 m margin (overhead_snapshot_of): the largest
-        // resolution at which it fits the requested size, 40 px/m when none is given
-        double px_per_m = 40.0;
-        if (width > 0 || height > 0) {
-          const Aabb b = in.world.bounds(0.0);
-          const double ex = b.max.x() - b.min.x() + 1.0, ey = b.max.y() - b.min.y() + 1.0;
-          px_per_m = std::min(width > 0 ? width / ex : 1e9, height > 0 ? height / ey : 1e9);
-        }
-        img = overhead_snapshot_of(sim, scene, renderer, "", px_per_m);
+        img = overhead_snapshot_of(sim, scene, renderer, "", overhead_px_per_m_to_fit(in.world, width, height));
       } else {
         img = renderer.render(scene.update(sim), CameraView::perspective(camera_pose(sim), ptz.hfov_rad(), w, h));
       }

@@ -209,13 +209,7 @@ std::vector<std::pair<std::size_t, int>> shard_units(const Experiment& e, int sh
 
 std::vector<UnitResult> run_experiment(const LoadedExperiment& x, const RunOptions& o) {
   const Experiment& e = x.experiment;
-  std::vector<std::pair<std::size_t, int>> units = shard_units(e, o.shard_index, o.shard_count);
-  if (o.worker_count > 1) {
-    std::vector<std::pair<std::size_t, int>> mine;
-    for (std::size_t i = 0; i < units.size(); ++i)
-      if (static_cast<int>(i % static_cast<std::size_t>(o.worker_count)) == o.worker_index) mine.push_back(units[i]);
-    units.swap(mine);
-  }
+  const std::vector<std::pair<std::size_t, int>> units = shard_units(e, o.shard_index, o.shard_count);
   std::vector<UnitResult> results(units.size());
   std::vector<std::exception_ptr> errors(units.size());
   std::atomic<std::size_t> next{0}, done{0};

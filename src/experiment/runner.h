@@ -67,7 +67,6 @@ struct RunOptions {
   bool snapshots = true;  ///< overhead snapshots of every run
   int jobs = 1;
   int shard_index = 0, shard_count = 1;  ///< run units with index % count == index
-  int worker_index = 0, worker_count = 1;  ///< of those, the ones at position % worker_count == worker_index
   bool progress = false;                 ///< a progress line on stderr
 };
 

@@ -1,8 +1,13 @@
 #include "sim/scene_builder.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace fuselab {
+
+namespace {
+constexpr double kOverheadMargin_m = 0.5;  // around the world's bounds in overhead snapshots
+}  // namespace
 
 std::vector<SceneItem> robot_scene(const Robot& robot) {
   std::vector<SceneItem> items;
@@ -76,11 +81,18 @@ Image overhead_snapshot_of(Simulation& sim, SimulationScene& scene, Renderer& re
   OverheadOptions opt;
   opt.px_per_m = px_per_m;
   const Aabb b = sim.world().desc().bounds(0.0);
-  opt.x_min_m = b.min.x() - 0.5;
-  opt.y_min_m = b.min.y() - 0.5;
-  opt.x_max_m = b.max.x() + 0.5;
-  opt.y_max_m = b.max.y() + 0.5;
+  opt.x_min_m = b.min.x() - kOverheadMargin_m;
+  opt.y_min_m = b.min.y() - kOverheadMargin_m;
+  opt.x_max_m = b.max.x() + kOverheadMargin_m;
+  opt.y_max_m = b.max.y() + kOverheadMargin_m;
   return overhead_snapshot(renderer, scene.update(sim), opt, o);
+}
+
+double overhead_px_per_m_to_fit(const WorldDesc& world, int width, int height) {
+  if (width <= 0 && height <= 0) return 40.0;
+  const Aabb b = world.bounds(0.0);
+  const double ex = b.max.x() - b.min.x() + 2 * kOverheadMargin_m, ey = b.max.y() - b.min.y() + 2 * kOverheadMargin_m;
+  return std::min(width > 0 ? width / ex : 1e9, height > 0 ? height / ey : 1e9);
 }
 
 }  // namespace fuselab

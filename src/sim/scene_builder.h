@@ -27,10 +27,15 @@ class SimulationScene {
   std::vector<SceneItem> all_;
 };
 
-/// An overhead snapshot of `sim` now: the world, the robot, its trajectory so far, its latest laser
-/// scan and behavior vectors (and the fused one), with `title` at the top.
+/// An overhead snapshot of `sim` now: the world (its bounds and a 0.5 m margin), the robot, its
+/// trajectory so far, its latest laser scan and behavior vectors (and the fused one), with `title` at
+/// the top.
 Image overhead_snapshot_of(Simulation& sim, SimulationScene& scene, Renderer& renderer, const std::string& title,
                            double px_per_m = 40.0);
+
+/// The largest resolution at which overhead_snapshot_of's view of `world` fits width × height pixels;
+/// a size ≤ 0 does not constrain (both ≤ 0: 40) (unit: pixels/m).
+double overhead_px_per_m_to_fit(const WorldDesc& world, int width, int height);
 
 /// The PTZ camera's pose in W for the robot's current pan/tilt joint positions.
 Eigen::Isometry3d camera_pose(const Simulation& sim);
