@@ -17,6 +17,7 @@
 #include <memory>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 #include "app/commands.h"
 #include "app/common.h"
@@ -398,18 +399,25 @@ struct RtfFigures {
   std::vector<RunFigures> runs;
 };
 
-RtfFigures rtf_of(const RunSpec& spec, Renderer* renderer, int reps) {
+// The medians of runs already made.
+RtfFigures summary_of(std::vector<RunFigures> runs) {
   RtfFigures f;
+  f.runs = std::move(runs);
   std::vector<double> rtf, setup;
-  for (int r = 0; r < reps; ++r) {
-    f.runs.push_back(demo_run(spec, renderer));
-    rtf.push_back(f.runs.back().sim_s / f.runs.back().wall_s);
-    setup.push_back(f.runs.back().setup_s);
+  for (const RunFigures& r : f.runs) {
+    rtf.push_back(r.sim_s / r.wall_s);
+    setup.push_back(r.setup_s);
   }
   f.rtf = median(rtf);
   f.setup_s = median(setup);
   f.sim_s = f.runs.front().sim_s;
   return f;
+}
+
+RtfFigures rtf_of(const RunSpec& spec, Renderer* renderer, int reps) {
+  std::vector<RunFigures> runs;
+  for (int r = 0; r < reps; ++r) runs.push_back(demo_run(spec, renderer));
+  return summary_of(std::move(runs));
 }
 
 // Runs `jobs` demonstration runs at once, one per worker process, as `fuselab paper --jobs` does
@@ -562,22 +570,12 @@ void register_bench(CLI::App& app, Action& action) {
       cam.start = parse_pose(camera_start, "--camera-start");
       RunSpec cam_off = cam;
       cam.camera = RunSpec::Camera::kIdentify;
-      RtfFigures on, on_off;
-      {
-        std::vector<double> a, b, setup;
-        for (int r = 0; r < reps; ++r) {
-          on_off.runs.push_back(demo_run(cam_off, nullptr));
-          on.runs.push_back(demo_run(cam, nullptr));
-          a.push_back(on.runs.back().sim_s / on.runs.back().wall_s);
-          b.push_back(on_off.runs.back().sim_s / on_off.runs.back().wall_s);
-          setup.push_back(on.runs.back().setup_s);
-        }
-        on.rtf = median(a);
-        on_off.rtf = median(b);
-        on.setup_s = median(setup);
-        on.sim_s = on.runs.front().sim_s;
-        on_off.sim_s = on_off.runs.front().sim_s;
+      std::vector<RunFigures> runs_on, runs_off;  // interleaved, so both see the same machine
+      for (int r = 0; r < reps; ++r) {
+        runs_off.push_back(demo_run(cam_off, nullptr));
+        runs_on.push_back(demo_run(cam, nullptr));
       }
+      const RtfFigures on = summary_of(std::move(runs_on)), on_off = summary_of(std::move(runs_off));
       j["rtf_camera"] = on.rtf;
       j["rtf_camera_run_camera_off"] = on_off.rtf;  // the same run (--camera-start) without the camera
       j["camera_identify_ms_per_frame_in_run"] =
