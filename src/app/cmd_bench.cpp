@@ -497,10 +497,14 @@ void register_bench(CLI::App& app, Action& action) {
     action = [] {
       if (reps < 1 || reps > 1000) throw InputError("--reps", 0, "must be 1..1000");
       if (!(duration > 0) || duration > 1e5) throw InputError("--duration", 0, "must be > 0 s");
-      const Pose2 start_pose = parse_pose(start, "--start");
+      const Pose2 start_pose = parse_pose(start, "--start"), camera_start_pose = parse_pose(camera_start, "--camera-start");
       const std::string world_path = world.empty() ? (data_dir() / "worlds" / "scenario1.sdf").string() : world;
       set_stage("loading the inputs");
       const Loaded in = load_inputs(world_path, ro);
+      const Aabb bounds = in.world.bounds();
+      if (!bounds.contains_xy(start_pose.x, start_pose.y)) throw InputError("--start", 0, "the start is outside the world's bounds");
+      if (!bounds.contains_xy(camera_start_pose.x, camera_start_pose.y))
+        throw InputError("--camera-start", 0, "the start is outside the world's bounds");
       set_stage("benchmarking");
 
       nlohmann::json j;
@@ -567,7 +571,7 @@ void register_bench(CLI::App& app, Action& action) {
       // it reads a beacon the laser found (the way a run with `identification: {mode: camera}` goes)
       // from --camera-start, where the laser sees the goal beacon; beside it the same run camera off, interleaved
       RunSpec cam = spec;
-      cam.start = parse_pose(camera_start, "--camera-start");
+      cam.start = camera_start_pose;
       RunSpec cam_off = cam;
       cam.camera = RunSpec::Camera::kIdentify;
       std::vector<RunFigures> runs_on, runs_off;  // interleaved, so both see the same machine
