@@ -132,6 +132,8 @@ void run_into(const std::string& dir, std::vector<LoadedExperiment>& xs, const C
     write_unit(dir, x, run_unit(x, u.demo, u.rep, snapshots), snapshots);
   };
   const int jobs = std::min<int>(c.jobs > 0 ? c.jobs : default_jobs(), static_cast<int>(std::max<std::size_t>(1, units.size())));
+  if (snapshots && jobs > 1)
+    for (const auto& x : xs) preload_snapshot_inputs(x);  // once here, inherited by every worker
   if (jobs <= 1) {
     for (std::size_t i = 0; i < units.size(); ++i) {
       run_one(units[i]);

@@ -14,7 +14,9 @@
 #include "core/format.h"
 #include "core/hash.h"
 #include "demo/scripted_teacher.h"
+#include "render/renderer.h"
 #include "sim/scene_builder.h"
+#include "world/mesh.h"
 #include "world/sdf_loader.h"
 
 namespace fuselab {
@@ -105,6 +107,18 @@ Renderer& thread_renderer() {
 }
 
 }  // namespace
+
+void preload_snapshot_inputs(const LoadedExperiment& x) {
+  load_osmesa();
+  auto load = [](const std::vector<VisualDesc>& visuals) {
+    for (const auto& v : visuals)
+      if (v.geometry.type == GeometryType::kMesh) load_mesh(v.geometry.mesh_path);
+  };
+  for (const auto& link : x.robot.links) load(link.visuals);
+  for (const WorldDesc* w : {&x.world, &x.validation_world})
+    for (const auto& m : w->models)
+      for (const auto& l : m.links) load(l.visuals);
+}
 
 DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, int rep, bool snapshot, bool perception) {
   const Experiment& e = x.experiment;

@@ -70,6 +70,14 @@ struct RunOptions {
   bool progress = false;                 ///< a progress line on stderr
 };
 
+/// Gets this process ready to draw the snapshots of `x`'s runs: loads libOSMesa and every mesh file
+/// the runs draw (the robot's visuals, the worlds' mesh geometry) into the process's caches, so that
+/// worker processes forked afterwards inherit them instead of each loading them again (~50 ms of
+/// dlopen, and assimp's OBJ importer zero-fills a 16 MB read buffer per file: ~100 ms for the
+/// Pioneer's six meshes in a fresh process, ~7 ms right after the worlds' parse has grown the heap).
+/// Throws what load_osmesa() and load_mesh() throw.
+void preload_snapshot_inputs(const LoadedExperiment& x);
+
 /// The seed of one demonstration repetition (a pure function of the experiment seed and indices).
 std::uint64_t unit_seed(std::uint64_t experiment_seed, std::size_t demo_index, int rep);
 

@@ -509,6 +509,8 @@ std::string osmesa_library() {
   return env && *env ? std::string(env) : std::string(FUSELAB_OSMESA_LIBRARY);
 }
 
+void load_osmesa() { osmesa(); }
+
 void check_osmesa_library(const std::string& library) {
   const OsMesaApi api = open_osmesa(library);
   dlclose(api.handle);  // a probe: the process's own OSMesa (osmesa()) keeps its own reference

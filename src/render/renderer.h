@@ -42,6 +42,11 @@ std::string osmesa_library();
 /// when it cannot.
 void check_osmesa_library(const std::string& library);
 
+/// Loads the process's OSMesa now (what the first Renderer does first: dlopen of osmesa_library(),
+/// ~50 ms with the libLLVM it pulls in), without making a context. Starts no thread, so it is safe
+/// before fork(). Throws RunError as the Renderer does when the library cannot be loaded.
+void load_osmesa();
+
 class Renderer {
  public:
   /// Creates the OSMesa context (GL 3.3 core asked; llvmpipe gives 4.5), loading libOSMesa first if no
