@@ -59,13 +59,25 @@ void draw_line(Image& img, double x0, double y0, double x1, double y1, const Rgb
   const int by0 = std::max(0, static_cast<int>(std::floor(std::min(y0, y1) - r)));
   const int by1 = std::min(img.height - 1, static_cast<int>(std::ceil(std::max(y0, y1) + r)));
   const double dx = x1 - x0, dy = y1 - y0, len2 = dx * dx + dy * dy;
-  for (int y = by0; y <= by1; ++y)
-    for (int x = bx0; x <= bx1; ++x) {
+  // A pixel within r of the segment is within r of its line: on row y that is the x interval where
+  // |dx·(py − y0) − dy·(px − x0)| ≤ r·len, one pixel wider each side for rounding. Only that interval
+  // is tested (a long diagonal laser ray's bounding box is mostly empty); the test itself is the same.
+  const double r_len = r * std::sqrt(len2);
+  for (int y = by0; y <= by1; ++y) {
+    int xa = bx0, xb = bx1;
+    if (std::abs(dy) > 1e-9 * std::sqrt(len2)) {
+      const double c = dx * (y + 0.5 - y0) + dy * x0;  // |c − dy·px| ≤ r·len
+      const double p_lo = (c - r_len) / dy, p_hi = (c + r_len) / dy;
+      xa = static_cast<int>(std::max<double>(bx0, std::floor(std::min(p_lo, p_hi) - 0.5) - 1));
+      xb = static_cast<int>(std::min<double>(bx1, std::ceil(std::max(p_lo, p_hi) - 0.5) + 1));
+    }
+    for (int x = xa; x <= xb; ++x) {
       const double px = x + 0.5 - x0, py = y + 0.5 - y0;
       const double t = len2 > 0 ? std::clamp((px * dx + py * dy) / len2, 0.0, 1.0) : 0.0;
       const double ex = px - t * dx, ey = py - t * dy;
       if (ex * ex + ey * ey <= r * r) blend_pixel(img, x, y, color);
     }
+  }
 }
 
 void draw_disc(Image& img, double cx, double cy, double radius_px, const Rgba& color) {
