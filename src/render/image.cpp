@@ -60,6 +60,10 @@ std::string encode_png(const Image& image) {
     png_set_write_fn(png, &out, png_append, png_flush_noop);
     png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
                  PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    // The "up" filter alone and zlib level 3: 2.4 ms for a 568×376 paper snapshot, 23 KB; libpng's
+    // default (every filter tried on every row, level 6) took 7.3 ms for 17 KB. Pixels are the same.
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+    png_set_compression_level(png, 3);
     png_write_info(png, info);
     for (int y = 0; y < image.height; ++y) png_write_row(png, const_cast<png_bytep>(image.at(0, y)));
     png_write_end(png, nullptr);

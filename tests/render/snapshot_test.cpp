@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <random>
 
 #include "core/error.h"
 #include "render/draw.h"
@@ -88,6 +89,23 @@ TEST(Snapshot, PngRoundTrips) {
   std::filesystem::remove(path);
   EXPECT_THROW(Image(0, 5), InputError);
   EXPECT_THROW(Image(5, 5000), InputError);
+}
+
+TEST(Snapshot, PngRoundTripsEveryPixelOfALargeImage) {
+  // rows of noise, flat runs and gradients, so that the encoder's row filter sees every kind of row
+  Image img(568, 376);
+  std::mt19937 rng(3);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x)
+      for (int k = 0; k < 3; ++k)
+        img.at(x, y)[k] = static_cast<std::uint8_t>(y % 3 == 0 ? rng() : y % 3 == 1 ? 40 * k + 7 : (x + 2 * y + 50 * k) % 256);
+  const auto path = std::filesystem::temp_directory_path() / "fuselab_snapshot_test_large.png";
+  write_png(path, img);
+  const Image back = read_png(path);
+  std::filesystem::remove(path);
+  ASSERT_EQ(back.width, img.width);
+  ASSERT_EQ(back.height, img.height);
+  EXPECT_EQ(back.rgb, img.rgb);
 }
 
 TEST(Snapshot, TextIsDrawn) {
