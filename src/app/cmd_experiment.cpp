@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -13,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <new>
 #include <iostream>
 #include <regex>
@@ -66,19 +68,30 @@ nlohmann::json descriptor(const LoadedExperiment& x) {
   return d;
 }
 
+std::string unit_stem(const LoadedExperiment& x, const std::string& demo, int rep) {
+  return x.experiment.name + "_" + demo + "_rep" + std::to_string(rep + 1);
+}
+
+// A demonstration's files: its recording, joystick log and snapshot.
+void write_demo_files(const std::string& dir, const LoadedExperiment& x, const DemoResult& d, bool snapshots) {
+  const std::string stem = unit_stem(x, d.demo, d.rep);
+  write_file_atomic(dir + "/recordings/" + stem + ".csv", d.recording_csv);
+  write_json(dir + "/recordings/" + stem + ".json",
+             {{"provenance", provenance(x.files, d.seed, command_line())}, {"behaviors", x.experiment.behaviors}});
+  write_file_atomic(dir + "/recordings/" + stem + "_joystick.csv", d.joystick_csv);
+  if (snapshots) write_png(dir + "/snapshots/" + stem + "_demo.png", d.snapshot);
+}
+
+void write_validation_snapshot(const std::string& dir, const LoadedExperiment& x, const ValidationResult& v) {
+  write_png(dir + "/snapshots/" + unit_stem(x, v.demo, v.rep) + "_" + v.method + "_from_" + v.start + ".png", v.snapshot);
+}
+
 // One unit's files: its result, recording, joystick log and snapshots.
 void write_unit(const std::string& dir, const LoadedExperiment& x, const UnitResult& u, bool snapshots) {
-  const std::string stem = x.experiment.name + "_" + u.demo.demo + "_rep" + std::to_string(u.demo.rep + 1);
-  write_json(dir + "/units/" + stem + ".json", unit_json(x.experiment.name, u));
-  write_file_atomic(dir + "/recordings/" + stem + ".csv", u.demo.recording_csv);
-  write_json(dir + "/recordings/" + stem + ".json",
-             {{"provenance", provenance(x.files, u.demo.seed, command_line())}, {"behaviors", x.experiment.behaviors}});
-  write_file_atomic(dir + "/recordings/" + stem + "_joystick.csv", u.demo.joystick_csv);
-  if (snapshots) {
-    write_png(dir + "/snapshots/" + stem + "_demo.png", u.demo.snapshot);
-    for (const auto& v : u.validations)
-      write_png(dir + "/snapshots/" + stem + "_" + v.method + "_from_" + v.start + ".png", v.snapshot);
-  }
+  write_json(dir + "/units/" + unit_stem(x, u.demo.demo, u.demo.rep) + ".json", unit_json(x.experiment.name, u));
+  write_demo_files(dir, x, u.demo, snapshots);
+  if (snapshots)
+    for (const auto& v : u.validations) write_validation_snapshot(dir, x, v);
 }
 
 // One unit of the whole run: which experiment, which demonstration, which repetition.
@@ -87,19 +100,199 @@ struct UnitRef {
   int rep = 0;
 };
 
-// Counters shared by the worker processes (an anonymous shared mapping made before fork): the next unit
-// to take and the number done. Lock-free atomics work across processes on one machine.
+// One task of a run with worker processes: a unit's demonstration (with its learning), or one of its
+// validations, which needs the demonstration's weights.
+struct Task {
+  std::size_t unit = 0;
+  long validation = -1;  // -1: the demonstration
+};
+
+// What the worker processes share (an anonymous shared mapping made before fork): the next task to
+// take, the number done, and per unit the demonstration's state and learned weights. Lock-free atomics
+// work across processes on one machine.
 struct SharedQueue {
   std::atomic<std::size_t> next{0}, done{0};
 };
-static_assert(std::atomic<std::size_t>::is_always_lock_free, "the worker queue needs lock-free atomics");
+enum : int { kDemoPending = 0, kDemoDone = 1, kDemoFailed = 2 };
+static_assert(std::atomic<std::size_t>::is_always_lock_free && std::atomic<int>::is_always_lock_free,
+              "the worker queue needs lock-free atomics");
 
-// Runs the experiments (or one shard of them) and writes units, recordings and snapshots into dir.
-// Every unit of every experiment goes into one queue; with several jobs, worker processes (not threads:
-// Bullet keeps solver state in globals, the Dantzig LCP's failure flag, which threads would have to share
-// behind a lock) take the next unit from it as soon as they are free, and each writes its units' files
-// itself. A unit's results depend only on its experiment, demonstration and repetition (its seed), so
-// the files are the same bytes whichever worker runs it and in whatever order.
+// The layout of that mapping: the queue, a state per unit, then the weights (methods × behaviors per unit).
+struct SharedLayout {
+  std::size_t states_at = 0, weights_at = 0, bytes = 0;
+  std::vector<std::size_t> weights_of;  // first weight of each unit, in doubles from weights_at
+  SharedLayout(const std::vector<LoadedExperiment>& xs, const std::vector<UnitRef>& units) {
+    states_at = (sizeof(SharedQueue) + alignof(std::atomic<int>) - 1) / alignof(std::atomic<int>) * alignof(std::atomic<int>);
+    weights_at = (states_at + units.size() * sizeof(std::atomic<int>) + alignof(double) - 1) / alignof(double) * alignof(double);
+    std::size_t n = 0;
+    for (const auto& u : units) {
+      weights_of.push_back(n);
+      n += xs[u.experiment].experiment.methods.size() * xs[u.experiment].experiment.behaviors.size();
+    }
+    bytes = weights_at + n * sizeof(double);
+  }
+};
+
+// Runs `units` in `jobs` worker processes (not threads: Bullet keeps solver state in globals, the
+// Dantzig LCP's failure flag, which threads would have to share behind a lock). The work is split finer
+// than units, so that the workers end together: first every unit's demonstration, then every
+// validation, each taken from one shared queue by the next free worker. A validation waits (if it
+// must) for its demonstration's weights, which the demonstration's worker leaves in shared memory.
+// Each task writes its own recordings and snapshots; its part of the unit's result goes into
+// DIR/.parts/, and the parent joins the parts into DIR/units/*.json once every worker is done. A task's
+// result depends only on its experiment, demonstration, repetition and validation index, so the files
+// are the same bytes whichever worker runs it and in whatever order, and the same as with one job.
+void run_with_workers(const std::string& dir, std::vector<LoadedExperiment>& xs, const std::vector<UnitRef>& units, int jobs,
+                      bool snapshots, const std::function<void(std::size_t, std::size_t)>& report) {
+  std::vector<Task> tasks;
+  for (std::size_t i = 0; i < units.size(); ++i) tasks.push_back({i, -1});
+  for (std::size_t i = 0; i < units.size(); ++i)
+    for (std::size_t k = 0; k < validations_per_unit(xs[units[i].experiment].experiment); ++k)
+      tasks.push_back({i, static_cast<long>(k)});
+  const std::string parts = dir + "/.parts";
+  fs::create_directories(parts);
+  auto part_path = [&](const Task& t) {
+    const UnitRef& u = units[t.unit];
+    const LoadedExperiment& x = xs[u.experiment];
+    return parts + "/" + unit_stem(x, x.experiment.demonstrations[u.demo].name, u.rep) +
+           (t.validation < 0 ? std::string(".demo") : ".v" + std::to_string(t.validation)) + ".json";
+  };
+  if (snapshots)
+    for (const auto& x : xs) preload_snapshot_inputs(x);  // once here, inherited by every worker
+
+  const SharedLayout layout(xs, units);
+  void* mem = ::mmap(nullptr, layout.bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  if (mem == MAP_FAILED) throw RunError(std::string("cannot share the work queue between workers: ") + std::strerror(errno));
+  auto* base = static_cast<unsigned char*>(mem);
+  auto* queue = new (mem) SharedQueue;
+  auto* states = reinterpret_cast<std::atomic<int>*>(base + layout.states_at);
+  for (std::size_t i = 0; i < units.size(); ++i) new (&states[i]) std::atomic<int>(kDemoPending);
+  auto* weights = reinterpret_cast<double*>(base + layout.weights_at);
+
+  auto run_task = [&](const Task& t) {
+    const UnitRef& u = units[t.unit];
+    const LoadedExperiment& x = xs[u.experiment];
+    const Experiment& e = x.experiment;
+    const std::size_t nb = e.behaviors.size();
+    double* w = weights + layout.weights_of[t.unit];
+    set_stage(("running " + e.name).c_str());
+    if (t.validation < 0) {
+      try {
+        const DemoResult d = run_demonstration(x, u.demo, u.rep, snapshots);
+        write_demo_files(dir, x, d, snapshots);
+        write_json(part_path(t), unit_json(e.name, UnitResult{d, {}}));
+        for (std::size_t m = 0; m < e.methods.size(); ++m)
+          for (std::size_t b = 0; b < nb; ++b) w[m * nb + b] = d.learned[m].weights.at(b);
+      } catch (...) {
+        states[t.unit].store(kDemoFailed, std::memory_order_release);
+        throw;
+      }
+      states[t.unit].store(kDemoDone, std::memory_order_release);
+      return true;
+    }
+    int state;
+    while ((state = states[t.unit].load(std::memory_order_acquire)) == kDemoPending)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (state == kDemoFailed) return false;  // its worker reports why
+    const std::size_t m = static_cast<std::size_t>(t.validation) / e.validation.size();
+    const ValidationResult v = run_unit_validation(x, e.demonstrations[u.demo].name, u.rep, unit_seed(e.seed, u.demo, u.rep),
+                                                   static_cast<std::size_t>(t.validation),
+                                                   std::vector<double>(w + m * nb, w + (m + 1) * nb), snapshots);
+    if (snapshots) write_validation_snapshot(dir, x, v);
+    write_json(part_path(t), validation_json(v));
+    return true;
+  };
+
+  std::fflush(nullptr);
+  std::vector<pid_t> workers;
+  for (int k = 0; k < jobs; ++k) {
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+      for (pid_t w : workers) ::kill(w, SIGTERM);
+      throw RunError(std::string("cannot start a worker process: ") + std::strerror(errno));
+    }
+    if (pid == 0) {
+      clear_workers();  // a worker has none of its own
+      set_worker_process();
+      int code = 0;
+      try {
+        for (;;) {
+          const std::size_t i = queue->next.fetch_add(1);
+          if (i >= tasks.size()) break;
+          if (!run_task(tasks[i])) break;
+          report(queue->done.fetch_add(1) + 1, tasks.size());
+        }
+      } catch (const InputError& e) {
+        std::fprintf(stderr, "fuselab: %s\n", e.what());
+        code = 2;
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "fuselab: run failed: %s\n", e.what());
+        code = 1;
+      }
+      std::fflush(nullptr);
+      ::_exit(code);
+    }
+    workers.push_back(pid);
+    add_worker(pid);
+  }
+  // The first worker to fail decides the exit code and stops the others (a validation could otherwise
+  // wait for the weights of a demonstration that will never come). A worker that failed printed why;
+  // one ended by a signal it was not sent is named here.
+  int failed = 0;
+  std::vector<pid_t> running = workers, killed;
+  while (!running.empty()) {
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    const auto it = std::find(running.begin(), running.end(), pid);
+    if (it == running.end()) continue;
+    running.erase(it);
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) continue;
+    if (failed != 0) continue;  // stopped by us, or a later failure
+    failed = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+    if (WIFSIGNALED(status)) {
+      std::fprintf(stderr, "fuselab: run failed: worker process %d ended by signal %d (%s)\n", static_cast<int>(pid),
+                   WTERMSIG(status), strsignal(WTERMSIG(status)));
+      killed.push_back(pid);
+    }
+    for (pid_t w : running) ::kill(w, SIGTERM);
+  }
+  clear_workers();
+  // a worker ended by a signal it could not catch may have left the temporary of a file it was writing
+  // (write_file_atomic's NAME.tmp.PID): no half-written file stays behind
+  for (pid_t pid : killed) {
+    const std::string suffix = ".tmp." + std::to_string(pid);
+    std::error_code ec;
+    std::vector<fs::path> stale;
+    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+        stale.push_back(it->path());
+    }
+    for (const auto& f : stale) fs::remove(f, ec);
+  }
+  const bool all_done = queue->done.load() == tasks.size();
+  ::munmap(mem, layout.bytes);
+  if (failed != 0) throw WorkerFailed{failed};
+  if (!all_done) throw RunError("a worker stopped before the run was done");
+
+  // join each unit's parts: the demonstration's result, then its validations in order
+  for (std::size_t i = 0; i < units.size(); ++i) {
+    const LoadedExperiment& x = xs[units[i].experiment];
+    nlohmann::json j = nlohmann::json::parse(read_file(part_path({i, -1})));
+    for (std::size_t k = 0; k < validations_per_unit(x.experiment); ++k)
+      j["validations"].push_back(nlohmann::json::parse(read_file(part_path({i, static_cast<long>(k)}))));
+    write_json(dir + "/units/" + unit_stem(x, j["demo"].get<std::string>(), units[i].rep) + ".json", j);
+  }
+  std::error_code ec;
+  fs::remove_all(parts, ec);
+}
+
+// Runs the experiments (or one shard of them) and writes units, recordings and snapshots into dir:
+// with one job unit after unit in this process, with several in worker processes (run_with_workers).
 void run_into(const std::string& dir, std::vector<LoadedExperiment>& xs, const Common& c, const std::string& kind) {
   int si = 0, sn = 1;
   parse_shard(c.shard, si, sn);
@@ -120,73 +313,28 @@ void run_into(const std::string& dir, std::vector<LoadedExperiment>& xs, const C
   const bool snapshots = !c.no_snapshots;
   const bool tty = ::isatty(2) != 0;
   const auto t0 = std::chrono::steady_clock::now();  // progress display only, never the simulation
-  auto report = [&](std::size_t n) {
+  auto report = [&](std::size_t n, std::size_t total) {
     if (!tty) return;
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::fprintf(stderr, "\r%s: %zu/%zu runs, %.1f s elapsed, ~%.1f s left   %s", kind.c_str(), n, units.size(), el,
-                 el / static_cast<double>(n) * static_cast<double>(units.size() - n), n == units.size() ? "\n" : "");
+    std::fprintf(stderr, "\r%s: %zu/%zu %s, %.1f s elapsed, ~%.1f s left   %s", kind.c_str(), n, total,
+                 total == units.size() ? "units" : "runs", el, el / static_cast<double>(n) * static_cast<double>(total - n),
+                 n == total ? "\n" : "");
   };
   auto run_one = [&](const UnitRef& u) {
     const LoadedExperiment& x = xs[u.experiment];
     set_stage(("running " + x.experiment.name).c_str());
     write_unit(dir, x, run_unit(x, u.demo, u.rep, snapshots), snapshots);
   };
-  const int jobs = std::min<int>(c.jobs > 0 ? c.jobs : default_jobs(), static_cast<int>(std::max<std::size_t>(1, units.size())));
-  if (snapshots && jobs > 1)
-    for (const auto& x : xs) preload_snapshot_inputs(x);  // once here, inherited by every worker
+  std::size_t runs = 0;  // demonstrations and validations: the most workers that can be busy
+  for (const auto& u : units) runs += 1 + validations_per_unit(xs[u.experiment].experiment);
+  const int jobs = units.empty() ? 1 : std::min<int>(c.jobs > 0 ? c.jobs : default_jobs(), static_cast<int>(runs));
   if (jobs <= 1) {
     for (std::size_t i = 0; i < units.size(); ++i) {
       run_one(units[i]);
-      report(i + 1);
+      report(i + 1, units.size());
     }
   } else {
-    void* mem = ::mmap(nullptr, sizeof(SharedQueue), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
-    if (mem == MAP_FAILED) throw RunError(std::string("cannot share the work queue between workers: ") + std::strerror(errno));
-    auto* queue = new (mem) SharedQueue;
-    std::fflush(nullptr);
-    std::vector<pid_t> workers;
-    for (int k = 0; k < jobs; ++k) {
-      const pid_t pid = ::fork();
-      if (pid < 0) {
-        for (pid_t w : workers) ::kill(w, SIGTERM);
-        throw RunError(std::string("cannot start a worker process: ") + std::strerror(errno));
-      }
-      if (pid == 0) {
-        clear_workers();  // a worker has none of its own
-        set_worker_process();
-        int code = 0;
-        try {
-          for (;;) {
-            const std::size_t i = queue->next.fetch_add(1);
-            if (i >= units.size()) break;
-            run_one(units[i]);
-            report(queue->done.fetch_add(1) + 1);
-          }
-        } catch (const InputError& e) {
-          std::fprintf(stderr, "fuselab: %s\n", e.what());
-          code = 2;
-        } catch (const std::exception& e) {
-          std::fprintf(stderr, "fuselab: run failed: %s\n", e.what());
-          code = 1;
-        }
-        std::fflush(nullptr);
-        ::_exit(code);
-      }
-      workers.push_back(pid);
-      add_worker(pid);
-    }
-    int failed = 0;
-    for (pid_t pid : workers) {
-      int status = 0;
-      while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-      }
-      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
-      if (code != 0 && failed == 0) failed = code;
-    }
-    clear_workers();
-    queue->~SharedQueue();
-    ::munmap(mem, sizeof(SharedQueue));
-    if (failed != 0) throw WorkerFailed{failed};
+    run_with_workers(dir, xs, units, jobs, snapshots, report);
   }
   manifest["provenance"] = provenance(files, seed, command_line());
   write_json(dir + "/manifest.json", manifest);

@@ -29,10 +29,13 @@ nlohmann::json unit_json(const std::string& experiment, const UnitResult& u) {
   j["learned"] = nlohmann::json::array();
   for (const auto& l : u.demo.learned) j["learned"].push_back(learn_json(l));
   j["validations"] = nlohmann::json::array();
-  for (const auto& v : u.validations)
-    j["validations"].push_back({{"method", v.method}, {"start", v.start}, {"expected", v.expected}, {"observed", v.observed},
-                                {"success", v.success}, {"weights", v.weights}, {"outcome", outcome_j(v.outcome)}});
+  for (const auto& v : u.validations) j["validations"].push_back(validation_json(v));
   return j;
+}
+
+nlohmann::json validation_json(const ValidationResult& v) {
+  return {{"method", v.method}, {"start", v.start},       {"expected", v.expected},          {"observed", v.observed},
+          {"success", v.success}, {"weights", v.weights}, {"outcome", outcome_j(v.outcome)}};
 }
 
 ExperimentSummary summarize(const std::string& name, const std::vector<std::string>& behaviors,

@@ -11,6 +11,8 @@ namespace fuselab {
 
 /// A unit's results as JSON (everything the final outputs need; recordings and snapshots are files).
 nlohmann::json unit_json(const std::string& experiment, const UnitResult& u);
+/// One entry of unit_json's "validations".
+nlohmann::json validation_json(const ValidationResult& v);
 
 /// The summary of one experiment's units: per method, per demonstration, the weights of every
 /// behavior but the reference, one value per repetition; and the validation rows.

@@ -192,22 +192,29 @@ ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart
   return v;
 }
 
+std::size_t validations_per_unit(const Experiment& e) { return e.methods.size() * e.validation.size(); }
+
+ValidationResult run_unit_validation(const LoadedExperiment& x, const std::string& demo, int rep, std::uint64_t demo_seed,
+                                     std::size_t k, const std::vector<double>& weights, bool snapshot) {
+  const Experiment& e = x.experiment;
+  const std::size_t m = k / e.validation.size(), s = k % e.validation.size();
+  const ValidationStart& vs = e.validation[s];
+  ValidationResult v = run_validation(x, vs, weights, demo_seed + 1000 * (m + 1) + s, snapshot);
+  v.demo = demo;
+  v.rep = rep;
+  v.method = e.methods[m];
+  v.expected = vs.expected(v.demo);
+  v.success = !v.expected.empty() && v.expected == v.observed;
+  return v;
+}
+
 UnitResult run_unit(const LoadedExperiment& x, std::size_t demo_index, int rep, bool snapshots) {
   UnitResult u;
   u.demo = run_demonstration(x, demo_index, rep, snapshots);
   const Experiment& e = x.experiment;
-  for (std::size_t m = 0; m < e.methods.size(); ++m) {
-    for (std::size_t s = 0; s < e.validation.size(); ++s) {
-      const ValidationStart& vs = e.validation[s];
-      ValidationResult v = run_validation(x, vs, u.demo.learned[m].weights, u.demo.seed + 1000 * (m + 1) + s, snapshots);
-      v.demo = u.demo.demo;
-      v.rep = rep;
-      v.method = e.methods[m];
-      v.expected = vs.expected(v.demo);
-      v.success = !v.expected.empty() && v.expected == v.observed;
-      u.validations.push_back(std::move(v));
-    }
-  }
+  for (std::size_t k = 0; k < validations_per_unit(e); ++k)
+    u.validations.push_back(run_unit_validation(x, u.demo.demo, rep, u.demo.seed, k,
+                                                u.demo.learned[k / e.validation.size()].weights, snapshots));
   return u;
 }
 

@@ -4,8 +4,14 @@
 // its first snapshot (--jobs 1); it writes no unit files. --no-snapshots never loads it.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "fuselab_process.h"
 
@@ -71,6 +77,42 @@ TEST_F(MissingOsMesa, PaperWithoutSnapshotsNeverLoadsIt) {
   const Result r = run_fuselab({"paper", "--reps", "1", "--jobs", "2", "--no-snapshots", "--out", "out"}, dir.path(), dir.path());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir.path() / "out" / "table1.json"));
+}
+
+// The worker processes of `pid` (its children, from /proc).
+std::vector<pid_t> children_of(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children");
+  std::vector<pid_t> out;
+  pid_t c;
+  while (in >> c) out.push_back(c);
+  return out;
+}
+
+// A worker that dies of a signal nobody sent through fuselab (SIGKILL here, as the kernel's OOM killer
+// would) fails the run: exit 1, one line naming the worker and the signal, the other worker stopped
+// rather than left waiting, and no temporary file of a half-written output left behind.
+TEST(PaperWorkers, AWorkerKilledMidRunFailsTheRunWithOneLine) {
+  using namespace std::chrono_literals;
+  TempDir dir;
+  const fs::path capture = dir.path() / "capture";
+  fs::create_directories(capture);
+  Process p({"paper", "--jobs", "2", "--out", "out"}, dir.path(), capture);
+  ASSERT_TRUE(p.started());
+  std::vector<pid_t> workers;
+  const auto until = std::chrono::steady_clock::now() + 60s;
+  while ((workers = children_of(p.pid())).size() < 2 && p.running() && std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(5ms);
+  ASSERT_EQ(workers.size(), 2u) << slurp(capture / "stderr");
+  std::this_thread::sleep_for(400ms);  // into the demonstrations
+  ASSERT_TRUE(p.running());
+  ::kill(workers[0], SIGKILL);
+  const Result r = p.wait(60s);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("worker process " + std::to_string(workers[0]) + " ended by signal 9"), std::string::npos) << r.err;
+  for (pid_t w : workers) EXPECT_FALSE(fs::exists("/proc/" + std::to_string(w) + "/status")) << "worker " << w << " still there";
+  for (const auto& e : fs::recursive_directory_iterator(dir.path() / "out"))
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
 }
 
 }  // namespace

@@ -98,6 +98,7 @@ class Process {
   Process& operator=(const Process&) = delete;
 
   bool started() const { return pid_ > 0; }
+  pid_t pid() const { return pid_; }
   /// True while the process has not exited (reaps it when it has).
   bool running() {
     if (done_) return false;

@@ -159,6 +159,38 @@ TEST_F(Paper, OneJobGivesTheSameTable1BytesAsTwo) {
   EXPECT_EQ(slurp(tmp_->path() / "J1" / "validation.csv"), slurp(out() / "validation.csv"));
 }
 
+TEST_F(Paper, SevenWorkersWriteTheSameFilesAsOneProcess) {
+  // --reps 1 has 5 units: with 7 workers two of them take validations whose demonstrations are still
+  // running and wait for their weights. Every unit, recording and snapshot file must be the same bytes
+  // as the one-process run's, and no task part may be left behind.
+  const fs::path one = tmp_->path() / "W1", seven = tmp_->path() / "W7";
+  for (const auto& [jobs, dir] : {std::pair{"1", one}, std::pair{"7", seven}}) {
+    const Result r = run_fuselab({"paper", "--reps", "1", "--jobs", jobs, "--out", dir.string()}, tmp_->path(), tmp_->path(),
+                                 std::chrono::seconds(100));
+    ASSERT_EQ(r.exit_code, 0) << jobs << " jobs: " << describe(r);
+  }
+  int compared = 0;
+  for (const char* sub : {"units", "recordings", "snapshots"})
+    for (const auto& e : fs::directory_iterator(one / sub)) {
+      if (std::string(sub) == "recordings" && e.path().extension() == ".json") continue;  // provenance names --jobs
+      const fs::path other = seven / sub / e.path().filename();
+      ASSERT_TRUE(fs::exists(other)) << other;
+      EXPECT_EQ(slurp(e.path()), slurp(other)) << e.path().filename();
+      ++compared;
+    }
+  // 5 unit files; 2 recordings each (the CSV and the joystick log); snapshots: a demonstration and
+  // 3 methods × 3 starts for each of scenario 1's 3 units, and 1 + 3 × 2 for each of scenario 2's 2
+  EXPECT_EQ(compared, 5 + 5 * 2 + 3 * (1 + 3 * 3) + 2 * (1 + 3 * 2)) << "files compared";
+  for (const char* sub : {"units", "recordings", "snapshots"}) {
+    std::size_t a = 0, b = 0;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(one / sub)) ++a;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(seven / sub)) ++b;
+    EXPECT_EQ(a, b) << sub;
+  }
+  EXPECT_FALSE(fs::exists(seven / ".parts"));
+  EXPECT_EQ(slurp(one / "table1.json"), slurp(seven / "table1.json"));
+}
+
 TEST_F(Paper, TwoShardsMergedEqualOneRun) {
   const fs::path s1 = tmp_->path() / "S1", s2 = tmp_->path() / "S2", merged = tmp_->path() / "M";
   for (const auto& [shard, dir] : {std::pair{"1/2", s1}, std::pair{"2/2", s2}}) {
