@@ -178,11 +178,12 @@ void run_with_workers(const std::string& dir, std::vector<LoadedExperiment>& xs,
     set_stage(("running " + e.name).c_str());
     if (t.validation < 0) {
       try {
-        const DemoResult d = run_demonstration(x, u.demo, u.rep, snapshots);
-        write_demo_files(dir, x, d, snapshots);
-        write_json(part_path(t), unit_json(e.name, UnitResult{d, {}}));
+        UnitResult r;
+        r.demo = run_demonstration(x, u.demo, u.rep, snapshots);
+        write_demo_files(dir, x, r.demo, snapshots);
+        write_json(part_path(t), unit_json(e.name, r));
         for (std::size_t m = 0; m < e.methods.size(); ++m)
-          for (std::size_t b = 0; b < nb; ++b) w[m * nb + b] = d.learned[m].weights.at(b);
+          for (std::size_t b = 0; b < nb; ++b) w[m * nb + b] = r.demo.learned[m].weights.at(b);
       } catch (...) {
         states[t.unit].store(kDemoFailed, std::memory_order_release);
         throw;
@@ -276,6 +277,8 @@ void run_with_workers(const std::string& dir, std::vector<LoadedExperiment>& xs,
   }
   const bool all_done = queue->done.load() == tasks.size();
   ::munmap(mem, layout.bytes);
+  std::error_code ec;
+  if (failed != 0 || !all_done) fs::remove_all(parts, ec);  // the units they were parts of are not written
   if (failed != 0) throw WorkerFailed{failed};
   if (!all_done) throw RunError("a worker stopped before the run was done");
 
@@ -287,7 +290,6 @@ void run_with_workers(const std::string& dir, std::vector<LoadedExperiment>& xs,
       j["validations"].push_back(nlohmann::json::parse(read_file(part_path({i, static_cast<long>(k)}))));
     write_json(dir + "/units/" + unit_stem(x, j["demo"].get<std::string>(), units[i].rep) + ".json", j);
   }
-  std::error_code ec;
   fs::remove_all(parts, ec);
 }
 

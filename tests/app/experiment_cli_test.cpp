@@ -90,7 +90,8 @@ std::vector<pid_t> children_of(pid_t pid) {
 
 // A worker that dies of a signal nobody sent through fuselab (SIGKILL here, as the kernel's OOM killer
 // would) fails the run: exit 1, one line naming the worker and the signal, the other worker stopped
-// rather than left waiting, and no temporary file of a half-written output left behind.
+// rather than left waiting, and no temporary file of a half-written output, nor the finished runs'
+// parts of units that will not be written, left behind.
 TEST(PaperWorkers, AWorkerKilledMidRunFailsTheRunWithOneLine) {
   using namespace std::chrono_literals;
   TempDir dir;
@@ -113,6 +114,7 @@ TEST(PaperWorkers, AWorkerKilledMidRunFailsTheRunWithOneLine) {
   for (pid_t w : workers) EXPECT_FALSE(fs::exists("/proc/" + std::to_string(w) + "/status")) << "worker " << w << " still there";
   for (const auto& e : fs::recursive_directory_iterator(dir.path() / "out"))
     EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+  EXPECT_FALSE(fs::exists(dir.path() / "out" / ".parts"));
 }
 
 }  // namespace
