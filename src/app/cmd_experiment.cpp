@@ -327,9 +327,10 @@ void run_into(const std::string& dir, std::vector<LoadedExperiment>& xs, const C
     set_stage(("running " + x.experiment.name).c_str());
     write_unit(dir, x, run_unit(x, u.demo, u.rep, snapshots), snapshots);
   };
-  std::size_t runs = 0;  // demonstrations and validations: the most workers that can be busy
-  for (const auto& u : units) runs += 1 + validations_per_unit(xs[u.experiment].experiment);
-  const int jobs = units.empty() ? 1 : std::min<int>(c.jobs > 0 ? c.jobs : default_jobs(), static_cast<int>(runs));
+  // No more workers than units: a worker beyond them could only start once a demonstration is done,
+  // and would then pay for its own renderer (~0.1 s) to share validations of ~30 ms (one unit of
+  // scenario 2: 0.55 s in one process, 0.60-0.66 s with two).
+  const int jobs = std::min<int>(c.jobs > 0 ? c.jobs : default_jobs(), static_cast<int>(std::max<std::size_t>(1, units.size())));
   if (jobs <= 1) {
     for (std::size_t i = 0; i < units.size(); ++i) {
       run_one(units[i]);

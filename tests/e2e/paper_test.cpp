@@ -159,12 +159,13 @@ TEST_F(Paper, OneJobGivesTheSameTable1BytesAsTwo) {
   EXPECT_EQ(slurp(tmp_->path() / "J1" / "validation.csv"), slurp(out() / "validation.csv"));
 }
 
-TEST_F(Paper, SevenWorkersWriteTheSameFilesAsOneProcess) {
-  // --reps 1 has 5 units: with 7 workers two of them take validations whose demonstrations are still
-  // running and wait for their weights. Every unit, recording and snapshot file must be the same bytes
-  // as the one-process run's, and no task part may be left behind.
-  const fs::path one = tmp_->path() / "W1", seven = tmp_->path() / "W7";
-  for (const auto& [jobs, dir] : {std::pair{"1", one}, std::pair{"7", seven}}) {
+TEST_F(Paper, FiveWorkersWriteTheSameFilesAsOneProcess) {
+  // --reps 1 has 5 units: each of 5 workers starts with a demonstration, and those that finish first
+  // go on to validations of units whose demonstrations may still be running (waiting for their
+  // weights). Every unit, recording and snapshot file must be the same bytes as the one-process run's,
+  // and no task part may be left behind.
+  const fs::path one = tmp_->path() / "W1", five = tmp_->path() / "W5";
+  for (const auto& [jobs, dir] : {std::pair{"1", one}, std::pair{"5", five}}) {
     const Result r = run_fuselab({"paper", "--reps", "1", "--jobs", jobs, "--out", dir.string()}, tmp_->path(), tmp_->path(),
                                  std::chrono::seconds(100));
     ASSERT_EQ(r.exit_code, 0) << jobs << " jobs: " << describe(r);
@@ -173,7 +174,7 @@ TEST_F(Paper, SevenWorkersWriteTheSameFilesAsOneProcess) {
   for (const char* sub : {"units", "recordings", "snapshots"})
     for (const auto& e : fs::directory_iterator(one / sub)) {
       if (std::string(sub) == "recordings" && e.path().extension() == ".json") continue;  // provenance names --jobs
-      const fs::path other = seven / sub / e.path().filename();
+      const fs::path other = five / sub / e.path().filename();
       ASSERT_TRUE(fs::exists(other)) << other;
       EXPECT_EQ(slurp(e.path()), slurp(other)) << e.path().filename();
       ++compared;
@@ -184,11 +185,11 @@ TEST_F(Paper, SevenWorkersWriteTheSameFilesAsOneProcess) {
   for (const char* sub : {"units", "recordings", "snapshots"}) {
     std::size_t a = 0, b = 0;
     for ([[maybe_unused]] const auto& e : fs::directory_iterator(one / sub)) ++a;
-    for ([[maybe_unused]] const auto& e : fs::directory_iterator(seven / sub)) ++b;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(five / sub)) ++b;
     EXPECT_EQ(a, b) << sub;
   }
-  EXPECT_FALSE(fs::exists(seven / ".parts"));
-  EXPECT_EQ(slurp(one / "table1.json"), slurp(seven / "table1.json"));
+  EXPECT_FALSE(fs::exists(five / ".parts"));
+  EXPECT_EQ(slurp(one / "table1.json"), slurp(five / "table1.json"));
 }
 
 TEST_F(Paper, TwoShardsMergedEqualOneRun) {
