@@ -142,7 +142,7 @@ struct SharedLayout {
 // DIR/.parts/, and the parent joins the parts into DIR/units/*.json once every worker is done. A task's
 // result depends only on its experiment, demonstration, repetition and validation index, so the files
 // are the same bytes whichever worker runs it and in whatever order, and the same as with one job.
-void run_with_workers(const std::string& dir, std::vector<LoadedExperiment>& xs, const std::vector<UnitRef>& units, int jobs,
+void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment>& xs, const std::vector<UnitRef>& units, int jobs,
                       bool snapshots, const std::function<void(std::size_t, std::size_t)>& report) {
   std::vector<Task> tasks;
   for (std::size_t i = 0; i < units.size(); ++i) tasks.push_back({i, -1});
@@ -150,7 +150,6 @@ void run_with_workers(const std::string& dir, std::vector<LoadedExperiment>& xs,
     for (std::size_t k = 0; k < validations_per_unit(xs[units[i].experiment].experiment); ++k)
       tasks.push_back({i, static_cast<long>(k)});
   const std::string parts = dir + "/.parts";
-  fs::create_directories(parts);
   auto part_path = [&](const Task& t) {
     const UnitRef& u = units[t.unit];
     const LoadedExperiment& x = xs[u.experiment];
@@ -168,6 +167,7 @@ void run_with_workers(const std::string& dir, std::vector<LoadedExperiment>& xs,
   auto* states = reinterpret_cast<std::atomic<int>*>(base + layout.states_at);
   for (std::size_t i = 0; i < units.size(); ++i) new (&states[i]) std::atomic<int>(kDemoPending);
   auto* weights = reinterpret_cast<double*>(base + layout.weights_at);
+  fs::create_directories(parts);
 
   auto run_task = [&](const Task& t) {
     const UnitRef& u = units[t.unit];
