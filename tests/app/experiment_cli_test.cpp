@@ -4,6 +4,7 @@
 // its first snapshot (--jobs 1); it writes no unit files. --no-snapshots never loads it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -79,12 +80,25 @@ TEST_F(MissingOsMesa, PaperWithoutSnapshotsNeverLoadsIt) {
   EXPECT_TRUE(fs::exists(dir.path() / "out" / "table1.json"));
 }
 
-// The worker processes of `pid` (its children, from /proc).
+// The worker processes of `pid`: the processes whose parent it is (the 4th field of /proc/N/stat,
+// after the command name in parentheses).
 std::vector<pid_t> children_of(pid_t pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children");
   std::vector<pid_t> out;
-  pid_t c;
-  while (in >> c) out.push_back(c);
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator("/proc", ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(e.path() / "stat");
+    std::string stat;
+    std::getline(in, stat);
+    const auto close = stat.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream rest(stat.substr(close + 1));
+    char state = 0;
+    pid_t ppid = 0;
+    if (rest >> state >> ppid && ppid == pid) out.push_back(static_cast<pid_t>(std::stol(name)));
+  }
+  std::sort(out.begin(), out.end());
   return out;
 }
 
