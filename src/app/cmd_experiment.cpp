@@ -143,7 +143,7 @@ struct SharedLayout {
 // result depends only on its experiment, demonstration, repetition and validation index, so the files
 // are the same bytes whichever worker runs it and in whatever order, and the same as with one job.
 void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment>& xs, const std::vector<UnitRef>& units, int jobs,
-                      bool snapshots, const std::function<void(std::size_t, std::size_t)>& report) {
+                      bool snapshots, const std::function<void(std::size_t, std::size_t, const char*)>& report) {
   std::vector<Task> tasks;
   for (std::size_t i = 0; i < units.size(); ++i) tasks.push_back({i, -1});
   for (std::size_t i = 0; i < units.size(); ++i)
@@ -195,7 +195,7 @@ void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment
     while ((state = states[t.unit].load(std::memory_order_acquire)) == kDemoPending)
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     if (state == kDemoFailed) return false;  // its worker reports why
-    const std::size_t m = static_cast<std::size_t>(t.validation) / e.validation.size();
+    const std::size_t m = validation_method(e, static_cast<std::size_t>(t.validation));
     const ValidationResult v = run_unit_validation(x, e.demonstrations[u.demo].name, u.rep, unit_seed(e.seed, u.demo, u.rep),
                                                    static_cast<std::size_t>(t.validation),
                                                    std::vector<double>(w + m * nb, w + (m + 1) * nb), snapshots);
@@ -221,7 +221,7 @@ void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment
           const std::size_t i = queue->next.fetch_add(1);
           if (i >= tasks.size()) break;
           if (!run_task(tasks[i])) break;
-          report(queue->done.fetch_add(1) + 1, tasks.size());
+          report(queue->done.fetch_add(1) + 1, tasks.size(), "runs");
         }
       } catch (const InputError& e) {
         std::fprintf(stderr, "fuselab: %s\n", e.what());
@@ -262,19 +262,7 @@ void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment
     for (pid_t w : running) ::kill(w, SIGTERM);
   }
   clear_workers();
-  // a worker ended by a signal it could not catch may have left the temporary of a file it was writing
-  // (write_file_atomic's NAME.tmp.PID): no half-written file stays behind
-  for (pid_t pid : killed) {
-    const std::string suffix = ".tmp." + std::to_string(pid);
-    std::error_code ec;
-    std::vector<fs::path> stale;
-    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-      const std::string name = it->path().filename().string();
-      if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
-        stale.push_back(it->path());
-    }
-    for (const auto& f : stale) fs::remove(f, ec);
-  }
+  for (pid_t pid : killed) remove_temp_files_of(dir, pid);  // no half-written file stays behind
   const bool all_done = queue->done.load() == tasks.size();
   ::munmap(mem, layout.bytes);
   std::error_code ec;
@@ -315,12 +303,11 @@ void run_into(const std::string& dir, std::vector<LoadedExperiment>& xs, const C
   const bool snapshots = !c.no_snapshots;
   const bool tty = ::isatty(2) != 0;
   const auto t0 = std::chrono::steady_clock::now();  // progress display only, never the simulation
-  auto report = [&](std::size_t n, std::size_t total) {
+  auto report = [&](std::size_t n, std::size_t total, const char* what) {
     if (!tty) return;
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::fprintf(stderr, "\r%s: %zu/%zu %s, %.1f s elapsed, ~%.1f s left   %s", kind.c_str(), n, total,
-                 total == units.size() ? "units" : "runs", el, el / static_cast<double>(n) * static_cast<double>(total - n),
-                 n == total ? "\n" : "");
+    std::fprintf(stderr, "\r%s: %zu/%zu %s, %.1f s elapsed, ~%.1f s left   %s", kind.c_str(), n, total, what, el,
+                 el / static_cast<double>(n) * static_cast<double>(total - n), n == total ? "\n" : "");
   };
   auto run_one = [&](const UnitRef& u) {
     const LoadedExperiment& x = xs[u.experiment];
@@ -334,7 +321,7 @@ void run_into(const std::string& dir, std::vector<LoadedExperiment>& xs, const C
   if (jobs <= 1) {
     for (std::size_t i = 0; i < units.size(); ++i) {
       run_one(units[i]);
-      report(i + 1, units.size());
+      report(i + 1, units.size(), "units");
     }
   } else {
     run_with_workers(dir, xs, units, jobs, snapshots, report);

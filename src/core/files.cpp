@@ -10,6 +10,7 @@
 #include <fstream>
 #include <mutex>
 #include <sstream>
+#include <vector>
 
 #include "core/error.h"
 #include "fuselab_commit.h"
@@ -55,8 +56,24 @@ void remove_registered_temp_files() noexcept {
   }
 }
 
+namespace {
+std::string temp_suffix(int pid) { return ".tmp." + std::to_string(pid); }
+}  // namespace
+
+void remove_temp_files_of(const fs::path& dir, int pid) {
+  const std::string suffix = temp_suffix(pid);
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      stale.push_back(it->path());
+  }
+  for (const auto& f : stale) fs::remove(f, ec);
+}
+
 void write_file_atomic(const fs::path& path, const std::string& content) {
-  const fs::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
+  const fs::path tmp = path.string() + temp_suffix(::getpid());
   register_temp_file(tmp);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

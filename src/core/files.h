@@ -23,6 +23,9 @@ void register_temp_file(const std::filesystem::path& p);
 void unregister_temp_file(const std::filesystem::path& p);
 /// Removes every registered temporary (async-signal-unsafe parts are avoided: unlink only).
 void remove_registered_temp_files() noexcept;
+/// Removes, anywhere under `dir`, the temporaries write_file_atomic in process `pid` left behind (a
+/// process killed by a signal it could not catch has no chance to remove them itself).
+void remove_temp_files_of(const std::filesystem::path& dir, int pid);
 
 /// The folder holding FuseLab's data (models/, worlds/, config/): $FUSELAB_DATA_DIR when set, else the
 /// installed prefix next to the running executable (PREFIX/share/fuselab), else the source tree.

@@ -1,12 +1,6 @@
 #include "experiment/runner.h"
 
-#include <unistd.h>
-
-#include <atomic>
-#include <chrono>
 #include <cstdio>
-#include <mutex>
-#include <thread>
 
 #include "behaviors/behavior_factory.h"
 #include "core/error.h"
@@ -194,10 +188,12 @@ ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart
 
 std::size_t validations_per_unit(const Experiment& e) { return e.methods.size() * e.validation.size(); }
 
+std::size_t validation_method(const Experiment& e, std::size_t k) { return k / e.validation.size(); }
+
 ValidationResult run_unit_validation(const LoadedExperiment& x, const std::string& demo, int rep, std::uint64_t demo_seed,
                                      std::size_t k, const std::vector<double>& weights, bool snapshot) {
   const Experiment& e = x.experiment;
-  const std::size_t m = k / e.validation.size(), s = k % e.validation.size();
+  const std::size_t m = validation_method(e, k), s = k % e.validation.size();
   const ValidationStart& vs = e.validation[s];
   ValidationResult v = run_validation(x, vs, weights, demo_seed + 1000 * (m + 1) + s, snapshot);
   v.demo = demo;
@@ -214,7 +210,7 @@ UnitResult run_unit(const LoadedExperiment& x, std::size_t demo_index, int rep, 
   const Experiment& e = x.experiment;
   for (std::size_t k = 0; k < validations_per_unit(e); ++k)
     u.validations.push_back(run_unit_validation(x, u.demo.demo, rep, u.demo.seed, k,
-                                                u.demo.learned[k / e.validation.size()].weights, snapshots));
+                                                u.demo.learned[validation_method(e, k)].weights, snapshots));
   return u;
 }
 
@@ -226,45 +222,6 @@ std::vector<std::pair<std::size_t, int>> shard_units(const Experiment& e, int sh
       if (static_cast<int>(index % static_cast<std::size_t>(shard_count)) == shard_index) units.emplace_back(d, r);
     }
   return units;
-}
-
-std::vector<UnitResult> run_experiment(const LoadedExperiment& x, const RunOptions& o) {
-  const Experiment& e = x.experiment;
-  const std::vector<std::pair<std::size_t, int>> units = shard_units(e, o.shard_index, o.shard_count);
-  std::vector<UnitResult> results(units.size());
-  std::vector<std::exception_ptr> errors(units.size());
-  std::atomic<std::size_t> next{0}, done{0};
-  std::mutex print;
-  const auto t0 = std::chrono::steady_clock::now();  // progress display only, never the simulation
-  const bool tty = o.progress && ::isatty(2);
-  auto worker = [&] {
-    for (;;) {
-      const std::size_t i = next++;
-      if (i >= units.size()) break;
-      try {
-        results[i] = run_unit(x, units[i].first, units[i].second, o.snapshots);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-      const std::size_t n = ++done;
-      if (tty) {
-        std::lock_guard<std::mutex> lock(print);
-        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::fprintf(stderr, "\r%s: %zu/%zu runs, %.1f s elapsed, ~%.1f s left   ", e.name.c_str(), n, units.size(), el,
-                     el / static_cast<double>(n) * static_cast<double>(units.size() - n));
-        if (n == units.size()) std::fprintf(stderr, "\n");
-      }
-    }
-    t_renderer.reset();
-  };
-  const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(units.size())));
-  std::vector<std::thread> pool;
-  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  for (auto& err : errors)
-    if (err) std::rethrow_exception(err);
-  return results;
 }
 
 }  // namespace fuselab

@@ -1,8 +1,9 @@
 #pragma once
 /// \file Running an experiment: each demonstration and repetition is one unit (demonstrate → learn
-/// with every method → validate every method's weights at every start). Units are independent, so
-/// they run in parallel (one Bullet world and one renderer per thread) and in shards; their results
-/// are gathered in unit order, so the outputs are the same whatever the number of jobs.
+/// with every method → validate every method's weights at every start). Units are independent, and so
+/// is each validation once its demonstration's weights are known, so they run in any order, in worker
+/// processes (app/cmd_experiment.cpp) and in shards, and the outputs are the same whatever the number
+/// of jobs.
 #include <map>
 #include <memory>
 #include <string>
@@ -63,13 +64,6 @@ struct UnitResult {
   std::vector<ValidationResult> validations;
 };
 
-struct RunOptions {
-  bool snapshots = true;  ///< overhead snapshots of every run
-  int jobs = 1;
-  int shard_index = 0, shard_count = 1;  ///< run units with index % count == index
-  bool progress = false;                 ///< a progress line on stderr
-};
-
 /// Gets this process ready to draw the snapshots of `x`'s runs: loads libOSMesa and every mesh file
 /// the runs draw (the robot's visuals, the worlds' mesh geometry) into the process's caches, so that
 /// worker processes forked afterwards inherit them instead of each loading them again (~50 ms of
@@ -94,14 +88,13 @@ ValidationResult run_unit_validation(const LoadedExperiment& x, const std::strin
                                      std::size_t k, const std::vector<double>& weights, bool snapshot);
 /// Number of validations of each unit of `e`: methods × starts.
 std::size_t validations_per_unit(const Experiment& e);
+/// The method (index into e.methods) whose weights validation `k` of a unit runs.
+std::size_t validation_method(const Experiment& e, std::size_t k);
 /// One unit: demonstration, learning, and the validation of every method's weights at every start.
 UnitResult run_unit(const LoadedExperiment& x, std::size_t demo_index, int rep, bool snapshots);
 
 /// The units (demonstration index, repetition) of this shard, in order: demo 0 rep 0, demo 0 rep 1, …
 /// (unit index d·repetitions + r, kept when index % shard_count == shard_index).
 std::vector<std::pair<std::size_t, int>> shard_units(const Experiment& e, int shard_index, int shard_count);
-
-/// Every unit of the experiment (or this shard's), in order: demo 0 rep 0, demo 0 rep 1, …
-std::vector<UnitResult> run_experiment(const LoadedExperiment& x, const RunOptions& options);
 
 }  // namespace fuselab

@@ -55,23 +55,19 @@ int lines(const std::string& s) {
   return n;
 }
 
-TEST_F(MissingOsMesa, PaperWithWorkersFailsBeforeForkingWithOneLine) {
+// paper --reps 1 with `jobs` fails with exit 1 and one line naming the library, and writes no file.
+void expect_paper_fails_naming_the_library(const char* jobs) {
   TempDir dir;
-  const Result r = run_fuselab({"paper", "--reps", "1", "--jobs", "2", "--out", "out"}, dir.path(), dir.path());
+  const Result r = run_fuselab({"paper", "--reps", "1", "--jobs", jobs, "--out", "out"}, dir.path(), dir.path());
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find(kMissing), std::string::npos) << r.err;
   EXPECT_EQ(files_in(dir.path() / "out"), 0u);
 }
 
-TEST_F(MissingOsMesa, PaperInOneProcessFailsAtTheFirstSnapshotWithOneLine) {
-  TempDir dir;
-  const Result r = run_fuselab({"paper", "--reps", "1", "--jobs", "1", "--out", "out"}, dir.path(), dir.path());
-  EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_EQ(lines(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find(kMissing), std::string::npos) << r.err;
-  EXPECT_EQ(files_in(dir.path() / "out"), 0u);
-}
+TEST_F(MissingOsMesa, PaperWithWorkersFailsBeforeForkingWithOneLine) { expect_paper_fails_naming_the_library("2"); }
+
+TEST_F(MissingOsMesa, PaperInOneProcessFailsAtTheFirstSnapshotWithOneLine) { expect_paper_fails_naming_the_library("1"); }
 
 TEST_F(MissingOsMesa, PaperWithoutSnapshotsNeverLoadsIt) {
   TempDir dir;
