@@ -1,6 +1,7 @@
 // fuselab paper [--out DIR] [--jobs N] [--reps N] [--shard I/N] [--force]
 // fuselab run EXPERIMENT.yaml [--out DIR] [--jobs N] [--seed S] [--shard I/N] [--force]
 // fuselab merge DIR... --out DIR
+#include <malloc.h>
 #include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -205,6 +206,10 @@ void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment
   };
 
   std::fflush(nullptr);
+  // Give back to the kernel the heap that is free (most of it: libsdformat's parse, ~40 MB at this
+  // point). A worker reusing it then gets fresh zeroed pages instead of copies of the parent's
+  // (copy-on-write). paper --jobs 2: page faults 18.5 k -> 12 k (docs/performance.md).
+  malloc_trim(0);
   std::vector<pid_t> workers;
   for (int k = 0; k < jobs; ++k) {
     const pid_t pid = ::fork();

@@ -14,6 +14,7 @@
 #include "app/common.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "core/memory.h"
 
 namespace fuselab::app {
 namespace {
@@ -65,6 +66,7 @@ void clear_workers() {
 
 int main(int argc, char** argv) {
   using namespace fuselab;
+  use_huge_pages_for_heap();
   std::signal(SIGINT, app::on_signal);
   std::signal(SIGTERM, app::on_signal);
   for (int i = 0; i < argc; ++i) app::command_line() += (i ? " " : "") + std::string(argv[i]);
