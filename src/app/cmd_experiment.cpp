@@ -17,6 +17,7 @@
 #include <fstream>
 #include <functional>
 #include <new>
+#include <optional>
 #include <iostream>
 #include <regex>
 #include <thread>
@@ -30,6 +31,8 @@
 #include "experiment/report.h"
 #include "experiment/runner.h"
 #include "render/image.h"
+#include "render/renderer.h"
+#include "world/world_prefetch.h"
 
 namespace fs = std::filesystem;
 
@@ -55,6 +58,38 @@ void parse_shard(const std::string& text, int& index, int& count) {
 }
 
 int default_jobs() { return std::max(1u, std::thread::hardware_concurrency()); }
+
+// Loads the experiments at `paths` (load_experiment_inputs, in order, with its errors). With more than
+// one job their worlds are parsed two at a time (WorldPrefetch): a helper process parses all but the
+// last while this process loads libOSMesa (when snapshots are on: every worker renders, and each
+// inherits it) and parses the last. Bytes of every output are the same as with one job.
+std::vector<LoadedExperiment> load_experiments(const std::vector<std::string>& paths, const Common& c) {
+  std::optional<WorldPrefetch> prefetch;
+  if ((c.jobs > 0 ? c.jobs : default_jobs()) > 1) {
+    std::vector<std::string> worlds;
+    for (const auto& p : paths) {
+      try {
+        const Experiment e = load_experiment(p);
+        worlds.push_back(e.world);
+        worlds.push_back(e.validation_world);
+      } catch (const std::exception&) {
+        // load_experiment_inputs reports it below, in its turn
+      }
+    }
+    prefetch.emplace(worlds);
+    if (prefetch->helper_started() && !c.no_snapshots) {
+      try {
+        load_osmesa();
+      } catch (const std::exception&) {
+        // reported where the snapshots need it, as without a prefetch
+      }
+    }
+    prefetch->parse_here();
+  }
+  std::vector<LoadedExperiment> xs;
+  for (const auto& p : paths) xs.push_back(load_experiment_inputs(p, c.ro.robot_config, c.ro.robot));
+  return xs;
+}
 
 // The descriptor of one experiment in a run, saved beside the units so that merge can finish the job.
 nlohmann::json descriptor(const LoadedExperiment& x) {
@@ -379,11 +414,11 @@ void register_experiment(CLI::App& app, Action& action) {
       if (pc.jobs < 0 || pc.jobs > 256) throw InputError("--jobs", 0, "must be between 1 and 256");
       int si, sn;
       parse_shard(pc.shard, si, sn);
-      std::vector<LoadedExperiment> xs;
-      for (const char* name : {"config/scenario1.yaml", "config/scenario2.yaml"}) {
-        xs.push_back(load_experiment_inputs(resolve_data_path(name).string(), pc.ro.robot_config, pc.ro.robot));
-        if (reps > 0) xs.back().experiment.repetitions = reps;
-      }
+      std::vector<std::string> paths;
+      for (const char* name : {"config/scenario1.yaml", "config/scenario2.yaml"}) paths.push_back(resolve_data_path(name).string());
+      std::vector<LoadedExperiment> xs = load_experiments(paths, pc);
+      if (reps > 0)
+        for (auto& x : xs) x.experiment.repetitions = reps;
       const std::string dir = pc.out.empty() ? default_out("paper") : pc.out;
       prepare_output_dir(dir, pc.force);
       const auto t0 = std::chrono::steady_clock::now();
@@ -411,8 +446,7 @@ void register_experiment(CLI::App& app, Action& action) {
       if (rc.jobs < 0 || rc.jobs > 256) throw InputError("--jobs", 0, "must be between 1 and 256");
       int si, sn;
       parse_shard(rc.shard, si, sn);
-      std::vector<LoadedExperiment> xs;
-      xs.push_back(load_experiment_inputs(experiment, rc.ro.robot_config, rc.ro.robot));
+      std::vector<LoadedExperiment> xs = load_experiments({experiment}, rc);
       if (seed_given) xs.back().experiment.seed = rc.ro.seed;
       const std::string dir = rc.out.empty() ? default_out("run") : rc.out;
       prepare_output_dir(dir, rc.force);

@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/format.h"
+#include "world/world_prefetch.h"
 
 namespace fuselab {
 
@@ -485,7 +486,10 @@ WorldDesc parse_sdf_world(const std::string& sdf_text, const std::string& file) 
 WorldDesc load_sdf_world(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw InputError(path, 0, "cannot read file (missing or not a file)");
-  return parse_sdf_world(read_file(path), path);
+  std::string text = read_file(path);
+  if (WorldPrefetch* prefetch = WorldPrefetch::active())
+    if (std::optional<WorldDesc> w = prefetch->take(path, text)) return std::move(*w);
+  return parse_sdf_world(text, path);
 }
 
 }  // namespace fuselab

@@ -127,5 +127,34 @@ TEST(PaperWorkers, AWorkerKilledMidRunFailsTheRunWithOneLine) {
   EXPECT_FALSE(fs::exists(dir.path() / "out" / ".parts"));
 }
 
+// With --jobs 2 the worlds are parsed two at a time (a helper process parses one, WorldPrefetch): a
+// bad world, whichever of the two parses it, fails `run` exactly as with --jobs 1, with exit 2, the
+// same one line naming the file and line, and no output folder.
+TEST(RunPrefetch, ABadWorldFailsAsWithOneJob) {
+  const std::string scenario = slurp(FUSELAB_SOURCE_DIR "/config/scenario1.yaml");
+  const std::string bad = slurp(FUSELAB_TEST_DATA_DIR "/bad/box_negative.sdf");
+  ASSERT_FALSE(scenario.empty());
+  ASSERT_FALSE(bad.empty());
+  for (const bool bad_is_validation_world : {false, true}) {
+    TempDir dir;
+    std::ofstream(dir.path() / "bad.sdf") << bad;
+    std::string yaml = scenario;
+    const std::string good = FUSELAB_SOURCE_DIR "/worlds/scenario1.sdf";
+    yaml.replace(yaml.find("world: worlds/scenario1.sdf"), 27, "world: " + (bad_is_validation_world ? good : std::string("bad.sdf")));
+    yaml.replace(yaml.find("validation:\n"), 12, "validation:\n  world: " + (bad_is_validation_world ? std::string("bad.sdf") : good) + "\n");
+    std::ofstream(dir.path() / "exp.yaml") << yaml;
+    std::string first_err;
+    for (const char* jobs : {"1", "2"}) {
+      const Result r = run_fuselab({"run", "exp.yaml", "--jobs", jobs, "--out", "out"}, dir.path(), dir.path());
+      EXPECT_EQ(r.exit_code, 2) << r.err;
+      EXPECT_EQ(lines(r.err), 1) << r.err;
+      EXPECT_NE(r.err.find("bad.sdf:9:"), std::string::npos) << r.err;
+      EXPECT_FALSE(fs::exists(dir.path() / "out")) << "--jobs " << jobs;
+      if (first_err.empty()) first_err = r.err;
+      EXPECT_EQ(r.err, first_err) << "--jobs " << jobs;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fuselab::test
