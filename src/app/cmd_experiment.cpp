@@ -3,6 +3,7 @@
 // fuselab merge DIR... --out DIR
 #include <malloc.h>
 #include <sys/mman.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,6 +16,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <exception>
 #include <functional>
 #include <new>
 #include <optional>
@@ -122,12 +124,13 @@ void write_validation_snapshot(const std::string& dir, const LoadedExperiment& x
   write_png(dir + "/snapshots/" + unit_stem(x, v.demo, v.rep) + "_" + v.method + "_from_" + v.start + ".png", v.snapshot);
 }
 
-// One unit's files: its result, recording, joystick log and snapshots.
+// One unit's files: its recording, joystick log and snapshots, then its result, last: a unit in
+// DIR/units/ has all its files (as with several jobs, whose parts are joined once every task is done).
 void write_unit(const std::string& dir, const LoadedExperiment& x, const UnitResult& u, bool snapshots) {
-  write_json(dir + "/units/" + unit_stem(x, u.demo.demo, u.demo.rep) + ".json", unit_json(x.experiment.name, u));
   write_demo_files(dir, x, u.demo, snapshots);
   if (snapshots)
     for (const auto& v : u.validations) write_validation_snapshot(dir, x, v);
+  write_json(dir + "/units/" + unit_stem(x, u.demo.demo, u.demo.rep) + ".json", unit_json(x.experiment.name, u));
 }
 
 // One unit of the whole run: which experiment, which demonstration, which repetition.
@@ -148,6 +151,18 @@ struct Task {
 // work across processes on one machine.
 struct SharedQueue {
   std::atomic<std::size_t> next{0}, done{0};
+  // The run's first failure, whichever process had it: the one line the run reports, and its exit
+  // code. Claimed once (claimed 0 -> 1); `line` is complete once `code` is non-zero.
+  std::atomic<int> claimed{0}, code{0};
+  char line[1024] = {};
+  // True for the first caller only: that caller's failure is the one reported.
+  bool claim(int exit_code, const std::string& text) {
+    int expected = 0;
+    if (!claimed.compare_exchange_strong(expected, 1)) return false;
+    std::snprintf(line, sizeof line, "%s", text.c_str());
+    code.store(exit_code, std::memory_order_release);
+    return true;
+  }
 };
 enum : int { kDemoPending = 0, kDemoDone = 1, kDemoFailed = 2 };
 static_assert(std::atomic<std::size_t>::is_always_lock_free && std::atomic<int>::is_always_lock_free,
@@ -169,13 +184,13 @@ struct SharedLayout {
   }
 };
 
-// Runs `units` in `jobs` worker processes (not threads: Bullet keeps solver state in globals, the
+// Runs `units` in `jobs` worker processes, this one and jobs - 1 it forks (not threads: Bullet keeps solver state in globals, the
 // Dantzig LCP's failure flag, which threads would have to share behind a lock). The work is split finer
 // than units, so that the workers end together: first every unit's demonstration, then every
 // validation, each taken from one shared queue by the next free worker. A validation waits (if it
 // must) for its demonstration's weights, which the demonstration's worker leaves in shared memory.
 // Each task writes its own recordings and snapshots; its part of the unit's result goes into
-// DIR/.parts/, and the parent joins the parts into DIR/units/*.json once every worker is done. A task's
+// DIR/.parts/, and this process joins the parts into DIR/units/*.json once every task is done. A task's
 // result depends only on its experiment, demonstration, repetition and validation index, so the files
 // are the same bytes whichever worker runs it and in whatever order, and the same as with one job.
 void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment>& xs, const std::vector<UnitRef>& units, int jobs,
@@ -205,7 +220,25 @@ void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment
   auto* weights = reinterpret_cast<double*>(base + layout.weights_at);
   fs::create_directories(parts);
 
-  auto run_task = [&](const Task& t) {
+  // A task's failure, as the line main() would print for it with one job; returns the exit code.
+  auto claim_failure = [&](std::exception_ptr failure) {
+    int code = 1;
+    std::string text;
+    try {
+      std::rethrow_exception(failure);
+    } catch (const InputError& e) {
+      code = 2;
+      text = std::string("fuselab: ") + e.what();
+    } catch (const std::exception& e) {
+      text = std::string("fuselab: run failed: ") + e.what();
+    } catch (...) {
+      text = "fuselab: run failed: unknown error";
+    }
+    queue->claim(code, text);
+    return code;
+  };
+  // `stop` is asked while a validation waits for its demonstration: true ends the wait (the run is failing).
+  auto run_task = [&](const Task& t, const std::function<bool()>& stop) {
     const UnitRef& u = units[t.unit];
     const LoadedExperiment& x = xs[u.experiment];
     const Experiment& e = x.experiment;
@@ -228,8 +261,10 @@ void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment
       return true;
     }
     int state;
-    while ((state = states[t.unit].load(std::memory_order_acquire)) == kDemoPending)
+    while ((state = states[t.unit].load(std::memory_order_acquire)) == kDemoPending) {
+      if (stop()) return false;
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
     if (state == kDemoFailed) return false;  // its worker reports why
     const std::size_t m = validation_method(e, static_cast<std::size_t>(t.validation));
     const ValidationResult v = run_unit_validation(x, e.demonstrations[u.demo].name, u.rep, unit_seed(e.seed, u.demo, u.rep),
@@ -245,30 +280,37 @@ void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment
   // point). A worker reusing it then gets fresh zeroed pages instead of copies of the parent's
   // (copy-on-write). paper --jobs 2: page faults 18.5 k -> 12 k (docs/performance.md).
   malloc_trim(0);
+  // This process is one of the `jobs` workers: it forks the other jobs - 1 and takes tasks from the
+  // same queue (a worker of its own would cost a fork and a renderer, ~30 ms of paper --jobs 2).
+  const pid_t parent = ::getpid();
   std::vector<pid_t> workers;
-  for (int k = 0; k < jobs; ++k) {
+  for (int k = 0; k < jobs - 1; ++k) {
     const pid_t pid = ::fork();
     if (pid < 0) {
       for (pid_t w : workers) ::kill(w, SIGTERM);
+      for (pid_t w : workers) ::waitpid(w, nullptr, 0);
+      ::munmap(mem, layout.bytes);
+      std::error_code ec;
+      fs::remove_all(parts, ec);
       throw RunError(std::string("cannot start a worker process: ") + std::strerror(errno));
     }
     if (pid == 0) {
       clear_workers();  // a worker has none of its own
       set_worker_process();
+      // Gone with the parent (it may be running the demonstration a validation here waits for); its
+      // SIGTERM handler removes its half-written files. The parent may have died before the prctl.
+      ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+      if (::getppid() != parent) ::raise(SIGTERM);
       int code = 0;
       try {
         for (;;) {
           const std::size_t i = queue->next.fetch_add(1);
           if (i >= tasks.size()) break;
-          if (!run_task(tasks[i])) break;
+          if (!run_task(tasks[i], [] { return false; })) break;
           report(queue->done.fetch_add(1) + 1, tasks.size(), "runs");
         }
-      } catch (const InputError& e) {
-        std::fprintf(stderr, "fuselab: %s\n", e.what());
-        code = 2;
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "fuselab: run failed: %s\n", e.what());
-        code = 1;
+      } catch (...) {
+        code = claim_failure(std::current_exception());
       }
       std::fflush(nullptr);
       ::_exit(code);
@@ -276,39 +318,70 @@ void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment
     workers.push_back(pid);
     add_worker(pid);
   }
-  // The first worker to fail decides the exit code and stops the others (a validation could otherwise
-  // wait for the weights of a demonstration that will never come). A worker that failed printed why;
-  // one ended by a signal it was not sent is named here.
-  int failed = 0;
+  // The first failure, in whichever process, stops the others (a validation could otherwise wait for
+  // the weights of a demonstration that will never come) and is the one line the run reports, with
+  // its exit code. A worker ended by a signal it was not sent fails the run too. This process looks
+  // between its tasks and while it waits for a demonstration; when it has no task left, it waits for
+  // the others.
+  bool failed = false;
   std::vector<pid_t> running = workers, killed;
-  while (!running.empty()) {
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
-    if (pid < 0) {
-      if (errno == EINTR) continue;
-      break;
+  auto reap = [&](bool block) {
+    while (!running.empty()) {
+      int status = 0;
+      const pid_t pid = ::waitpid(-1, &status, block ? 0 : WNOHANG);
+      if (pid == 0) return;
+      if (pid < 0) {
+        if (errno == EINTR) continue;
+        return;
+      }
+      const auto it = std::find(running.begin(), running.end(), pid);
+      if (it == running.end()) continue;
+      running.erase(it);
+      if (WIFEXITED(status) && WEXITSTATUS(status) == 0) continue;
+      if (WIFSIGNALED(status)) {
+        killed.push_back(pid);
+        if (!failed)  // not one we stopped
+          queue->claim(1, "fuselab: run failed: worker process " + std::to_string(pid) + " ended by signal " +
+                              std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")");
+      }
+      if (!failed) {
+        failed = true;
+        for (pid_t w : running) ::kill(w, SIGTERM);
+      }
     }
-    const auto it = std::find(running.begin(), running.end(), pid);
-    if (it == running.end()) continue;
-    running.erase(it);
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) continue;
-    if (failed != 0) continue;  // stopped by us, or a later failure
-    failed = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
-    if (WIFSIGNALED(status)) {
-      std::fprintf(stderr, "fuselab: run failed: worker process %d ended by signal %d (%s)\n", static_cast<int>(pid),
-                   WTERMSIG(status), strsignal(WTERMSIG(status)));
-      killed.push_back(pid);
+  };
+  try {
+    const auto stop = [&] {
+      reap(false);
+      return failed || queue->claimed.load() != 0;
+    };
+    while (!stop()) {
+      const std::size_t i = queue->next.fetch_add(1);
+      if (i >= tasks.size()) break;
+      if (!run_task(tasks[i], stop)) break;
+      report(queue->done.fetch_add(1) + 1, tasks.size(), "runs");
     }
+  } catch (...) {
+    claim_failure(std::current_exception());
+  }
+  if (queue->claimed.load() != 0 && !failed) {
+    failed = true;
     for (pid_t w : running) ::kill(w, SIGTERM);
   }
+  reap(true);
   clear_workers();
   for (pid_t pid : killed) remove_temp_files_of(dir, pid);  // no half-written file stays behind
   const bool all_done = queue->done.load() == tasks.size();
+  const int code = queue->code.load(std::memory_order_acquire);
+  const std::string line = code != 0 ? queue->line : "";
   ::munmap(mem, layout.bytes);
   std::error_code ec;
-  if (failed != 0 || !all_done) fs::remove_all(parts, ec);  // the units they were parts of are not written
-  if (failed != 0) throw WorkerFailed{failed};
-  if (!all_done) throw RunError("a worker stopped before the run was done");
+  if (failed || !all_done) fs::remove_all(parts, ec);  // the units they were parts of are not written
+  if (code != 0) {
+    std::fprintf(stderr, "%s\n", line.c_str());
+    throw WorkerFailed{code};
+  }
+  if (failed || !all_done) throw RunError("a worker stopped before the run was done");
 
   // join each unit's parts: the demonstration's result, then its validations in order
   for (std::size_t i = 0; i < units.size(); ++i) {

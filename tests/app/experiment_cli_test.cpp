@@ -107,7 +107,8 @@ TEST(PaperWorkers, AWorkerKilledMidRunFailsTheRunWithOneLine) {
   TempDir dir;
   const fs::path capture = dir.path() / "capture";
   fs::create_directories(capture);
-  Process p({"paper", "--jobs", "2", "--out", "out"}, dir.path(), capture);
+  // --jobs 3: this process and two worker processes it forks
+  Process p({"paper", "--jobs", "3", "--out", "out"}, dir.path(), capture);
   ASSERT_TRUE(p.started());
   std::vector<pid_t> workers;
   const auto until = std::chrono::steady_clock::now() + 60s;
@@ -125,6 +126,77 @@ TEST(PaperWorkers, AWorkerKilledMidRunFailsTheRunWithOneLine) {
   for (const auto& e : fs::recursive_directory_iterator(dir.path() / "out"))
     EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
   EXPECT_FALSE(fs::exists(dir.path() / "out" / ".parts"));
+}
+
+// A task that fails (here: a recording that cannot be written, as on a full disk), in whichever
+// process runs it, fails the run as with one job: exit 1, the one line naming the file, no unit and
+// no half-written file, no worker left.
+TEST(PaperWorkers, AFailedWriteFailsTheRunWithOneLineWhicheverProcessHasIt) {
+  using namespace std::chrono_literals;
+  for (const char* jobs : {"1", "2", "3"}) {
+    TempDir dir;
+    const fs::path capture = dir.path() / "capture";
+    fs::create_directories(capture);
+    // every demonstration's recording is larger than 64 KB (scenario 2's shortest: ~90 KB); every
+    // unit's result smaller (~8 KB)
+    Process p({"paper", "--reps", "1", "--jobs", jobs, "--out", "out"}, dir.path(), capture, 64 << 10);
+    ASSERT_TRUE(p.started());
+    std::vector<pid_t> seen;
+    const auto until = std::chrono::steady_clock::now() + 60s;
+    while (p.running() && std::chrono::steady_clock::now() < until) {  // note every worker it forks
+      for (pid_t w : children_of(p.pid()))
+        if (std::find(seen.begin(), seen.end(), w) == seen.end()) seen.push_back(w);
+      std::this_thread::sleep_for(2ms);
+    }
+    const Result r = p.wait(60s);
+    EXPECT_EQ(r.exit_code, 1) << "--jobs " << jobs << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << "--jobs " << jobs << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("fuselab: run failed: cannot write out/recordings/", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("File too large"), std::string::npos) << r.err;
+    for (pid_t w : seen) EXPECT_FALSE(fs::exists("/proc/" + std::to_string(w) + "/status")) << "worker " << w << " still there";
+    for (const auto& e : fs::recursive_directory_iterator(dir.path() / "out")) {
+      EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+      EXPECT_NE(e.path().parent_path().filename(), "units") << "--jobs " << jobs << ": " << e.path();
+    }
+    EXPECT_FALSE(fs::exists(dir.path() / "out" / ".parts"));
+  }
+}
+
+bool gone(pid_t pid) {  // ended (reaped, or a zombie its new parent has yet to reap)
+  std::ifstream f("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat;
+  if (!std::getline(f, stat)) return true;
+  const auto paren = stat.rfind(')');
+  return paren != std::string::npos && stat.size() > paren + 2 && stat[paren + 2] == 'Z';
+}
+
+// The run's own process is one of the workers, and may be running the demonstration that a worker's
+// validation waits for: when it is killed outright, its worker processes end too instead of waiting.
+TEST(PaperWorkers, ARunKilledOutrightTakesItsWorkersWithIt) {
+  using namespace std::chrono_literals;
+  TempDir dir;
+  const fs::path capture = dir.path() / "capture";
+  fs::create_directories(capture);
+  Process p({"paper", "--jobs", "2", "--out", "out"}, dir.path(), capture);
+  ASSERT_TRUE(p.started());
+  std::vector<pid_t> workers;
+  const auto until = std::chrono::steady_clock::now() + 60s;
+  // (a first child may be the helper that parses a world, WorldPrefetch: the workers come once the
+  // run has made out/.parts)
+  while ((!fs::exists(dir.path() / "out" / ".parts") || (workers = children_of(p.pid())).size() < 1) && p.running() &&
+         std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(5ms);
+  ASSERT_EQ(workers.size(), 1u) << slurp(capture / "stderr");
+  std::this_thread::sleep_for(300ms);  // into the demonstrations
+  ASSERT_TRUE(p.running());
+  ::kill(p.pid(), SIGKILL);
+  p.wait(60s);
+  const auto deadline = std::chrono::steady_clock::now() + 30s;
+  while (!gone(workers[0]) && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(10ms);
+  EXPECT_TRUE(gone(workers[0])) << "worker " << workers[0] << " outlived its run";
+  // a process killed outright cannot clean up; its worker, ended by SIGTERM, can
+  for (const auto& e : fs::recursive_directory_iterator(dir.path() / "out"))
+    EXPECT_EQ(e.path().filename().string().find(".tmp." + std::to_string(workers[0])), std::string::npos) << e.path();
 }
 
 // With --jobs 2 the worlds are parsed two at a time (a helper process parses one, WorldPrefetch): a

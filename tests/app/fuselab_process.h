@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <stdlib.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -66,7 +67,9 @@ struct Result {
 /// A `fuselab` process running in the background (stdin /dev/null, stdout/stderr into files).
 class Process {
  public:
-  Process(const std::vector<std::string>& args, const fs::path& cwd, const fs::path& capture)
+  /// `file_size_limit` (bytes, 0: none): no file the process writes may grow past it; a write that
+  /// would fails with EFBIG (RLIMIT_FSIZE, with SIGXFSZ ignored), as on a full disk.
+  Process(const std::vector<std::string>& args, const fs::path& cwd, const fs::path& capture, rlim_t file_size_limit = 0)
       : out_(capture / "stdout"), err_(capture / "stderr") {
     std::vector<std::string> argv_s = {FUSELAB_BINARY};
     argv_s.insert(argv_s.end(), args.begin(), args.end());
@@ -83,6 +86,11 @@ class Process {
       ::dup2(in, 0);
       ::dup2(o, 1);
       ::dup2(e, 2);
+      if (file_size_limit > 0) {
+        ::signal(SIGXFSZ, SIG_IGN);  // kept across exec
+        const rlimit limit{file_size_limit, file_size_limit};
+        if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) ::_exit(126);
+      }
       ::execv(argv[0], argv.data());
       ::_exit(127);
     }
