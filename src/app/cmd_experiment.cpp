@@ -282,6 +282,15 @@ void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment
   malloc_trim(0);
   // This process is one of the `jobs` workers: it forks the other jobs - 1 and takes tasks from the
   // same queue (a worker of its own would cost a fork and a renderer, ~30 ms of paper --jobs 2).
+  // Every process's loop: the next task from the queue until none is left, a task fails, or `stop`.
+  auto take_tasks = [&](const std::function<bool()>& stop) {
+    while (!stop()) {
+      const std::size_t i = queue->next.fetch_add(1);
+      if (i >= tasks.size()) return;
+      if (!run_task(tasks[i], stop)) return;
+      report(queue->done.fetch_add(1) + 1, tasks.size(), "runs");
+    }
+  };
   const pid_t parent = ::getpid();
   std::vector<pid_t> workers;
   for (int k = 0; k < jobs - 1; ++k) {
@@ -303,12 +312,7 @@ void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment
       if (::getppid() != parent) ::raise(SIGTERM);
       int code = 0;
       try {
-        for (;;) {
-          const std::size_t i = queue->next.fetch_add(1);
-          if (i >= tasks.size()) break;
-          if (!run_task(tasks[i], [] { return false; })) break;
-          report(queue->done.fetch_add(1) + 1, tasks.size(), "runs");
-        }
+        take_tasks([] { return false; });  // stopped by the parent's SIGTERM
       } catch (...) {
         code = claim_failure(std::current_exception());
       }
@@ -325,6 +329,11 @@ void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment
   // the others.
   bool failed = false;
   std::vector<pid_t> running = workers, killed;
+  auto stop_others = [&] {
+    if (failed) return;
+    failed = true;
+    for (pid_t w : running) ::kill(w, SIGTERM);
+  };
   auto reap = [&](bool block) {
     while (!running.empty()) {
       int status = 0;
@@ -344,30 +353,18 @@ void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment
           queue->claim(1, "fuselab: run failed: worker process " + std::to_string(pid) + " ended by signal " +
                               std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")");
       }
-      if (!failed) {
-        failed = true;
-        for (pid_t w : running) ::kill(w, SIGTERM);
-      }
+      stop_others();
     }
   };
   try {
-    const auto stop = [&] {
+    take_tasks([&] {
       reap(false);
       return failed || queue->claimed.load() != 0;
-    };
-    while (!stop()) {
-      const std::size_t i = queue->next.fetch_add(1);
-      if (i >= tasks.size()) break;
-      if (!run_task(tasks[i], stop)) break;
-      report(queue->done.fetch_add(1) + 1, tasks.size(), "runs");
-    }
+    });
   } catch (...) {
     claim_failure(std::current_exception());
   }
-  if (queue->claimed.load() != 0 && !failed) {
-    failed = true;
-    for (pid_t w : running) ::kill(w, SIGTERM);
-  }
+  if (queue->claimed.load() != 0) stop_others();
   reap(true);
   clear_workers();
   for (pid_t pid : killed) remove_temp_files_of(dir, pid);  // no half-written file stays behind

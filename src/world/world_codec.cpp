@@ -13,10 +13,7 @@ class Writer {
   void i32(std::int32_t v) { raw(&v, sizeof v); }
   void f64(double v) { raw(&v, sizeof v); }  // the bits, not a decimal rendering
   void f32(float v) { raw(&v, sizeof v); }
-  void str(const std::string& s) {
-    u64(s.size());
-    out_.append(s);
-  }
+  void str(const std::string& s) { append_framed(out_, s); }
   template <typename M>
   void matrix(const M& m) {
     for (Eigen::Index i = 0; i < m.size(); ++i) f64(m.data()[i]);
@@ -36,10 +33,8 @@ class Reader {
   double f64() { return get<double>(); }
   float f32() { return get<float>(); }
   std::string str() {
-    const std::uint64_t n = u64();
-    if (n > in_.size() - at_) throw std::runtime_error("world bytes cut short");
-    std::string s = in_.substr(at_, n);
-    at_ += n;
+    std::string s;
+    if (!read_framed(in_, at_, s)) throw std::runtime_error("world bytes cut short");
     return s;
   }
   /// A count of elements that take at least `min_bytes` each: more than the bytes left is corrupt.
@@ -97,6 +92,23 @@ Geometry get_geometry(Reader& r) {
 }
 
 }  // namespace
+
+void append_framed(std::string& out, const std::string& s) {
+  const std::uint64_t n = s.size();
+  out.append(reinterpret_cast<const char*>(&n), sizeof n);
+  out.append(s);
+}
+
+bool read_framed(const std::string& in, std::size_t& at, std::string& s) {
+  std::uint64_t n;
+  if (in.size() - at < sizeof n) return false;
+  std::memcpy(&n, in.data() + at, sizeof n);
+  at += sizeof n;
+  if (n > in.size() - at) return false;
+  s.assign(in, at, n);
+  at += n;
+  return true;
+}
 
 std::string encode_world(const WorldDesc& world) {
   Writer w;

@@ -7,9 +7,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <csignal>
-#include <cstdint>
 #include <cstdio>
-#include <cstring>
 
 #include "core/files.h"
 #include "world/sdf_loader.h"
@@ -31,25 +29,9 @@ bool write_all(int fd, const std::string& s) {
   return true;
 }
 
-void append_u64(std::string& out, std::uint64_t v) { out.append(reinterpret_cast<const char*>(&v), sizeof v); }
-void append_str(std::string& out, const std::string& s) {
-  append_u64(out, s.size());
-  out.append(s);
-}
-
 /// One record: path, text, encoded world. False when `in` has no complete record at `at`.
 bool read_record(const std::string& in, std::size_t& at, std::string& path, std::string& text, std::string& world) {
-  auto str = [&](std::string& s) {
-    std::uint64_t n;
-    if (in.size() - at < sizeof n) return false;
-    std::memcpy(&n, in.data() + at, sizeof n);
-    at += sizeof n;
-    if (n > in.size() - at) return false;
-    s.assign(in, at, n);
-    at += n;
-    return true;
-  };
-  return str(path) && str(text) && str(world);
+  return read_framed(in, at, path) && read_framed(in, at, text) && read_framed(in, at, world);
 }
 
 }  // namespace
@@ -88,9 +70,9 @@ WorldPrefetch::WorldPrefetch(const std::vector<std::string>& paths) {
       try {
         std::string text = read_file(path);
         std::string world = encode_world(parse_sdf_world(text, path));
-        append_str(out, path);
-        append_str(out, text);
-        append_str(out, world);
+        append_framed(out, path);
+        append_framed(out, text);
+        append_framed(out, world);
       } catch (...) {
         // left to the parent's load_sdf_world, which reports it
       }

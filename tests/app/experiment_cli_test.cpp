@@ -76,26 +76,44 @@ TEST_F(MissingOsMesa, PaperWithoutSnapshotsNeverLoadsIt) {
   EXPECT_TRUE(fs::exists(dir.path() / "out" / "table1.json"));
 }
 
-// The worker processes of `pid`: the processes whose parent it is (the 4th field of /proc/N/stat,
-// after the command name in parentheses).
+// The state and parent of a process: the 3rd and 4th fields of /proc/PID/stat, after the command
+// name in parentheses. False when there is no such process.
+bool state_and_parent(const std::string& pid, char& state, pid_t& ppid) {
+  std::ifstream in("/proc/" + pid + "/stat");
+  std::string stat;
+  if (!std::getline(in, stat)) return false;
+  const auto close = stat.rfind(')');
+  if (close == std::string::npos) return false;
+  std::istringstream rest(stat.substr(close + 1));
+  return static_cast<bool>(rest >> state >> ppid);
+}
+
+// The worker processes of `pid`: the processes whose parent it is.
 std::vector<pid_t> children_of(pid_t pid) {
   std::vector<pid_t> out;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator("/proc", ec)) {
     const std::string name = e.path().filename().string();
     if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::ifstream in(e.path() / "stat");
-    std::string stat;
-    std::getline(in, stat);
-    const auto close = stat.rfind(')');
-    if (close == std::string::npos) continue;
-    std::istringstream rest(stat.substr(close + 1));
     char state = 0;
     pid_t ppid = 0;
-    if (rest >> state >> ppid && ppid == pid) out.push_back(static_cast<pid_t>(std::stol(name)));
+    if (state_and_parent(name, state, ppid) && ppid == pid) out.push_back(static_cast<pid_t>(std::stol(name)));
   }
   std::sort(out.begin(), out.end());
   return out;
+}
+
+// Waits (up to 60 s) until the `paper` run `p` in `dir` has forked its `n` workers, and returns them.
+// A first child may be the helper that parses a world (WorldPrefetch): the workers come once the run
+// has made out/.parts.
+std::vector<pid_t> wait_for_workers(Process& p, const fs::path& dir, std::size_t n) {
+  using namespace std::chrono_literals;
+  std::vector<pid_t> workers;
+  const auto until = std::chrono::steady_clock::now() + 60s;
+  while ((!fs::exists(dir / "out" / ".parts") || (workers = children_of(p.pid())).size() < n) && p.running() &&
+         std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(5ms);
+  return workers;
 }
 
 // A worker that dies of a signal nobody sent through fuselab (SIGKILL here, as the kernel's OOM killer
@@ -110,10 +128,7 @@ TEST(PaperWorkers, AWorkerKilledMidRunFailsTheRunWithOneLine) {
   // --jobs 3: this process and two worker processes it forks
   Process p({"paper", "--jobs", "3", "--out", "out"}, dir.path(), capture);
   ASSERT_TRUE(p.started());
-  std::vector<pid_t> workers;
-  const auto until = std::chrono::steady_clock::now() + 60s;
-  while ((workers = children_of(p.pid())).size() < 2 && p.running() && std::chrono::steady_clock::now() < until)
-    std::this_thread::sleep_for(5ms);
+  const std::vector<pid_t> workers = wait_for_workers(p, dir.path(), 2);
   ASSERT_EQ(workers.size(), 2u) << slurp(capture / "stderr");
   std::this_thread::sleep_for(400ms);  // into the demonstrations
   ASSERT_TRUE(p.running());
@@ -163,11 +178,9 @@ TEST(PaperWorkers, AFailedWriteFailsTheRunWithOneLineWhicheverProcessHasIt) {
 }
 
 bool gone(pid_t pid) {  // ended (reaped, or a zombie its new parent has yet to reap)
-  std::ifstream f("/proc/" + std::to_string(pid) + "/stat");
-  std::string stat;
-  if (!std::getline(f, stat)) return true;
-  const auto paren = stat.rfind(')');
-  return paren != std::string::npos && stat.size() > paren + 2 && stat[paren + 2] == 'Z';
+  char state = 0;
+  pid_t ppid = 0;
+  return !state_and_parent(std::to_string(pid), state, ppid) || state == 'Z';
 }
 
 // The run's own process is one of the workers, and may be running the demonstration that a worker's
@@ -179,13 +192,7 @@ TEST(PaperWorkers, ARunKilledOutrightTakesItsWorkersWithIt) {
   fs::create_directories(capture);
   Process p({"paper", "--jobs", "2", "--out", "out"}, dir.path(), capture);
   ASSERT_TRUE(p.started());
-  std::vector<pid_t> workers;
-  const auto until = std::chrono::steady_clock::now() + 60s;
-  // (a first child may be the helper that parses a world, WorldPrefetch: the workers come once the
-  // run has made out/.parts)
-  while ((!fs::exists(dir.path() / "out" / ".parts") || (workers = children_of(p.pid())).size() < 1) && p.running() &&
-         std::chrono::steady_clock::now() < until)
-    std::this_thread::sleep_for(5ms);
+  const std::vector<pid_t> workers = wait_for_workers(p, dir.path(), 1);
   ASSERT_EQ(workers.size(), 1u) << slurp(capture / "stderr");
   std::this_thread::sleep_for(300ms);  // into the demonstrations
   ASSERT_TRUE(p.running());
