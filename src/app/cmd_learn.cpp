@@ -1,4 +1,5 @@
 // fuselab learn RECORDING.csv --behaviors avoid,wander [--method paper|median|lsq] [--json] [--per-record]
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
@@ -22,7 +23,9 @@ void register_learn(CLI::App& app, Action& action) {
   static LearnerConfig cfg;
   c->add_option("recording", recording, "recording CSV of a demonstration")->required();
   c->add_option("--behaviors", behaviors, "behaviors, the reference first, e.g. avoid,wander")->required();
-  c->add_option("--method", method, "paper (mean of per-record ratios), median, or lsq (N behaviors)");
+  c->add_option("--method", method, "paper (mean of per-record ratios), median, lsq or knee (N behaviors)");
+  c->add_option("--knee-fraction", cfg.knee_fraction, "knee: J's share of its drop left at the knee, in (0, 1) (default 0.1)");
+  c->add_option("--knee-margin", cfg.knee_margin, "knee: weight = margin × knee, ≥ 1 (default: the calibrated one, docs/learning.md)");
   c->add_option("--outlier-bound", cfg.outlier_bound, "paper/median: per-record weights above this are dropped");
   c->add_option("--bootstrap", cfg.bootstrap_resamples, "bootstrap resamples for the spread (0: none)");
   c->add_flag("--json", json, "print JSON");
@@ -41,6 +44,10 @@ void register_learn(CLI::App& app, Action& action) {
       if (names.size() < 2) throw InputError("--behaviors", 0, "name at least two behaviors, the reference first");
       if (cfg.bootstrap_resamples < 0)
         throw InputError("--bootstrap", 0, "must be ≥ 0, got " + std::to_string(cfg.bootstrap_resamples));
+      if (!(cfg.knee_fraction > 0.0 && cfg.knee_fraction < 1.0))
+        throw InputError("--knee-fraction", 0, "must be in (0, 1), got " + format_double(cfg.knee_fraction));
+      if (!(cfg.knee_margin >= 1.0) || !std::isfinite(cfg.knee_margin))
+        throw InputError("--knee-margin", 0, "must be ≥ 1, got " + format_double(cfg.knee_margin));
       cfg.validate("--outlier-bound");
       LearnResult r;
       if (recompute) {
@@ -56,6 +63,7 @@ void register_learn(CLI::App& app, Action& action) {
         const Recording rec = read_recording(recording, names);
         r = learn(m, names, rec.records, cfg);
       }
+      if (!r.estimated) throw InputError(recording, 0, std::string("no estimate (") + method_name(r.method) + "): " + r.no_estimate);
       if (json) {
         std::cout << learn_json(r, per_record).dump(2) << "\n";
       } else {

@@ -14,6 +14,20 @@ void check_records(Method method, const std::vector<std::string>& names, const s
 LearnResult start_result(Method method, const std::vector<std::string>& names, const LearnerConfig& cfg);
 /// Throws RunError naming the drop counts when no record was used.
 void require_used(const LearnResult& res);
+/// The records that carry information about the weights' angle, reduced to projections on the
+/// teacher's direction d: a[k] = d × v_k, b[k] = d · v_k, so that d × f = Σ w_k a[k] and
+/// d · f = Σ w_k b[k] for the fused f = Σ w_k v_k. Rows are in record order.
+struct AngleProblem {
+  std::size_t n = 0;                ///< behaviors (w[0] = 1 is the reference)
+  std::vector<double> a, b;         ///< row-major, rows × n
+  std::vector<std::size_t> source;  ///< index of each row's record
+  std::size_t rows() const { return source.size(); }
+};
+/// lsq's rows (also the knee's): records with θ unknown are dropped as angle_unknown; records whose
+/// fused angle cannot depend on the weights (every non-reference vector zero, or the reference zero
+/// and only one other non-zero) as no_information. Fills res.per_record (t_s, value NaN, reason),
+/// dropped_by_reason, used_records and dropped_records.
+AngleProblem angle_rows(const std::vector<Record>& records, std::size_t n, LearnResult& res);
 /// Sample standard deviation (n − 1); NaN for an empty list, 0 for one value.
 double standard_deviation(const std::vector<double>& v);
 

@@ -1,13 +1,17 @@
 #include "learning/learn_result.h"
 
 #include <cmath>
+#include <limits>
 
 #include "core/error.h"
+#include "learning/knee_learner.h"
 #include "learning/learn_internal.h"
 #include "learning/lsq_learner.h"
 #include "learning/pair_learner.h"
 
 namespace fuselab {
+
+const char* knee_rule_name(KneeWeight::Rule r) { return r == KneeWeight::Rule::kKnee ? "knee" : "argmin"; }
 
 const char* drop_reason_name(DropReason r) {
   switch (r) {
@@ -24,10 +28,10 @@ const char* drop_reason_name(DropReason r) {
 }
 
 void check_records(Method method, const std::vector<std::string>& names, const std::vector<Record>& records) {
-  if (method != Method::kLsq && names.size() != 2)
+  if ((method == Method::kPaper || method == Method::kMedian) && names.size() != 2)
     throw InputError("--behaviors", 0,
                      std::string("method ") + method_name(method) + " learns a pair: give exactly two behaviors, got " +
-                         std::to_string(names.size()) + " (use --method lsq for more)");
+                         std::to_string(names.size()) + " (use --method knee or lsq for more)");
   if (names.size() < 2)
     throw InputError("--behaviors", 0, "give at least two behaviors (the first is the reference, weight 1)");
   for (std::size_t i = 0; i < records.size(); ++i)
@@ -55,6 +59,44 @@ void require_used(const LearnResult& res) {
                  std::to_string(res.dropped_records) + (why.empty() ? "" : " (dropped: " + why + ")"));
 }
 
+AngleProblem angle_rows(const std::vector<Record>& records, std::size_t n, LearnResult& res) {
+  AngleProblem p;
+  p.n = n;
+  res.per_record.resize(records.size());
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const Record& r = records[i];
+    RecordOutcome& o = res.per_record[i];
+    o.t_s = r.t_s;
+    o.value = std::numeric_limits<double>::quiet_NaN();
+    if (!r.cmd_angle_rad || !std::isfinite(*r.cmd_angle_rad)) {
+      o.reason = DropReason::kAngleUnknown;
+      continue;
+    }
+    // The angle of f depends on the weights only if at least one non-reference vector is non-zero and,
+    // when the reference vector is zero, at least two are (one alone only scales f: for w > 0 its
+    // direction is the same whatever w is).
+    std::size_t nonzero = 0;
+    for (std::size_t k = 1; k < p.n; ++k) nonzero += (r.vectors_R[k].x != 0.0 || r.vectors_R[k].y != 0.0) ? 1 : 0;
+    const bool ref_zero = r.vectors_R[0].x == 0.0 && r.vectors_R[0].y == 0.0;
+    const bool depends = nonzero >= (ref_zero ? 2u : 1u);
+    if (!depends) {
+      o.reason = DropReason::kNoInformation;
+      continue;
+    }
+    const Vec2 d(std::cos(*r.cmd_angle_rad), std::sin(*r.cmd_angle_rad));
+    for (std::size_t k = 0; k < p.n; ++k) {
+      p.a.push_back(cross(d, r.vectors_R[k]));
+      p.b.push_back(dot(d, r.vectors_R[k]));
+    }
+    p.source.push_back(i);
+  }
+  for (const RecordOutcome& o : res.per_record)
+    if (o.reason != DropReason::kNone) ++res.dropped_by_reason[static_cast<std::size_t>(o.reason)];
+  res.used_records = p.rows();
+  res.dropped_records = records.size() - p.rows();
+  return p;
+}
+
 double standard_deviation(const std::vector<double>& v) {
   if (v.empty()) return std::nan("");
   if (v.size() == 1) return 0.0;
@@ -72,6 +114,7 @@ LearnResult learn(Method method, const std::vector<std::string>& names, const st
     case Method::kPaper: return learn_paper(names, records, cfg);
     case Method::kMedian: return learn_median(names, records, cfg);
     case Method::kLsq: return learn_lsq(names, records, cfg);
+    case Method::kKnee: return learn_knee(names, records, cfg);
   }
   throw RunError("unknown learning method");
 }
@@ -100,9 +143,22 @@ nlohmann::json learn_json(const LearnResult& r, bool per_record) {
   j["spread_kind"] = "bootstrap_sd";
   j["bootstrap_resamples"] = r.bootstrap_resamples;
   if (r.objective) j["objective"] = number_or_null(*r.objective);
+  if (r.method == Method::kKnee) {
+    j["estimated"] = r.estimated;
+    j["no_estimate"] = r.estimated ? nlohmann::json(nullptr) : nlohmann::json(r.no_estimate);
+    nlohmann::json k{{"margin", r.knee_margin}, {"sweeps", r.knee_sweeps}}, per = nlohmann::json::object();
+    for (std::size_t i = 1; i < r.names.size() && i < r.knee.size(); ++i) {
+      const KneeWeight& w = r.knee[i];
+      per[r.names[i]] = {{"rule", knee_rule_name(w.rule)}, {"J0", number_or_null(w.j0)}, {"Jmin", number_or_null(w.j_min)},
+                         {"J_bound", number_or_null(w.j_bound)}, {"lim", number_or_null(w.lim)},
+                         {w.rule == KneeWeight::Rule::kKnee ? "w_knee" : "w_min", number_or_null(w.w_raw)}};
+    }
+    k["weights"] = per;
+    j["knee"] = k;
+  }
   if (per_record) {
     nlohmann::json rows = nlohmann::json::array();
-    const char* value_key = r.method == Method::kLsq ? "residual_rad" : "weight";
+    const char* value_key = (r.method == Method::kLsq || r.method == Method::kKnee) ? "residual_rad" : "weight";
     for (const RecordOutcome& o : r.per_record) {
       nlohmann::json row;
       row["t_s"] = o.t_s;

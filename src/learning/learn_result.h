@@ -39,6 +39,20 @@ struct RecordOutcome {
   DropReason reason = DropReason::kNone;
 };
 
+/// How the knee method set one free weight (docs/learning.md).
+struct KneeWeight {
+  /// kKnee: J along this weight's axis falls to a plateau, the weight is knee_margin × the knee;
+  /// kArgmin: J has a proper minimum (J(bound) − J_min ≥ knee_kappa · drop), the weight is that minimum.
+  enum class Rule { kKnee, kArgmin } rule = Rule::kKnee;
+  double j0 = 0.0;       ///< J at this weight 0, the others held (unit: rad²)
+  double j_min = 0.0;    ///< the grid's smallest J along the axis (unit: rad²)
+  double j_bound = 0.0;  ///< J at lsq_bound (unit: rad²)
+  double lim = 0.0;      ///< J_min + knee_fraction · (J0 − J_min) (unit: rad²)
+  double w_raw = 0.0;    ///< the knee (kKnee) or the minimum (kArgmin), before the margin
+};
+/// "knee" or "argmin".
+const char* knee_rule_name(KneeWeight::Rule r);
+
 /// The result of one learning method on one set of records.
 struct LearnResult {
   Method method = Method::kPaper;
@@ -53,16 +67,27 @@ struct LearnResult {
   std::array<std::size_t, kDropReasonCount> dropped_by_reason{};  ///< index by DropReason
   std::optional<double> objective;  ///< lsq: J = Σ residual² at the optimum (unit: rad²)
   std::vector<RecordOutcome> per_record;  ///< one per input record, in order
+  /// false when the records say nothing about a weight (knee: J flat along its axis): the weights
+  /// of the free behaviors are then NaN and `no_estimate` says why.
+  bool estimated = true;
+  std::string no_estimate;
+  /// knee: how each weight was set (index by behavior; the reference's entry is unused), the margin
+  /// applied and the sweeps taken.
+  std::vector<KneeWeight> knee;
+  double knee_margin = 1.0;
+  int knee_sweeps = 0;
 };
 
 /// Runs `method` on `records` (each with names.size() vectors). paper and median need exactly two
-/// behaviors (InputError("--behaviors", 0, ...) otherwise). Throws RunError when no record is usable.
+/// behaviors (InputError("--behaviors", 0, ...) otherwise). Throws RunError when no record is usable
+/// (paper, median, lsq); knee then returns estimated = false.
 LearnResult learn(Method method, const std::vector<std::string>& names, const std::vector<Record>& records,
                   const LearnerConfig& cfg = {});
 
 /// `learn --json`: {"method", "reference", "weights": {name: w}, "used_records", "dropped_records",
 /// "dropped_by_reason": {reason: n}, "spread": {name: sd}, "spread_kind": "bootstrap_sd",
-/// "bootstrap_resamples", "objective" (lsq), and with `per_record` "per_record": [{"t_s",
+/// "bootstrap_resamples", "objective" (lsq), for knee "estimated", "no_estimate" and "knee": {"margin",
+/// "fraction", "sweeps", "weights": {name: {"rule", "J0", "Jmin", "J_bound", "lim", "w_knee"}}}, and with `per_record` "per_record": [{"t_s",
 /// "weight" (paper/median) or "residual_rad" (lsq), "dropped": reason or null}]}. NaN becomes null.
 nlohmann::json learn_json(const LearnResult& result, bool per_record = false);
 

@@ -7,10 +7,11 @@
 
 namespace fuselab {
 
-/// The learning methods: the paper's pairwise mean, its median, and least squares over N behaviors.
-enum class Method { kPaper, kMedian, kLsq };
+/// The learning methods: the paper's pairwise mean, its median, least squares over N behaviors, and
+/// the knee of least squares' objective (N behaviors; docs/learning.md).
+enum class Method { kPaper, kMedian, kLsq, kKnee };
 
-/// "paper", "median" or "lsq".
+/// "paper", "median", "lsq" or "knee".
 const char* method_name(Method m);
 /// Parses a method name; unknown names throw InputError(flag, 0, "unknown method 'x' (known: ...)").
 Method parse_method(const std::string& name, const std::string& flag = "--method");
@@ -27,13 +28,36 @@ struct LearnerConfig {
   /// lsq with two or more free weights: seeded random starts of Levenberg–Marquardt, in addition to
   /// the best points of a grid.
   int lsq_random_starts = 8;
+  /// knee: J(w) is sampled at 0 and on a log-spaced grid from knee_grid_min to lsq_bound (unit:
+  /// dimensionless).
+  double knee_grid_min = 1e-3;
+  /// knee: log-spaced steps of that grid (knee_grid_steps + 1 points besides 0).
+  int knee_grid_steps = 1200;
+  /// knee: the knee is the smallest weight where J has fallen to J_min + knee_fraction · (J(0) − J_min)
+  /// (unit: fraction, in (0, 1)).
+  double knee_fraction = 0.10;
+  /// knee: a drop J(0) − J_min below this means J is flat, the recording says nothing about the weight,
+  /// and there is no estimate (unit: rad²).
+  double knee_min_drop = 1e-6;
+  /// knee: the bisection between two grid points stops at hi − lo ≤ knee_tolerance · hi (unit: fraction).
+  double knee_tolerance = 1e-9;
+  /// knee: the learned weight is knee_margin × the knee (capped at lsq_bound): the ratio of the
+  /// controller's closed-loop threshold to the static balance point the knee finds, measured by
+  /// `fuselab calibrate` (docs/learning.md) (unit: dimensionless, ≥ 1).
+  double knee_margin = 1.3;
+  /// knee: a weight whose J has a proper minimum, J(bound) − J_min ≥ knee_kappa · (J(0) − J_min) along
+  /// its own axis, takes that minimum (no margin) instead of the knee (unit: fraction, ≥ 0).
+  double knee_kappa = 0.05;
+  /// knee with two or more free weights: at most this many sweeps over the weights, each weight's rule
+  /// applied along its own axis with the others held.
+  int knee_max_sweeps = 50;
   /// Bootstrap resamples over records for the spread of every method (0: no spread).
   int bootstrap_resamples = 200;
   /// Seed of the bootstrap and of the random starts.
   std::uint64_t seed = 1;
 
-  /// Reads outlier_bound, parallel_tolerance, lsq_bound, lsq_random_starts, bootstrap_resamples,
-  /// seed (strict: unknown keys are errors).
+  /// Reads outlier_bound, parallel_tolerance, lsq_bound, lsq_random_starts, the knee_* keys,
+  /// bootstrap_resamples, seed (strict: unknown keys are errors).
   static LearnerConfig from_yaml(const YAML::Node& node, const std::string& file, const std::string& where = "learning");
   /// Throws InputError(file, line, ...) naming the bad field.
   void validate(const std::string& file = "", int line = 0) const;

@@ -15,14 +15,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// The informative records reduced to projections on their direction d: a[k] = d × v_k, b[k] = d · v_k,
-// so that d × f = Σ w_k a[k] and d · f = Σ w_k b[k].
-struct Problem {
-  std::size_t n = 0;          // behaviors (w[0] = 1 is the reference)
-  std::vector<double> a, b;   // row-major, rows × n
-  std::vector<std::size_t> source;  // index of each row's record
-  std::size_t rows() const { return source.size(); }
-};
+using Problem = AngleProblem;
 
 double residual(const Problem& p, std::size_t t, const double* w, double& c, double& s) {
   c = 0.0;
@@ -262,40 +255,7 @@ double lsq_objective(const std::vector<Record>& records, const std::vector<doubl
 LearnResult learn_lsq(const std::vector<std::string>& names, const std::vector<Record>& records, const LearnerConfig& cfg) {
   check_records(Method::kLsq, names, records);
   LearnResult res = start_result(Method::kLsq, names, cfg);
-  Problem p;
-  p.n = names.size();
-  res.per_record.resize(records.size());
-  for (std::size_t i = 0; i < records.size(); ++i) {
-    const Record& r = records[i];
-    RecordOutcome& o = res.per_record[i];
-    o.t_s = r.t_s;
-    o.value = kNaN;
-    if (!r.cmd_angle_rad || !std::isfinite(*r.cmd_angle_rad)) {
-      o.reason = DropReason::kAngleUnknown;
-      continue;
-    }
-    // The angle of f depends on the weights only if at least one non-reference vector is non-zero and,
-    // when the reference vector is zero, at least two are (one alone only scales f: for w > 0 its
-    // direction is the same whatever w is).
-    std::size_t nonzero = 0;
-    for (std::size_t k = 1; k < p.n; ++k) nonzero += (r.vectors_R[k].x != 0.0 || r.vectors_R[k].y != 0.0) ? 1 : 0;
-    const bool ref_zero = r.vectors_R[0].x == 0.0 && r.vectors_R[0].y == 0.0;
-    const bool depends = nonzero >= (ref_zero ? 2u : 1u);
-    if (!depends) {
-      o.reason = DropReason::kNoInformation;
-      continue;
-    }
-    const Vec2 d(std::cos(*r.cmd_angle_rad), std::sin(*r.cmd_angle_rad));
-    for (std::size_t k = 0; k < p.n; ++k) {
-      p.a.push_back(cross(d, r.vectors_R[k]));
-      p.b.push_back(dot(d, r.vectors_R[k]));
-    }
-    p.source.push_back(i);
-  }
-  for (const RecordOutcome& o : res.per_record)
-    if (o.reason != DropReason::kNone) ++res.dropped_by_reason[static_cast<std::size_t>(o.reason)];
-  res.used_records = p.rows();
-  res.dropped_records = records.size() - p.rows();
+  const Problem p = angle_rows(records, names.size(), res);
   require_used(res);
 
   std::vector<std::size_t> all(p.rows());

@@ -1,0 +1,259 @@
+#include "learning/knee_learner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/format.h"
+#include "core/rng.h"
+#include "learning/learn_internal.h"
+#include "learning/lsq_learner.h"
+
+namespace fuselab {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// J along one free weight k, the others held: row t's fused vector, projected on its direction d, is
+// (c0[t] + x·ak[t], s0[t] + x·bk[t]) (d × f, d · f).
+struct Axis {
+  std::vector<double> c0, s0, ak, bk;
+  std::size_t rows() const { return ak.size(); }
+  double e2(std::size_t t, double x) const {
+    const double c = c0[t] + x * ak[t], s = s0[t] + x * bk[t];
+    if (c == 0.0 && s == 0.0) return 0.0;
+    const double e = std::atan2(c, s);
+    return e * e;
+  }
+  double j(double x) const {
+    double sum = 0.0;
+    for (std::size_t t = 0; t < rows(); ++t) sum += e2(t, x);
+    return sum;
+  }
+};
+
+Axis axis_of(const AngleProblem& p, const std::vector<double>& w, std::size_t k) {
+  Axis a;
+  const std::size_t m = p.rows();
+  a.c0.resize(m);
+  a.s0.resize(m);
+  a.ak.resize(m);
+  a.bk.resize(m);
+  for (std::size_t t = 0; t < m; ++t) {
+    double c = 0.0, s = 0.0;
+    for (std::size_t j = 0; j < p.n; ++j) {
+      if (j == k) continue;
+      c += w[j] * p.a[t * p.n + j];
+      s += w[j] * p.b[t * p.n + j];
+    }
+    a.c0[t] = c;
+    a.s0[t] = s;
+    a.ak[t] = p.a[t * p.n + k];
+    a.bk[t] = p.b[t * p.n + k];
+  }
+  return a;
+}
+
+// Every row's squared angle at every grid point, row-major (rows × grid).
+std::vector<double> axis_table(const Axis& ax, const std::vector<double>& grid) {
+  std::vector<double> table(ax.rows() * grid.size());
+  for (std::size_t t = 0; t < ax.rows(); ++t)
+    for (std::size_t g = 0; g < grid.size(); ++g) table[t * grid.size() + g] = ax.e2(t, grid[g]);
+  return table;
+}
+
+// Σ over rows of count[t] · table[t][g] (count empty: every row once), rows in order.
+std::vector<double> grid_sums(const std::vector<double>& table, std::size_t points, const std::vector<int>& count) {
+  std::vector<double> j(points, 0.0);
+  const std::size_t rows = table.size() / points;
+  for (std::size_t t = 0; t < rows; ++t) {
+    const double c = count.empty() ? 1.0 : static_cast<double>(count[t]);
+    if (c == 0.0) continue;
+    const double* row = &table[t * points];
+    if (count.empty()) {
+      for (std::size_t g = 0; g < points; ++g) j[g] += row[g];
+    } else {
+      for (std::size_t g = 0; g < points; ++g) j[g] += c * row[g];
+    }
+  }
+  return j;
+}
+
+// Golden-section search for a minimum of J along the axis in [lo, hi].
+double golden_min(const Axis& ax, double lo, double hi) {
+  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+  double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
+  double f1 = ax.j(x1), f2 = ax.j(x2);
+  for (int i = 0; i < 200 && hi - lo > 1e-12 * (1.0 + hi); ++i) {
+    if (f1 <= f2) {
+      hi = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = hi - phi * (hi - lo);
+      f1 = ax.j(x1);
+    } else {
+      lo = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = lo + phi * (hi - lo);
+      f2 = ax.j(x2);
+    }
+  }
+  return f1 <= f2 ? x1 : x2;
+}
+
+// One axis's rule on the grid values `jg`. `ax` refines the result (bisection for a knee, golden
+// section for a minimum); without it (bootstrap) the knee's crossing is interpolated in log w and a
+// minimum is the grid's. Returns false when J is flat.
+bool axis_rule(const std::vector<double>& grid, const std::vector<double>& jg, const LearnerConfig& cfg, const Axis* ax,
+               KneeWeight& out) {
+  const std::size_t last = grid.size() - 1;
+  std::size_t imin = 0;
+  for (std::size_t g = 1; g < grid.size(); ++g)
+    if (jg[g] < jg[imin]) imin = g;
+  out.j0 = jg[0];
+  out.j_min = jg[imin];
+  out.j_bound = jg[last];
+  const double drop = out.j0 - out.j_min;
+  out.lim = out.j_min + cfg.knee_fraction * drop;
+  if (!(drop > 0.0) || drop < cfg.knee_min_drop) return false;
+  if (out.j_bound - out.j_min >= cfg.knee_kappa * drop) {
+    out.rule = KneeWeight::Rule::kArgmin;
+    out.w_raw = ax ? golden_min(*ax, grid[imin == 0 ? 0 : imin - 1], grid[std::min(imin + 1, last)]) : grid[imin];
+    return true;
+  }
+  out.rule = KneeWeight::Rule::kKnee;
+  std::size_t i = 1;  // J(0) = J_min + drop > lim, so the crossing is past G[0]
+  while (jg[i] > out.lim) ++i;  // J(G[imin]) = J_min ≤ lim ends it
+  double lo = grid[i - 1], hi = grid[i];
+  if (!ax) {
+    const double f = (jg[i - 1] - out.lim) / (jg[i - 1] - jg[i]);
+    out.w_raw = lo > 0.0 ? lo * std::pow(hi / lo, f) : lo + f * (hi - lo);
+    return true;
+  }
+  while (hi - lo > cfg.knee_tolerance * hi) {
+    const double mid = lo > 0.0 ? std::sqrt(lo * hi) : 0.5 * (lo + hi);
+    if (!(mid > lo && mid < hi)) break;  // no double between them
+    if (ax->j(mid) <= out.lim) hi = mid;
+    else lo = mid;
+  }
+  out.w_raw = hi;
+  return true;
+}
+
+double final_weight(const KneeWeight& k, const LearnerConfig& cfg) {
+  return k.rule == KneeWeight::Rule::kKnee ? std::min(cfg.knee_margin * k.w_raw, cfg.lsq_bound) : k.w_raw;
+}
+
+LearnResult no_estimate(LearnResult res, const std::string& why) {
+  res.estimated = false;
+  res.no_estimate = why;
+  res.weights.assign(res.names.size(), kNaN);
+  res.weights[0] = 1.0;
+  res.spread.assign(res.names.size(), kNaN);
+  res.spread[0] = 0.0;
+  return res;
+}
+
+std::string flat_reason(const LearnResult& res, std::size_t k, const KneeWeight& kw, const LearnerConfig& cfg) {
+  return "J is flat along " + res.names[k] + "'s weight (J(0) − J_min = " + format_double(kw.j0 - kw.j_min) +
+         " rad², knee_min_drop " + format_double(cfg.knee_min_drop) +
+         "): the demonstration has no stretch where " + res.names[k] + " must outweigh the others";
+}
+
+}  // namespace
+
+std::vector<double> knee_grid(const LearnerConfig& cfg) {
+  std::vector<double> g = {0.0};
+  const double ratio = cfg.lsq_bound / cfg.knee_grid_min;
+  for (int i = 0; i <= cfg.knee_grid_steps; ++i)
+    g.push_back(cfg.knee_grid_min * std::pow(ratio, static_cast<double>(i) / cfg.knee_grid_steps));
+  return g;
+}
+
+LearnResult learn_knee(const std::vector<std::string>& names, const std::vector<Record>& records, const LearnerConfig& cfg) {
+  check_records(Method::kKnee, names, records);
+  LearnResult res = start_result(Method::kKnee, names, cfg);
+  res.knee_margin = cfg.knee_margin;
+  const AngleProblem p = angle_rows(records, names.size(), res);
+  const std::size_t n = p.n;
+  res.knee.assign(n, KneeWeight{});
+  if (p.rows() == 0) return no_estimate(res, "no record carries information about the weights (every one is angle_unknown or no_information)");
+
+  const std::vector<double> grid = knee_grid(cfg);
+  std::vector<double> w(n, 0.0);
+  w[0] = 1.0;
+  std::vector<std::vector<double>> tables(n);
+  // With several free weights, the lsq optimum when every axis through it has a proper minimum.
+  bool all_argmin = false;
+  if (n > 2) {
+    LearnerConfig lc = cfg;
+    lc.bootstrap_resamples = 0;
+    const LearnResult opt = learn_lsq(names, records, lc);
+    all_argmin = true;
+    for (std::size_t k = 1; k < n && all_argmin; ++k) {
+      const Axis ax = axis_of(p, opt.weights, k);
+      tables[k] = axis_table(ax, grid);
+      KneeWeight kw;
+      all_argmin = axis_rule(grid, grid_sums(tables[k], grid.size(), {}), cfg, nullptr, kw) && kw.rule == KneeWeight::Rule::kArgmin;
+      res.knee[k] = kw;
+      res.knee[k].w_raw = opt.weights[k];
+    }
+    if (all_argmin) w = opt.weights;
+  }
+  if (!all_argmin) {
+    for (int sweep = 1; sweep <= cfg.knee_max_sweeps; ++sweep) {
+      res.knee_sweeps = sweep;
+      bool moved = false;
+      for (std::size_t k = 1; k < n; ++k) {
+        const Axis ax = axis_of(p, w, k);
+        tables[k] = axis_table(ax, grid);
+        KneeWeight kw;
+        if (!axis_rule(grid, grid_sums(tables[k], grid.size(), {}), cfg, &ax, kw))
+          return no_estimate(res, flat_reason(res, k, kw, cfg));
+        moved = moved || std::abs(kw.w_raw - w[k]) > 1e-6 * std::abs(kw.w_raw);
+        w[k] = kw.w_raw;
+        res.knee[k] = kw;
+      }
+      if (!moved || n == 2) break;
+    }
+    // the tables the spread needs: every axis at the final point (the last sweep's are current only
+    // for the last weight)
+    if (n > 2 && cfg.bootstrap_resamples > 0)
+      for (std::size_t k = 1; k < n; ++k) tables[k] = axis_table(axis_of(p, w, k), grid);
+  }
+  res.weights.assign(n, 1.0);
+  for (std::size_t k = 1; k < n; ++k) res.weights[k] = final_weight(res.knee[k], cfg);
+
+  double j = 0.0;
+  for (std::size_t t = 0; t < p.rows(); ++t) {
+    double c = 0.0, s = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      c += res.weights[k] * p.a[t * n + k];
+      s += res.weights[k] * p.b[t * n + k];
+    }
+    const double e = (c == 0.0 && s == 0.0) ? 0.0 : std::atan2(c, s);
+    res.per_record[p.source[t]].value = e;
+    j += e * e;
+  }
+  res.objective = j;
+
+  // bootstrap: the same multiplicities for every weight's table
+  Rng rng(cfg.seed);
+  std::vector<std::vector<double>> estimates(n);
+  std::vector<int> count(p.rows());
+  for (int b = 0; b < cfg.bootstrap_resamples; ++b) {
+    std::fill(count.begin(), count.end(), 0);
+    for (std::size_t i = 0; i < p.rows(); ++i) ++count[static_cast<std::size_t>(rng.below(p.rows()))];
+    for (std::size_t k = 1; k < n; ++k) {
+      KneeWeight kw;
+      if (axis_rule(grid, grid_sums(tables[k], grid.size(), count), cfg, nullptr, kw))
+        estimates[k].push_back(final_weight(kw, cfg));
+    }
+  }
+  res.spread.assign(n, 0.0);
+  for (std::size_t k = 1; k < n; ++k) res.spread[k] = standard_deviation(estimates[k]);
+  return res;
+}
+
+}  // namespace fuselab

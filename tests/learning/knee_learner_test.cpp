@@ -1,0 +1,255 @@
+// The knee learner: on a synthetic cliff the knee is the nearest-rank 90th percentile of the cliffs'
+// positions; it scales with the vectors as a weight must; record order does not matter; the bound
+// holds; records that say nothing give no estimate; exact fusion gives back known weights for 2, 3
+// and 4 behaviors; separate cliffs per weight give each weight its own percentile.
+#include "learning/knee_learner.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/angles.h"
+#include "core/rng.h"
+#include "learning/online_learner.h"
+
+namespace fuselab {
+namespace {
+
+std::vector<std::string> names_of(std::size_t n) {
+  const std::vector<std::string> all = {"avoid", "wander", "attract", "sonar_avoid"};
+  return {all.begin(), all.begin() + static_cast<long>(n)};
+}
+
+Record record_of(double t, std::vector<Vec2> v, double angle) {
+  Record r;
+  r.t_s = t;
+  r.cmd_v_mps = 0.3;
+  r.cmd_angle_rad = angle;
+  r.vectors_R = std::move(v);
+  return r;
+}
+
+// The cliff: the teacher drives straight ahead (d = (1, 0)); the reference pushes back with A_t and
+// the second behavior forward with 1, so a weight w explains record t iff w > A_t.
+struct Cliff {
+  std::vector<Record> records;
+  std::vector<double> a;
+};
+Cliff make_cliff(int n, std::uint64_t seed, double lo = 4.0, double hi = 6.0) {
+  Rng rng(seed);
+  Cliff c;
+  for (int i = 0; i < n; ++i) {
+    const double a = rng.uniform(lo, hi);
+    c.a.push_back(a);
+    c.records.push_back(record_of(0.1 * i, {{-a, 0.01}, {1.0, 0.0}}, 0.0));
+  }
+  return c;
+}
+
+// The nearest-rank q-quantile: the ⌈q·N⌉-th smallest.
+double nearest_rank(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
+  return v[k - 1];
+}
+
+LearnerConfig margin_one() {
+  LearnerConfig c;
+  c.knee_margin = 1.0;
+  c.bootstrap_resamples = 0;
+  return c;
+}
+
+TEST(KneeLearner, CliffKneeIsTheNinetiethPercentile) {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const Cliff c = make_cliff(1000, seed);
+    const double q90 = nearest_rank(c.a, 0.9);
+    const LearnResult r = learn_knee(names_of(2), c.records, margin_one());
+    ASSERT_TRUE(r.estimated) << r.no_estimate;
+    EXPECT_EQ(r.knee[1].rule, KneeWeight::Rule::kKnee);
+    EXPECT_NEAR(r.knee[1].w_raw, q90, 0.01 * q90) << "seed " << seed;
+    EXPECT_EQ(r.weights[1], r.knee[1].w_raw);  // margin 1
+    EXPECT_EQ(r.used_records, 1000u);
+    // at w = 0 every record's fused vector (−A, 0.01) is atan2(0.01, −A) ≈ π off the teacher's
+    double j0 = 0.0;
+    for (double a : c.a) j0 += std::atan2(0.01, -a) * std::atan2(0.01, -a);
+    EXPECT_NEAR(r.knee[1].j0, j0, 1e-9 * j0);
+    EXPECT_DOUBLE_EQ(r.knee[1].lim, r.knee[1].j_min + 0.1 * (r.knee[1].j0 - r.knee[1].j_min));
+  }
+}
+
+TEST(KneeLearner, TheMarginMultipliesTheKnee) {
+  const Cliff c = make_cliff(1000, 4);
+  LearnerConfig cfg = margin_one();
+  const double raw = learn_knee(names_of(2), c.records, cfg).weights[1];
+  cfg.knee_margin = 1.25;
+  const LearnResult r = learn_knee(names_of(2), c.records, cfg);
+  EXPECT_DOUBLE_EQ(r.weights[1], 1.25 * raw);
+  EXPECT_EQ(r.knee[1].w_raw, raw);
+}
+
+TEST(KneeLearner, ScalesAsAWeight) {
+  const Cliff c = make_cliff(1000, 5);
+  LearnerConfig cfg;
+  cfg.bootstrap_resamples = 0;
+  const double w = learn_knee(names_of(2), c.records, cfg).weights[1];
+  for (double k : {0.1, 10.0}) {
+    std::vector<Record> v2 = c.records, v1 = c.records;
+    for (auto& r : v2) r.vectors_R[1] = r.vectors_R[1] * k;
+    for (auto& r : v1) r.vectors_R[0] = r.vectors_R[0] * k;
+    EXPECT_NEAR(learn_knee(names_of(2), v2, cfg).weights[1], w / k, 1e-6 * w / k) << "v2 × " << k;
+    EXPECT_NEAR(learn_knee(names_of(2), v1, cfg).weights[1], w * k, 1e-6 * w * k) << "v1 × " << k;
+  }
+}
+
+TEST(KneeLearner, RecordOrderDoesNotMatter) {
+  const Cliff c = make_cliff(1000, 6);
+  LearnerConfig cfg;
+  cfg.bootstrap_resamples = 0;
+  const double w = learn_knee(names_of(2), c.records, cfg).weights[1];
+  std::vector<Record> shuffled = c.records;
+  Rng rng(99);
+  for (std::size_t i = shuffled.size() - 1; i > 0; --i) std::swap(shuffled[i], shuffled[rng.below(i + 1)]);
+  EXPECT_NEAR(learn_knee(names_of(2), shuffled, cfg).weights[1], w, 1e-12 * w);
+}
+
+TEST(KneeLearner, TheBoundHolds) {
+  const Cliff c = make_cliff(500, 7, 900.0, 990.0);
+  LearnerConfig cfg;
+  cfg.bootstrap_resamples = 20;
+  const LearnResult r = learn_knee(names_of(2), c.records, cfg);
+  ASSERT_TRUE(r.estimated);
+  EXPECT_GT(cfg.knee_margin * r.knee[1].w_raw, cfg.lsq_bound);
+  EXPECT_EQ(r.weights[1], cfg.lsq_bound);
+}
+
+TEST(KneeLearner, NoInformationGivesNoEstimate) {
+  std::vector<Record> zero, parallel;
+  Rng rng(8);
+  for (int i = 0; i < 200; ++i) {
+    const Vec2 v1 = Vec2::polar(rng.uniform(-kPi, kPi), rng.uniform(0.5, 2.0));
+    const double angle = rng.uniform(-0.5, 0.5);
+    zero.push_back(record_of(0.1 * i, {v1, {0.0, 0.0}}, angle));
+    parallel.push_back(record_of(0.1 * i, {v1, v1 * rng.uniform(0.1, 3.0)}, angle));  // f's direction never changes
+  }
+  const LearnResult z = learn_knee(names_of(2), zero);
+  EXPECT_FALSE(z.estimated);
+  EXPECT_TRUE(std::isnan(z.weights[1]));
+  EXPECT_EQ(z.dropped_by_reason[static_cast<std::size_t>(DropReason::kNoInformation)], 200u);
+  const LearnResult p = learn_knee(names_of(2), parallel);
+  EXPECT_FALSE(p.estimated);
+  EXPECT_NE(p.no_estimate.find("flat"), std::string::npos) << p.no_estimate;
+  EXPECT_TRUE(std::isnan(p.weights[1]));
+  // a JSON without weights: null, and why
+  const nlohmann::json j = learn_json(p);
+  EXPECT_TRUE(j["weights"]["wander"].is_null());
+  EXPECT_FALSE(j["estimated"].get<bool>());
+}
+
+TEST(KneeLearner, AFlatButInformativeDropBelowTheMinimumGivesNoEstimate) {
+  const Cliff c = make_cliff(10, 9);
+  LearnerConfig cfg;
+  cfg.knee_min_drop = 1000.0;  // ten records can drop J by at most 10 π² ≈ 99 rad²
+  EXPECT_FALSE(learn_knee(names_of(2), c.records, cfg).estimated);
+  cfg.knee_min_drop = 1.0;
+  EXPECT_TRUE(learn_knee(names_of(2), c.records, cfg).estimated);
+}
+
+// Exact fusion with noise: the teacher steers along Σ w_k v_k, the angle perturbed by 2° (σ). J has
+// a proper minimum at the true weights, and the rule takes it.
+std::vector<Record> fused_records(const std::vector<double>& w, int n, double sigma_rad, std::uint64_t seed) {
+  Rng rng(seed);
+  std::vector<Record> out;
+  while (static_cast<int>(out.size()) < n) {
+    std::vector<Vec2> v;
+    Vec2 f;
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      v.push_back(Vec2::polar(rng.uniform(-kPi, kPi), rng.uniform(0.2, 2.0) / w[k]));
+      f += v.back() * w[k];
+    }
+    if (f.norm() < 0.3) continue;
+    out.push_back(record_of(0.1 * static_cast<double>(out.size()), v, f.angle() + rng.normal(0.0, sigma_rad)));
+  }
+  return out;
+}
+
+TEST(KneeLearner, ExactFusionGivesBackKnownWeightsForTwoThreeFourBehaviors) {
+  const std::vector<std::vector<double>> truths = {{1.0, 3.3}, {1.0, 0.5, 7.0}, {1.0, 2.0, 0.3, 12.0}};
+  for (const auto& w : truths) {
+    LearnerConfig cfg;
+    cfg.bootstrap_resamples = 0;
+    const LearnResult r = learn_knee(names_of(w.size()), fused_records(w, 1000, deg_to_rad(2.0), 17), cfg);
+    ASSERT_TRUE(r.estimated) << r.no_estimate;
+    for (std::size_t k = 1; k < w.size(); ++k) {
+      EXPECT_EQ(r.knee[k].rule, KneeWeight::Rule::kArgmin) << w.size() << " behaviors, weight " << k;
+      EXPECT_NEAR(r.weights[k], w[k], 0.02 * w[k]) << w.size() << " behaviors, weight " << k;
+    }
+  }
+}
+
+// One cliff per free weight: records of group k move only behavior k (forward, 1) against the
+// reference (backward, A_t). J separates into one cliff per weight; each weight's knee is its own
+// group's 90th percentile, none at the bound.
+TEST(KneeLearner, SeparateCliffsGiveEachWeightItsOwnPercentile) {
+  for (std::size_t n : {3u, 4u}) {
+    Rng rng(10 + n);
+    std::vector<Record> records;
+    std::vector<std::vector<double>> a(n);
+    const std::vector<std::pair<double, double>> ranges = {{0, 0}, {4.0, 6.0}, {40.0, 80.0}, {15.0, 25.0}};
+    for (int i = 0; i < 600 * static_cast<int>(n - 1); ++i) {
+      const std::size_t k = 1 + static_cast<std::size_t>(i) % (n - 1);
+      const double ak = rng.uniform(ranges[k].first, ranges[k].second);
+      a[k].push_back(ak);
+      std::vector<Vec2> v(n, Vec2{0.0, 0.0});
+      v[0] = {-ak, 0.01};
+      v[k] = {1.0, 0.0};
+      records.push_back(record_of(0.1 * i, v, 0.0));
+    }
+    const LearnResult r = learn_knee(names_of(n), records, margin_one());
+    ASSERT_TRUE(r.estimated) << r.no_estimate;
+    for (std::size_t k = 1; k < n; ++k) {
+      const double q90 = nearest_rank(a[k], 0.9);
+      EXPECT_EQ(r.knee[k].rule, KneeWeight::Rule::kKnee) << n << " behaviors, weight " << k;
+      EXPECT_NEAR(r.knee[k].w_raw, q90, 0.01 * q90) << n << " behaviors, weight " << k;
+      EXPECT_LT(r.weights[k], 1000.0);
+    }
+  }
+}
+
+TEST(KneeLearner, TheSpreadComesFromTheBootstrap) {
+  const Cliff c = make_cliff(1000, 11);
+  LearnerConfig cfg;
+  cfg.bootstrap_resamples = 100;
+  const LearnResult r = learn_knee(names_of(2), c.records, cfg);
+  // the 90th percentile of N uniform draws on [4, 6] has a standard error of about
+  // (6 − 4) · sqrt(0.9 · 0.1 / N) = 0.019, times the margin
+  EXPECT_GT(r.spread[1], 0.3 * 0.019 * cfg.knee_margin);
+  EXPECT_LT(r.spread[1], 3.0 * 0.019 * cfg.knee_margin);
+  EXPECT_EQ(r.spread[0], 0.0);
+}
+
+TEST(KneeLearner, OnlineEqualsOfflineBitForBit) {
+  const Cliff c = make_cliff(300, 12);
+  LearnerConfig cfg;
+  cfg.bootstrap_resamples = 30;
+  OnlineLearner online(names_of(2), cfg);
+  for (const Record& r : c.records) online.add(r);
+  const LearnResult a = online.finish(Method::kKnee), b = learn_knee(names_of(2), c.records, cfg);
+  EXPECT_EQ(a.weights, b.weights);
+  EXPECT_EQ(a.spread, b.spread);
+}
+
+TEST(KneeLearner, TheGridIsLogSpacedFromItsMinimumToTheBound) {
+  LearnerConfig cfg;
+  const std::vector<double> g = knee_grid(cfg);
+  ASSERT_EQ(g.size(), 1202u);
+  EXPECT_EQ(g[0], 0.0);
+  EXPECT_DOUBLE_EQ(g[1], 1e-3);
+  EXPECT_NEAR(g.back(), 1000.0, 1e-9);
+  EXPECT_NEAR(g[2] / g[1], std::pow(10.0, 6.0 / 1200.0), 1e-12);
+}
+
+}  // namespace
+}  // namespace fuselab
