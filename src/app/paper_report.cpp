@@ -27,10 +27,16 @@ std::string fmt(double v, int digits = 2) {
   return ss.str();
 }
 
+// The mean of the numbers of a list (a repetition without an estimate is null); NaN when none.
 double mean(const nlohmann::json& a) {
   double s = 0;
-  for (const auto& v : a) s += v.get<double>();
-  return a.empty() ? 0.0 : s / static_cast<double>(a.size());
+  int n = 0;
+  for (const auto& v : a)
+    if (v.is_number()) {
+      s += v.get<double>();
+      ++n;
+    }
+  return n ? s / n : std::nan("");
 }
 
 bool strictly_decreasing(const std::vector<double>& v) {
@@ -86,7 +92,15 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
     for (const auto& [method, per] : w.items()) {
       by_method[method][s.name] = per;
       if (method == "paper" || (!w.contains("paper") && method == s.default_method)) j[s.name] = per;
-      success[method][s.name] = {{"rate", s.success_rate(method)}, {"rows", s.validation_rows(method)}};
+      nlohmann::json sj = s.success_count(method).to_json();
+      nlohmann::json cells = nlohmann::json::object();
+      for (const auto& d : s.demos)
+        for (const auto& st : s.starts) {
+          const SuccessCount c = s.cell_count(method, d, st);
+          if (c.rows > 0) cells[d][st] = c.to_json();
+        }
+      sj["cells"] = cells;
+      success[method][s.name] = sj;
     }
   }
   nlohmann::json widths = nlohmann::json::object();
@@ -123,7 +137,8 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
                                   : widths.contains(s.name) ? fmt(widths[s.name].get<double>(), 2)
                                                             : "";
         md += "| " + d + " | " + width + " |";
-        for (const auto& v : w[method][d]) md += v.is_number() ? " " + fmt(v.get<double>(), 1) + " |" : " " + v.dump() + " |";
+        for (const auto& v : w[method][d])
+          md += v.is_number() ? " " + fmt(v.get<double>(), 1) + " |" : v.is_null() ? " no estimate |" : " " + v.dump() + " |";
         md += s.behaviors.size() == 2 ? " " + fmt(mean(w[method][d]), 1) + " |" : " |";
         if (paper && kPaper.count(d)) {
           const auto& p = kPaper.at(d);
@@ -134,7 +149,8 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
         md += "\n";
       }
       md += "\nValidation (" + method + "): " + fmt(100 * s.success_rate(method), 0) + " % of " +
-            std::to_string(s.validation_rows(method)) + " runs as expected.\n\n" + outcome_matrix_md(s, method) + "\n";
+            std::to_string(s.validation_rows(method)) + " runs as expected (" + s.success_count(method).text() +
+            ", Wilson score interval).\n\n" + outcome_matrix_md(s, method) + "\n";
     }
   }
   write_file_atomic(dir + (paper ? "/table1.md" : "/results.md"), md);
@@ -157,11 +173,11 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
        ".\n\n## Results\n\nThe tables and the outcome matrices are in `" + std::string(paper ? "table1.md" : "results.md") +
        "`; every validation run is a row of `validation.csv`; recordings are under `recordings/` and overhead snapshots "
        "(trajectory, laser scan, behavior vectors) under `snapshots/`.\n\n";
-  r += "| experiment | method | validation success |\n|---|---|---|\n";
+  r += "| experiment | method | validation success | successes, 95 % interval (Wilson) |\n|---|---|---|---|\n";
   for (const auto& s : sums)
     for (const auto& m : s.methods)
       r += "| " + s.name + " | " + m + (m == s.default_method ? " (default)" : "") + " | " + fmt(100 * s.success_rate(m), 0) +
-           " % of " + std::to_string(s.validation_rows(m)) + " |\n";
+           " % of " + std::to_string(s.validation_rows(m)) + " | " + s.success_count(m).text() + " |\n";
   r += "\n## Comparison with the paper\n\n";
   for (const auto& s : sums) {
     if (s.behaviors.size() != 2) continue;

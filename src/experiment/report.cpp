@@ -1,11 +1,13 @@
 #include "experiment/report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
 #include "core/error.h"
 #include "core/format.h"
+#include "core/stats.h"
 
 namespace fuselab {
 
@@ -74,24 +76,43 @@ nlohmann::json ExperimentSummary::weights() const {
   return w;
 }
 
-int ExperimentSummary::validation_rows(const std::string& method) const {
-  int n = 0;
-  for (const auto& u : units)
-    for (const auto& v : u["validations"])
-      if (v["method"] == method && !v["expected"].get<std::string>().empty()) ++n;
-  return n;
+nlohmann::json SuccessCount::to_json() const {
+  const auto [lo, hi] = wilson_interval(successes, rows);
+  return {{"successes", successes}, {"rows", rows}, {"rate", rate()}, {"wilson95", {lo, hi}}};
 }
 
-double ExperimentSummary::success_rate(const std::string& method) const {
-  int n = 0, ok = 0;
+std::string SuccessCount::text() const {
+  const auto [lo, hi] = wilson_interval(successes, rows);
+  auto pc = [](double x) { return std::to_string(static_cast<int>(std::lround(100.0 * x))); };
+  return std::to_string(successes) + "/" + std::to_string(rows) + ", 95 % CI " + pc(lo) + "–" + pc(hi) + " %";
+}
+
+SuccessCount ExperimentSummary::success_count(const std::string& method) const {
+  SuccessCount c;
   for (const auto& u : units)
     for (const auto& v : u["validations"])
       if (v["method"] == method && !v["expected"].get<std::string>().empty()) {
-        ++n;
-        ok += v["success"].get<bool>() ? 1 : 0;
+        ++c.rows;
+        c.successes += v["success"].get<bool>() ? 1 : 0;
       }
-  return n ? static_cast<double>(ok) / n : 0.0;
+  return c;
 }
+
+SuccessCount ExperimentSummary::cell_count(const std::string& method, const std::string& demo, const std::string& start) const {
+  SuccessCount c;
+  for (const auto& u : units)
+    if (u["demo"] == demo)
+      for (const auto& v : u["validations"])
+        if (v["method"] == method && v["start"] == start && !v["expected"].get<std::string>().empty()) {
+          ++c.rows;
+          c.successes += v["success"].get<bool>() ? 1 : 0;
+        }
+  return c;
+}
+
+int ExperimentSummary::validation_rows(const std::string& method) const { return success_count(method).rows; }
+
+double ExperimentSummary::success_rate(const std::string& method) const { return success_count(method).rate(); }
 
 std::string validation_csv(const std::vector<const ExperimentSummary*>& ss) {
   std::string out = "scenario,demo,rep,method,start,expected,observed,success\n";
@@ -114,7 +135,6 @@ std::string outcome_matrix_md(const ExperimentSummary& s, const std::string& met
     md += "| " + d + " |";
     for (const auto& st : s.starts) {
       std::map<std::string, int> counts;
-      int ok = 0, n = 0;
       std::string expected;
       for (const auto& u : s.units) {
         if (u["demo"] != d) continue;
@@ -122,13 +142,11 @@ std::string outcome_matrix_md(const ExperimentSummary& s, const std::string& met
           if (v["method"] == method && v["start"] == st) {
             ++counts[v["observed"].get<std::string>()];
             expected = v["expected"].get<std::string>();
-            ++n;
-            ok += v["success"].get<bool>() ? 1 : 0;
           }
       }
       std::string cell;
       for (const auto& [o, c] : counts) cell += (cell.empty() ? "" : ", ") + o + " ×" + std::to_string(c);
-      if (!expected.empty()) cell += " (expected " + expected + ": " + std::to_string(ok) + "/" + std::to_string(n) + ")";
+      if (!expected.empty()) cell += " (expected " + expected + ": " + s.cell_count(method, d, st).text() + ")";
       md += " " + cell + " |";
     }
     md += "\n";

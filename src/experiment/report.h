@@ -14,6 +14,17 @@ nlohmann::json unit_json(const std::string& experiment, const UnitResult& u);
 /// One entry of unit_json's "validations".
 nlohmann::json validation_json(const ValidationResult& v);
 
+/// Validation runs with an expectation, and how many of them gave it.
+struct SuccessCount {
+  int successes = 0;
+  int rows = 0;
+  double rate() const { return rows ? static_cast<double>(successes) / rows : 0.0; }
+  /// {successes, rows, rate, wilson95: [lo, hi]} (the Wilson score interval, core/stats.h).
+  nlohmann::json to_json() const;
+  /// "12/12, 95 % CI 76–100 %".
+  std::string text() const;
+};
+
 /// The summary of one experiment's units: per method, per demonstration, the weights of every
 /// behavior but the reference, one value per repetition; and the validation rows.
 struct ExperimentSummary {
@@ -29,6 +40,9 @@ struct ExperimentSummary {
   /// success rate of a method over its validation rows with an expectation (unit: fraction)
   double success_rate(const std::string& method) const;
   int validation_rows(const std::string& method) const;
+  /// the rows of a method with an expectation, in all or in one cell (demonstration, start)
+  SuccessCount success_count(const std::string& method) const;
+  SuccessCount cell_count(const std::string& method, const std::string& demo, const std::string& start) const;
 };
 
 /// Builds a summary from unit JSONs (any order; duplicates of one (demo, rep) are an error).
