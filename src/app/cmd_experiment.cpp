@@ -30,6 +30,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/format.h"
+#include "core/hash.h"
 #include "experiment/report.h"
 #include "experiment/runner.h"
 #include "render/image.h"
@@ -57,6 +58,14 @@ void parse_shard(const std::string& text, int& index, int& count) {
     throw InputError("--shard", 0, "expected I/N with 1 <= I <= N, got '" + text + "'");
   index = static_cast<int>(i - 1);
   count = static_cast<int>(n);
+}
+
+// A scenario's seed under `fuselab paper --seed S` (S ≠ 1).
+std::uint64_t paper_seed(std::uint64_t scenario_seed, std::uint64_t s) {
+  Hasher h;
+  h.add_u64(scenario_seed);
+  h.add_u64(s);
+  return h.value();
 }
 
 int default_jobs() { return std::max(1u, std::thread::hardware_concurrency()); }
@@ -121,6 +130,7 @@ void write_demo_files(const std::string& dir, const LoadedExperiment& x, const D
 }
 
 void write_validation_snapshot(const std::string& dir, const LoadedExperiment& x, const ValidationResult& v) {
+  if (v.snapshot.empty()) return;  // not run: its method gave no estimate
   write_png(dir + "/snapshots/" + unit_stem(x, v.demo, v.rep) + "_" + v.method + "_from_" + v.start + ".png", v.snapshot);
 }
 
@@ -489,6 +499,10 @@ void register_experiment(CLI::App& app, Action& action) {
       std::vector<LoadedExperiment> xs = load_experiments(paths, pc);
       if (reps > 0)
         for (auto& x : xs) x.experiment.repetitions = reps;
+      // --seed S (default 1: the scenarios' own seeds) gives every scenario a seed of its own made
+      // from its seed and S, so held-out teacher seeds are one flag away (docs/experiments.md).
+      if (pc.ro.seed != 1)
+        for (auto& x : xs) x.experiment.seed = paper_seed(x.experiment.seed, pc.ro.seed);
       const std::string dir = pc.out.empty() ? default_out("paper") : pc.out;
       prepare_output_dir(dir, pc.force);
       const auto t0 = std::chrono::steady_clock::now();

@@ -1,5 +1,7 @@
 #include "experiment/runner.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "behaviors/behavior_factory.h"
@@ -195,7 +197,16 @@ ValidationResult run_unit_validation(const LoadedExperiment& x, const std::strin
   const Experiment& e = x.experiment;
   const std::size_t m = validation_method(e, k), s = k % e.validation.size();
   const ValidationStart& vs = e.validation[s];
-  ValidationResult v = run_validation(x, vs, weights, demo_seed + 1000 * (m + 1) + s, snapshot);
+  // A method that gave no estimate (knee: J flat) has no controller to run: the validation fails.
+  const bool estimated = std::all_of(weights.begin(), weights.end(), [](double w) { return std::isfinite(w); });
+  ValidationResult v;
+  if (estimated) {
+    v = run_validation(x, vs, weights, demo_seed + 1000 * (m + 1) + s, snapshot);
+  } else {
+    v.start = vs.name;
+    v.weights = weights;
+    v.observed = kNoEstimate;
+  }
   v.demo = demo;
   v.rep = rep;
   v.method = e.methods[m];

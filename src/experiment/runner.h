@@ -81,9 +81,12 @@ DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, 
 /// One validation run of weights from `start`.
 ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart& start, const std::vector<double>& weights,
                                 std::uint64_t seed, bool snapshot);
+/// The observed outcome of a validation whose method gave no estimate (it is never expected).
+inline constexpr const char* kNoEstimate = "no_estimate";
 /// Validation `k` of a unit whose demonstration gave `demo`: method k / starts with its weights
 /// `weights` (demo.learned[method].weights), from start k % starts. Its result depends only on the
 /// unit (demonstration, repetition, seed), k and the weights, so it may run anywhere once they are known.
+/// Weights that are not all finite (no estimate) are not run: observed kNoEstimate, success false.
 ValidationResult run_unit_validation(const LoadedExperiment& x, const std::string& demo, int rep, std::uint64_t demo_seed,
                                      std::size_t k, const std::vector<double>& weights, bool snapshot);
 /// Number of validations of each unit of `e`: methods × starts.
