@@ -17,8 +17,8 @@ world: worlds/scenario1.sdf
 seed: 1
 repetitions: 3
 behaviors: [avoid, wander]
-methods: [paper, median, lsq]
-default_method: median
+methods: [paper, median, lsq, knee]
+default_method: knee
 learning:
   outlier_bound: 1000
   bootstrap_resamples: 200

@@ -17,8 +17,8 @@ world: worlds/scenario2.sdf
 seed: 2
 repetitions: 3
 behaviors: [avoid, attract]
-methods: [paper, median, lsq]
-default_method: median
+methods: [paper, median, lsq, knee]
+default_method: knee
 learning:
   outlier_bound: 1000
   bootstrap_resamples: 200

@@ -10,7 +10,8 @@ std::pair<double, double> wilson_interval(int successes, int n, double z) {
   const double nn = static_cast<double>(n), p = static_cast<double>(successes) / nn, z2 = z * z;
   const double centre = (p + z2 / (2.0 * nn)) / (1.0 + z2 / nn);
   const double half = z / (1.0 + z2 / nn) * std::sqrt(p * (1.0 - p) / nn + z2 / (4.0 * nn * nn));
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // at 0 and n successes the bound is exactly 0 or 1 (centre ∓ half rounds to within an ulp of it)
+  return {successes <= 0 ? 0.0 : std::max(0.0, centre - half), successes >= n ? 1.0 : std::min(1.0, centre + half)};
 }
 
 }  // namespace fuselab

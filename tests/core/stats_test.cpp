@@ -14,11 +14,11 @@ TEST(Wilson, AllSuccessesGiveAnUpperBoundOfOne) {
   for (int n : {3, 12, 27, 180}) {
     const auto [lo, hi] = wilson_interval(n, n);
     EXPECT_NEAR(lo, n / (n + z * z), 1e-12) << n;
-    EXPECT_DOUBLE_EQ(hi, 1.0);
+    EXPECT_EQ(hi, 1.0);
   }
   // and none: hi = z²/(n + z²)
   const auto [lo0, hi0] = wilson_interval(0, 20);
-  EXPECT_DOUBLE_EQ(lo0, 0.0);
+  EXPECT_EQ(lo0, 0.0);
   EXPECT_NEAR(hi0, z * z / (20 + z * z), 1e-12);
 }
 

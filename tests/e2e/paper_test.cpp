@@ -28,7 +28,7 @@ std::string describe(const Result& r) { return "exit " + std::to_string(r.exit_c
 
 double mean(const nlohmann::json& a) {
   double s = 0.0;
-  for (const auto& v : a) s += v.get<double>();
+  for (const auto& v : a) s += v.get<double>();  // a null (no estimate) throws: the test fails
   return a.empty() ? NAN : s / static_cast<double>(a.size());
 }
 
@@ -180,8 +180,8 @@ TEST_F(Paper, FiveWorkersWriteTheSameFilesAsOneProcess) {
       ++compared;
     }
   // 5 unit files; 2 recordings each (the CSV and the joystick log); snapshots: a demonstration and
-  // 3 methods × 3 starts for each of scenario 1's 3 units, and 1 + 3 × 2 for each of scenario 2's 2
-  EXPECT_EQ(compared, 5 + 5 * 2 + 3 * (1 + 3 * 3) + 2 * (1 + 3 * 2)) << "files compared";
+  // 4 methods × 3 starts for each of scenario 1's 3 units, and 1 + 4 × 2 for each of scenario 2's 2
+  EXPECT_EQ(compared, 5 + 5 * 2 + 3 * (1 + 4 * 3) + 2 * (1 + 4 * 2)) << "files compared";
   for (const char* sub : {"units", "recordings", "snapshots"}) {
     std::size_t a = 0, b = 0;
     for ([[maybe_unused]] const auto& e : fs::directory_iterator(one / sub)) ++a;
@@ -225,6 +225,59 @@ TEST_F(Paper, AFullOutputFolderNeedsForce) {
   const Result f = run_fuselab(forced, tmp_->path(), tmp_->path(), std::chrono::seconds(100));
   EXPECT_EQ(f.exit_code, 0) << describe(f);
   EXPECT_EQ(slurp(dir / "table1.json"), table);  // the same inputs give the same results
+}
+
+// The paper's three repetitions: the default method keeps every teacher's strategy (27/27 and 12/12),
+// the paper's order holds in every repetition, and one job gives the bytes of two.
+TEST(PaperThreeRepetitions, TheDefaultMethodValidatesEveryRunAndKeepsTheOrderInEachRepetition) {
+  TempDir tmp;
+  const fs::path two = tmp.path() / "J2", one = tmp.path() / "J1";
+  for (const auto& [jobs, dir] : {std::pair{"2", two}, std::pair{"1", one}}) {
+    const Result r = run_fuselab({"paper", "--jobs", jobs, "--no-snapshots", "--out", dir.string()}, tmp.path(), tmp.path(),
+                                 std::chrono::seconds(200));
+    ASSERT_EQ(r.exit_code, 0) << jobs << " jobs: " << describe(r);
+  }
+  EXPECT_EQ(slurp(one / "table1.json"), slurp(two / "table1.json"));
+  EXPECT_EQ(slurp(one / "validation.csv"), slurp(two / "validation.csv"));
+  for (const auto& e : fs::directory_iterator(two / "units")) EXPECT_EQ(slurp(e.path()), slurp(one / "units" / e.path().filename()));
+  const nlohmann::json t = nlohmann::json::parse(slurp(two / "table1.json"));
+  const std::string m = t.at("default_method").get<std::string>();
+  EXPECT_EQ(t["validation_success"][m]["scenario1"]["successes"].get<int>(), 27) << m;
+  EXPECT_EQ(t["validation_success"][m]["scenario1"]["rows"].get<int>(), 27) << m;
+  EXPECT_EQ(t["validation_success"][m]["scenario2"]["successes"].get<int>(), 12) << m;
+  EXPECT_EQ(t["validation_success"][m]["scenario2"]["rows"].get<int>(), 12) << m;
+  const nlohmann::json& w = t["by_method"][m];
+  ASSERT_EQ(w["scenario1"]["narrow"].size(), 3u);
+  for (std::size_t r = 0; r < 3; ++r) {
+    const double narrow = w["scenario1"]["narrow"][r].get<double>(), medium = w["scenario1"]["medium"][r].get<double>(),
+                 wide = w["scenario1"]["wide"][r].get<double>();
+    EXPECT_GT(narrow, medium) << "repetition " << r + 1;
+    EXPECT_GT(medium, wide) << "repetition " << r + 1;
+    EXPECT_GT(w["scenario2"]["traverse"][r].get<double>(), w["scenario2"]["avoid"][r].get<double>()) << "repetition " << r + 1;
+  }
+  // the Wilson interval beside the rate: 27 of 27 gives [27/(27 + z²), 1]
+  const auto& ci = t["validation_success"][m]["scenario1"]["wilson95"];
+  EXPECT_NEAR(ci[0].get<double>(), 27.0 / (27.0 + 1.959963984540054 * 1.959963984540054), 1e-12);
+  EXPECT_EQ(ci[1].get<double>(), 1.0);
+}
+
+TEST(PaperSeed, SeedGivesEveryScenarioOtherTeacherSeedsAndOneIsTheDefault) {
+  TempDir tmp;
+  const fs::path a = tmp.path() / "A", b = tmp.path() / "B", c = tmp.path() / "C";
+  const std::vector<std::pair<std::string, fs::path>> runs = {{"1", a}, {"4242", b}};
+  for (const auto& [seed, dir] : runs) {
+    const Result r = run_fuselab({"paper", "--reps", "1", "--jobs", "2", "--no-snapshots", "--seed", seed, "--out", dir.string()},
+                                 tmp.path(), tmp.path(), std::chrono::seconds(100));
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+  }
+  const Result r = run_fuselab({"paper", "--reps", "1", "--jobs", "2", "--no-snapshots", "--out", c.string()}, tmp.path(),
+                               tmp.path(), std::chrono::seconds(100));
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_EQ(slurp(a / "validation.csv"), slurp(c / "validation.csv"));
+  for (const char* stem : {"scenario1_medium_rep1.csv", "scenario2_traverse_rep1.csv"}) {
+    EXPECT_EQ(slurp(a / "recordings" / stem), slurp(c / "recordings" / stem)) << stem;
+    EXPECT_NE(slurp(a / "recordings" / stem), slurp(b / "recordings" / stem)) << stem << ": --seed 4242 changed nothing";
+  }
 }
 
 TEST(Scan, SeesTheGoalFiducialStraightAheadAtItsGeometricRange) {
