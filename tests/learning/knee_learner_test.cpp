@@ -11,6 +11,7 @@
 #include <numeric>
 
 #include "core/angles.h"
+#include "core/error.h"
 #include "core/rng.h"
 #include "learning/online_learner.h"
 
@@ -249,6 +250,44 @@ TEST(KneeLearner, TheGridIsLogSpacedFromItsMinimumToTheBound) {
   EXPECT_DOUBLE_EQ(g[1], 1e-3);
   EXPECT_NEAR(g.back(), 1000.0, 1e-9);
   EXPECT_NEAR(g[2] / g[1], std::pow(10.0, 6.0 / 1200.0), 1e-12);
+}
+
+}  // namespace
+}  // namespace fuselab
+
+namespace fuselab {
+namespace {
+
+LearnerConfig config_of(const std::string& yaml) { return LearnerConfig::from_yaml(YAML::Load(yaml), "exp.yaml"); }
+
+TEST(KneeConfig, KeysAreReadAndBadValuesNameTheirLine) {
+  const LearnerConfig c = config_of("knee_fraction: 0.2\nknee_margin: 1.5\nknee_kappa: 0.1\nknee_grid_steps: 600\n");
+  EXPECT_EQ(c.knee_fraction, 0.2);
+  EXPECT_EQ(c.knee_margin, 1.5);
+  EXPECT_EQ(c.knee_kappa, 0.1);
+  EXPECT_EQ(c.knee_grid_steps, 600);
+  for (const char* bad : {"knee_fraction: 0\n", "knee_fraction: 1\n", "knee_fraction: 1.5\n", "knee_margin: 0.9\n",
+                          "knee_kappa: -1\n", "knee_grid_steps: 5\n", "knee_tolerance: 0\n", "knee_grid_min: 0\n"}) {
+    try {
+      config_of(std::string("outlier_bound: 1000\n") + bad);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("exp.yaml:2:"), std::string::npos) << bad << " → " << what;
+      const std::string key(bad, std::string(bad).find(':'));
+      EXPECT_NE(what.find(key), std::string::npos) << what;
+    }
+  }
+}
+
+TEST(KneeConfig, UnknownMethodNamesTheKnownOnes) {
+  EXPECT_EQ(parse_method("knee"), Method::kKnee);
+  try {
+    parse_method("kneee");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("known: paper, median, lsq, knee"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
