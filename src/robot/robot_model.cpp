@@ -35,6 +35,20 @@ int RobotModel::joint_index(const std::string& n) const {
   return -1;
 }
 
+Eigen::AlignedBox2d RobotModel::footprint() const {
+  Eigen::AlignedBox2d box;
+  box.setEmpty();
+  for (std::size_t li = 0; li < links.size(); ++li) {
+    const Eigen::Isometry3d X_RL = X_root_link(static_cast<int>(li));
+    for (const auto& c : links[li].collisions) {
+      const Aabb a = geometry_aabb(c.geometry, X_RL * c.X_LC);
+      box.extend(Eigen::Vector2d(a.min.x(), a.min.y()));
+      box.extend(Eigen::Vector2d(a.max.x(), a.max.y()));
+    }
+  }
+  return box;
+}
+
 int RobotModel::parent_joint(int link) const {
   for (std::size_t i = 0; i < joints.size(); ++i)
     if (joints[i].child == link) return static_cast<int>(i);

@@ -47,6 +47,8 @@ struct RobotModel {
   Eigen::Isometry3d X_root_link(int link) const;
   /// The joint whose child is `link`, or -1 for the root.
   int parent_joint(int link) const;
+  /// The xy box of every collision shape with the joints at 0, in the root frame (unit: m).
+  Eigen::AlignedBox2d footprint() const;
 };
 
 /// Loads a URDF file. Meshes named `package://PKG/rest` resolve through `search_path` folders (each

@@ -82,16 +82,7 @@ Simulation::Simulation(const WorldDesc& world, const RobotModel& robot, const Ro
   const Eigen::Isometry3d X_WR0 = robot_->root_pose();
   for (int l : sonar_links_) perception_.sonar.mount_R.push_back(planar(X_WR0.inverse() * robot_->link_pose(l)));
 
-  // the footprint: the xy box of every collision shape at the joints' zero, in R
-  footprint_R_.setEmpty();
-  for (std::size_t li = 0; li < robot.links.size(); ++li) {
-    const Eigen::Isometry3d X_RL = robot.X_root_link(static_cast<int>(li));
-    for (const auto& c : robot.links[li].collisions) {
-      const Aabb a = geometry_aabb(c.geometry, X_RL * c.X_LC);
-      footprint_R_.extend(Eigen::Vector2d(a.min.x(), a.min.y()));
-      footprint_R_.extend(Eigen::Vector2d(a.max.x(), a.max.y()));
-    }
-  }
+  footprint_R_ = robot.footprint();
   trajectory_.reserve(1024);
 
   if (config_.identification.camera) {
