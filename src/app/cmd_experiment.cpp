@@ -31,6 +31,7 @@
 #include "core/files.h"
 #include "core/format.h"
 #include "core/hash.h"
+#include "experiment/generalization.h"
 #include "experiment/report.h"
 #include "experiment/runner.h"
 #include "render/image.h"
@@ -112,6 +113,12 @@ nlohmann::json descriptor(const LoadedExperiment& x) {
   d["starts"] = nlohmann::json::array();
   for (const auto& s : e.validation) d["starts"].push_back(s.name);
   d["layout"] = world_layout(e.world);
+  if (e.generalization.enabled) {
+    nlohmann::json dw = nlohmann::json::object();
+    for (const auto& [demo, w] : e.generalization.demonstrated_width_m) dw[demo] = w;
+    d["generalization"] = {{"method", e.default_method}, {"widths_m", e.generalization.widths_m},
+                           {"band_m", e.generalization.band_m}, {"demonstrated_width_m", dw}};
+  }
   return d;
 }
 
@@ -142,6 +149,9 @@ void write_unit(const std::string& dir, const LoadedExperiment& x, const UnitRes
     for (const auto& v : u.validations) write_validation_snapshot(dir, x, v);
   write_json(dir + "/units/" + unit_stem(x, u.demo.demo, u.demo.rep) + ".json", unit_json(x.experiment.name, u));
 }
+
+// The tasks of a unit after its demonstration: its validations, then its generalisation runs.
+std::size_t tasks_after_demo(const Experiment& e) { return validations_per_unit(e) + generalizations_per_unit(e); }
 
 // One unit of the whole run: which experiment, which demonstration, which repetition.
 struct UnitRef {
@@ -208,7 +218,7 @@ void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment
   std::vector<Task> tasks;
   for (std::size_t i = 0; i < units.size(); ++i) tasks.push_back({i, -1});
   for (std::size_t i = 0; i < units.size(); ++i)
-    for (std::size_t k = 0; k < validations_per_unit(xs[units[i].experiment].experiment); ++k)
+    for (std::size_t k = 0; k < tasks_after_demo(xs[units[i].experiment].experiment); ++k)
       tasks.push_back({i, static_cast<long>(k)});
   const std::string parts = dir + "/.parts";
   auto part_path = [&](const Task& t) {
@@ -276,10 +286,17 @@ void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     if (state == kDemoFailed) return false;  // its worker reports why
-    const std::size_t m = validation_method(e, static_cast<std::size_t>(t.validation));
-    const ValidationResult v = run_unit_validation(x, e.demonstrations[u.demo].name, u.rep, unit_seed(e.seed, u.demo, u.rep),
-                                                   static_cast<std::size_t>(t.validation),
-                                                   std::vector<double>(w + m * nb, w + (m + 1) * nb), snapshots);
+    const auto k = static_cast<std::size_t>(t.validation);
+    const std::string& demo = e.demonstrations[u.demo].name;
+    const std::uint64_t seed = unit_seed(e.seed, u.demo, u.rep);
+    if (k >= validations_per_unit(e)) {  // a generalisation run, with the default method's weights
+      const std::size_t m = default_method_index(e);
+      write_json(part_path(t), generalization_json(run_unit_generalization(x, demo, u.rep, seed, k - validations_per_unit(e),
+                                                                           std::vector<double>(w + m * nb, w + (m + 1) * nb))));
+      return true;
+    }
+    const std::size_t m = validation_method(e, k);
+    const ValidationResult v = run_unit_validation(x, demo, u.rep, seed, k, std::vector<double>(w + m * nb, w + (m + 1) * nb), snapshots);
     if (snapshots) write_validation_snapshot(dir, x, v);
     write_json(part_path(t), validation_json(v));
     return true;
@@ -394,8 +411,9 @@ void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment
   for (std::size_t i = 0; i < units.size(); ++i) {
     const LoadedExperiment& x = xs[units[i].experiment];
     nlohmann::json j = nlohmann::json::parse(read_file(part_path({i, -1})));
-    for (std::size_t k = 0; k < validations_per_unit(x.experiment); ++k)
-      j["validations"].push_back(nlohmann::json::parse(read_file(part_path({i, static_cast<long>(k)}))));
+    for (std::size_t k = 0; k < tasks_after_demo(x.experiment); ++k)
+      j[k < validations_per_unit(x.experiment) ? "validations" : "generalization"].push_back(
+          nlohmann::json::parse(read_file(part_path({i, static_cast<long>(k)}))));
     write_json(dir + "/units/" + unit_stem(x, j["demo"].get<std::string>(), units[i].rep) + ".json", j);
   }
   fs::remove_all(parts, ec);

@@ -81,6 +81,12 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
   std::vector<const ExperimentSummary*> ptrs;
   for (const auto& s : sums) ptrs.push_back(&s);
   write_file_atomic(dir + "/validation.csv", validation_csv(ptrs));
+  const std::string gen_csv = generalization_csv(ptrs);
+  if (!gen_csv.empty()) write_file_atomic(dir + "/generalization.csv", gen_csv);
+  // the descriptor's generalization settings of each experiment that has them
+  std::map<std::string, nlohmann::json> gen;
+  for (const auto& d : man["experiments"])
+    if (d.contains("generalization")) gen[d["name"].get<std::string>()] = d["generalization"];
 
   // JSON: the paper's method on top, every method under by_method, success per method
   nlohmann::json j = nlohmann::json::object();
@@ -114,6 +120,8 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
   j["default_method"] = default_method;
   j["by_method"] = by_method;
   j["validation_success"] = success;
+  for (const auto& s : sums)
+    if (gen.count(s.name)) j["generalization"][s.name] = generalization_table_json(s, gen.at(s.name));
   j["provenance"] = man["provenance"];
   write_json(dir + (paper ? "/table1.json" : "/results.json"), j);
 
@@ -152,6 +160,13 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
             std::to_string(s.validation_rows(method)) + " runs as expected (" + s.success_count(method).text() +
             ", Wilson score interval).\n\n" + outcome_matrix_md(s, method) + "\n";
     }
+    if (gen.count(s.name)) {
+      const nlohmann::json& g = gen.at(s.name);
+      md += "## " + s.name + ": generalisation, method " + g["method"].get<std::string>() +
+            " (traversed / runs per corridor width; ✓ as expected, ✗ not, ~ within " + fmt(g["band_m"].get<double>(), 2) +
+            " m below the demonstrated width: not judged)\n\n" + generalization_md(s, g) + "\nJudged runs as expected: " +
+            generalization_count(s).text() + ".\n\n";
+    }
   }
   write_file_atomic(dir + (paper ? "/table1.md" : "/results.md"), md);
 
@@ -178,6 +193,13 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
     for (const auto& m : s.methods)
       r += "| " + s.name + " | " + m + (m == s.default_method ? " (default)" : "") + " | " + fmt(100 * s.success_rate(m), 0) +
            " % of " + std::to_string(s.validation_rows(m)) + " | " + s.success_count(m).text() + " |\n";
+  for (const auto& s : sums)
+    if (gen.count(s.name))
+      r += "\nGeneralisation (" + s.name + ", method " + gen.at(s.name)["method"].get<std::string>() +
+           "): the learned controllers in generated corridors of every width, expected to traverse those at least as wide as "
+           "the demonstrated one and refuse the narrower ones: " + generalization_count(s).text() +
+           " of the judged runs as expected (the matrix is in `" + std::string(paper ? "table1.md" : "results.md") +
+           "`, every run in `generalization.csv`).\n";
   r += "\n## Comparison with the paper\n\n";
   for (const auto& s : sums) {
     if (s.behaviors.size() != 2) continue;

@@ -1,6 +1,7 @@
 #include "experiment/experiment.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -19,6 +20,12 @@ std::string ValidationStart::expected(const std::string& demo) const {
   for (const auto& [d, o] : expect)
     if (d == demo) return o;
   return "";
+}
+
+double Generalization::demonstrated(const std::string& demo) const {
+  for (const auto& [d, w] : demonstrated_width_m)
+    if (d == demo) return w;
+  return std::nan("");
 }
 
 const Demonstration* Experiment::find_demo(const std::string& n) const {
@@ -115,13 +122,13 @@ Experiment load_experiment(const std::string& path) {
   e.learning = LearnerConfig::from_yaml(m.node("learning"), path, "learning");
   e.learning.validate(path, yaml_line(root));
   if (YAML::Node ms = m.node("methods")) {
-    if (!ms.IsSequence() || ms.size() == 0) throw m.error("methods", "expected a list of paper, median, lsq");
+    if (!ms.IsSequence() || ms.size() == 0) throw m.error("methods", "expected a list of paper, median, lsq, knee");
     e.methods.clear();
     for (const auto& n : ms) {
       try {
         parse_method(n.Scalar(), "methods");
       } catch (const InputError&) {
-        throw InputError(path, yaml_line(n), "methods: unknown method '" + n.Scalar() + "' (paper, median, lsq)");
+        throw InputError(path, yaml_line(n), "methods: unknown method '" + n.Scalar() + "' (paper, median, lsq, knee)");
       }
       e.methods.push_back(n.Scalar());
     }
@@ -131,9 +138,9 @@ Experiment load_experiment(const std::string& path) {
     throw m.error("default_method", "'" + e.default_method + "' is not one of the experiment's methods");
   if (e.behaviors.size() != 2)
     for (const auto& meth : e.methods)
-      if (meth != "lsq")
+      if (meth != "lsq" && meth != "knee")
         throw m.error("methods", "the paper and median methods learn pairs; with " + std::to_string(e.behaviors.size()) +
-                                     " behaviors use methods: [lsq]");
+                                     " behaviors use methods: [knee, lsq]");
 
   const YAML::Node teacher_node = m.node("teacher");
   const TeacherConfig base_teacher = TeacherConfig::from_yaml(teacher_node, path, "teacher");
@@ -229,6 +236,39 @@ Experiment load_experiment(const std::string& path) {
         e.validation.push_back(vs);
       }
     v.finish();
+  }
+  if (m.has("generalization")) {
+    YamlMap g(m.node("generalization"), path, "generalization");
+    Generalization& gen = e.generalization;
+    gen.enabled = true;
+    gen.line = g.line();
+    if (g.has("widths_m")) {
+      g.get("widths_m", gen.widths_m);
+      if (gen.widths_m.empty()) throw g.error("widths_m", "expected a non-empty list of clear widths (m)");
+      for (double w : gen.widths_m)
+        if (!(w > 0.0 && w <= 20.0)) throw g.error("widths_m", "every width must be in (0, 20] m, got " + format_double(w));
+    } else {
+      (void)g.node("widths_m");
+      for (int i = 6; i <= 24; ++i) gen.widths_m.push_back(i / 10.0);
+    }
+    g.get("band_m", gen.band_m, 0.0, 10.0);
+    g.get("clearance_m", gen.clearance_m, 0.0, 1.0);
+    YAML::Node dw = g.node("demonstrated_width_m");
+    if (!dw || !dw.IsMap()) throw g.error("demonstrated_width_m", "is required: a map of demonstration name: its corridor's clear width (m)");
+    for (const auto& kv : dw) {
+      const std::string dn = kv.first.Scalar();
+      if (!e.find_demo(dn)) throw InputError(path, yaml_line(kv.first), "generalization.demonstrated_width_m: unknown demonstration '" + dn + "'");
+      double w = 0.0;
+      if (!parse_double(kv.second.Scalar(), w) || !(w > 0.0))
+        throw InputError(path, yaml_line(kv.second), "generalization.demonstrated_width_m." + dn + ": expected a width > 0 (m)");
+      gen.demonstrated_width_m.emplace_back(dn, w);
+    }
+    for (const auto& d : e.demonstrations)
+      if (std::isnan(gen.demonstrated(d.name)))
+        throw g.error("demonstrated_width_m", "demonstration '" + d.name + "' has no width");
+    g.finish();
+  } else {
+    (void)m.node("generalization");
   }
   m.finish();
   return e;

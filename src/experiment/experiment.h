@@ -44,6 +44,21 @@ struct ValidationStart {
   std::string expected(const std::string& demo) const;
 };
 
+/// Generalisation (beyond the paper): the default method's learned controllers driven in generated
+/// single corridors of many widths (the corridors generator, started 0.6 m inside on the axis, the
+/// corridor judge). Expected: traversed iff the width is at least the demonstrated one; widths in
+/// [demonstrated − band_m, demonstrated) are run and reported but not judged (docs/learning.md).
+struct Generalization {
+  bool enabled = false;
+  std::vector<double> widths_m;  ///< clear widths (default 0.6, 0.7, … 2.4 m)
+  std::vector<std::pair<std::string, double>> demonstrated_width_m;  ///< demonstration → its corridor's width
+  double band_m = 0.1;       ///< the ambiguity band below each demonstrated width (unit: m)
+  double clearance_m = 0.05; ///< a width must exceed the robot's width + 2 × this (unit: m)
+  int line = 0;
+  /// The width the demonstration `demo` drove through (NaN when it is not listed).
+  double demonstrated(const std::string& demo) const;
+};
+
 struct Experiment {
   std::string file;
   std::string name;
@@ -61,6 +76,7 @@ struct Experiment {
   std::vector<Demonstration> demonstrations;
   double validation_duration_s = 60.0;
   std::vector<ValidationStart> validation;
+  Generalization generalization;
 
   const Demonstration* find_demo(const std::string& name) const;
 };

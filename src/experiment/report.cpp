@@ -32,7 +32,17 @@ nlohmann::json unit_json(const std::string& experiment, const UnitResult& u) {
   for (const auto& l : u.demo.learned) j["learned"].push_back(learn_json(l));
   j["validations"] = nlohmann::json::array();
   for (const auto& v : u.validations) j["validations"].push_back(validation_json(v));
+  if (!u.generalization.empty()) {
+    j["generalization"] = nlohmann::json::array();
+    for (const auto& g : u.generalization) j["generalization"].push_back(generalization_json(g));
+  }
   return j;
+}
+
+nlohmann::json generalization_json(const GeneralizationResult& g) {
+  return {{"width_m", g.width_m},     {"method", g.method},   {"expected", g.expected}, {"observed", g.observed},
+          {"success", g.success},     {"judged", !g.expected.empty()}, {"weights", g.weights},
+          {"outcome", outcome_j(g.outcome)}};
 }
 
 nlohmann::json validation_json(const ValidationResult& v) {
@@ -123,6 +133,90 @@ std::string validation_csv(const std::vector<const ExperimentSummary*>& ss) {
                v["method"].get<std::string>() + "," + v["start"].get<std::string>() + "," + v["expected"].get<std::string>() +
                "," + v["observed"].get<std::string>() + "," + (v["success"].get<bool>() ? "1" : "0") + "\n";
   return out;
+}
+
+SuccessCount generalization_count(const ExperimentSummary& s) {
+  SuccessCount c;
+  for (const auto& u : s.units)
+    if (u.contains("generalization"))
+      for (const auto& g : u["generalization"])
+        if (g["judged"].get<bool>()) {
+          ++c.rows;
+          c.successes += g["success"].get<bool>() ? 1 : 0;
+        }
+  return c;
+}
+
+std::string generalization_csv(const std::vector<const ExperimentSummary*>& ss) {
+  std::string out;
+  for (const auto* s : ss)
+    for (const auto& u : s->units)
+      if (u.contains("generalization"))
+        for (const auto& g : u["generalization"])
+          out += s->name + "," + u["demo"].get<std::string>() + "," + std::to_string(u["rep"].get<int>() + 1) + "," +
+                 g["method"].get<std::string>() + "," + format_double(g["width_m"].get<double>()) + "," +
+                 g["expected"].get<std::string>() + "," + g["observed"].get<std::string>() + "," +
+                 (g["success"].get<bool>() ? "1" : "0") + "," + (g["judged"].get<bool>() ? "1" : "0") + "\n";
+  return out.empty() ? out : "scenario,demo,rep,method,width_m,expected,observed,success,judged\n" + out;
+}
+
+namespace {
+// Per demonstration and width: how many runs traversed, how many there were, what was expected.
+struct GenCell {
+  int traversed = 0, runs = 0;
+  std::string expected;
+  bool all_ok = true;
+};
+std::map<std::string, std::map<double, GenCell>> generalization_cells(const ExperimentSummary& s) {
+  std::map<std::string, std::map<double, GenCell>> cells;
+  for (const auto& u : s.units)
+    if (u.contains("generalization"))
+      for (const auto& g : u["generalization"]) {
+        GenCell& c = cells[u["demo"].get<std::string>()][g["width_m"].get<double>()];
+        ++c.runs;
+        c.traversed += g["observed"] == "traversed" ? 1 : 0;
+        c.expected = g["expected"].get<std::string>();
+        c.all_ok = c.all_ok && (!g["judged"].get<bool>() || g["success"].get<bool>());
+      }
+  return cells;
+}
+}  // namespace
+
+nlohmann::json generalization_table_json(const ExperimentSummary& s, const nlohmann::json& descriptor) {
+  nlohmann::json j = descriptor;
+  j["success"] = generalization_count(s).to_json();
+  nlohmann::json cells = nlohmann::json::object();
+  for (const auto& [demo, per] : generalization_cells(s))
+    for (const auto& [w, c] : per)
+      cells[demo][format_double(w)] = {{"traversed", c.traversed}, {"runs", c.runs}, {"expected", c.expected}};
+  j["cells"] = cells;
+  return j;
+}
+
+std::string generalization_md(const ExperimentSummary& s, const nlohmann::json& descriptor) {
+  const auto cells = generalization_cells(s);
+  std::string md = "| trained on (width) \\ corridor width (m) |";
+  const auto& widths = descriptor["widths_m"];
+  for (const auto& w : widths) md += " " + format_double(w.get<double>()) + " |";
+  md += "\n|---|";
+  for (std::size_t i = 0; i < widths.size(); ++i) md += "---|";
+  md += "\n";
+  for (const auto& d : s.demos) {
+    const auto it = cells.find(d);
+    if (it == cells.end()) continue;
+    md += "| " + d + " (" + format_double(descriptor["demonstrated_width_m"][d].get<double>()) + ") |";
+    for (const auto& w : widths) {
+      const auto c = it->second.find(w.get<double>());
+      if (c == it->second.end()) {
+        md += " |";
+        continue;
+      }
+      const char* mark = c->second.expected.empty() ? "~" : c->second.all_ok ? "✓" : "✗";
+      md += std::string(" ") + mark + std::to_string(c->second.traversed) + "/" + std::to_string(c->second.runs) + " |";
+    }
+    md += "\n";
+  }
+  return md;
 }
 
 std::string outcome_matrix_md(const ExperimentSummary& s, const std::string& method) {

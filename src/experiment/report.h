@@ -13,6 +13,9 @@ namespace fuselab {
 nlohmann::json unit_json(const std::string& experiment, const UnitResult& u);
 /// One entry of unit_json's "validations".
 nlohmann::json validation_json(const ValidationResult& v);
+/// One entry of unit_json's "generalization": {"width_m", "method", "expected", "observed", "success",
+/// "judged", "weights", "outcome"}.
+nlohmann::json generalization_json(const GeneralizationResult& g);
 
 /// Validation runs with an expectation, and how many of them gave it.
 struct SuccessCount {
@@ -53,6 +56,19 @@ ExperimentSummary summarize(const std::string& name, const std::vector<std::stri
 
 /// validation.csv rows (header included) for the summaries, in order.
 std::string validation_csv(const std::vector<const ExperimentSummary*>& s);
+
+/// Generalisation (units' "generalization" rows): the judged rows and their successes.
+SuccessCount generalization_count(const ExperimentSummary& s);
+/// generalization.csv rows (header included): scenario,demo,rep,method,width_m,expected,observed,
+/// success,judged; "" when no summary has generalisation rows.
+std::string generalization_csv(const std::vector<const ExperimentSummary*>& s);
+/// table1.json's "generalization" entry of one experiment: {"method", "band_m", "widths_m",
+/// "demonstrated_width_m", "success" (judged rows, SuccessCount::to_json), "cells": {demo: {width:
+/// {"traversed", "runs", "expected"}}}}; `descriptor` is the manifest's "generalization".
+nlohmann::json generalization_table_json(const ExperimentSummary& s, const nlohmann::json& descriptor);
+/// The Markdown matrix: demonstrations × widths, each cell the traversed count of the runs, marked
+/// ✓ (judged, all as expected), ✗ (judged, not all) or ~ (inside the band, not judged).
+std::string generalization_md(const ExperimentSummary& s, const nlohmann::json& descriptor);
 
 /// The Markdown outcome matrix of one method: rows are demonstrations, columns the validation starts,
 /// cells the observed outcomes over repetitions (✓ where expected).

@@ -10,6 +10,7 @@
 #include "core/format.h"
 #include "core/hash.h"
 #include "demo/scripted_teacher.h"
+#include "experiment/generalization.h"
 #include "render/renderer.h"
 #include "sim/scene_builder.h"
 #include "world/mesh.h"
@@ -73,6 +74,7 @@ LoadedExperiment load_experiment_inputs(const std::string& path, const std::stri
   for (const auto& s : x.experiment.validation)
     if (!bv.contains_xy(s.start.x, s.start.y))
       throw InputError(path, s.line, "validation start '" + s.name + "' is outside the world's walls");
+  check_generalization_widths(x);
   return x;
 }
 
@@ -222,6 +224,9 @@ UnitResult run_unit(const LoadedExperiment& x, std::size_t demo_index, int rep, 
   for (std::size_t k = 0; k < validations_per_unit(e); ++k)
     u.validations.push_back(run_unit_validation(x, u.demo.demo, rep, u.demo.seed, k,
                                                 u.demo.learned[validation_method(e, k)].weights, snapshots));
+  for (std::size_t i = 0; i < generalizations_per_unit(e); ++i)
+    u.generalization.push_back(
+        run_unit_generalization(x, u.demo.demo, rep, u.demo.seed, i, u.demo.learned[default_method_index(e)].weights));
   return u;
 }
 

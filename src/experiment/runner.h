@@ -59,9 +59,24 @@ struct ValidationResult {
   Image snapshot;
 };
 
+/// One generalisation run (experiment.h Generalization): the default method's weights in a generated
+/// corridor of width_m.
+struct GeneralizationResult {
+  std::string demo;
+  int rep = 0;
+  std::string method;
+  double width_m = 0.0;
+  std::string expected;  ///< "traversed" / "refused"; "" inside the ambiguity band (not judged)
+  std::string observed;
+  bool success = false;  ///< judged and observed == expected
+  std::vector<double> weights;
+  Outcome outcome;
+};
+
 struct UnitResult {
   DemoResult demo;
   std::vector<ValidationResult> validations;
+  std::vector<GeneralizationResult> generalization;  ///< one per width (empty without the section)
 };
 
 /// Gets this process ready to draw the snapshots of `x`'s runs: loads libOSMesa and every mesh file
