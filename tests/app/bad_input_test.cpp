@@ -169,6 +169,10 @@ const std::vector<BadCase>& cases() {
       {"cli_learn_knee_margin_below_one", learn("@bad/rec_good.csv", {"--method", "knee", "--knee-margin", "0.9"}), "--knee-margin: must be ≥ 1"},
       // every wander vector parallel to avoid's: the fused direction never depends on the weight
       {"learn_knee_flat_objective", learn("@bad/rec_knee_flat.csv", {"--method", "knee"}), "@bad/rec_knee_flat.csv: no estimate (knee): J is flat"},
+      {"exp_generalization_too_narrow", {"run", "@bad/exp_generalization_too_narrow.yaml", "--out", "out"},
+       "@bad/exp_generalization_too_narrow.yaml:51: generalization.widths_m: the robot (0.381 m across) does not fit a 0.45 m corridor"},
+      {"exp_generalization_demo_missing", {"run", "@bad/exp_generalization_demo_missing.yaml", "--out", "out"},
+       "@bad/exp_generalization_demo_missing.yaml:51: generalization.demonstrated_width_m: demonstration 'medium' has no width"},
       {"cli_calibrate_seeds_zero", {"calibrate", "--seeds", "0"}, "--seeds"},
       {"cli_calibrate_width_word", {"calibrate", "--corridors", "0.9,wide"}, "--corridors"},
       {"cli_calibrate_headroom_below_one", {"calibrate", "--headroom", "0.5"}, "--headroom"},

@@ -255,6 +255,13 @@ TEST(PaperThreeRepetitions, TheDefaultMethodValidatesEveryRunAndKeepsTheOrderInE
     EXPECT_GT(medium, wide) << "repetition " << r + 1;
     EXPECT_GT(w["scenario2"]["traverse"][r].get<double>(), w["scenario2"]["avoid"][r].get<double>()) << "repetition " << r + 1;
   }
+  // generalisation (scenario 1, the default method): 3 demonstrations × 3 repetitions × 19 widths,
+  // of which 3 × 3 lie in a band and are not judged; the judged ones as expected
+  const auto& g = t["generalization"]["scenario1"];
+  EXPECT_EQ(g["method"], m);
+  EXPECT_EQ(g["success"]["rows"].get<int>(), 3 * 3 * 19 - 3 * 3);
+  EXPECT_GE(g["success"]["successes"].get<int>(), 0.97 * g["success"]["rows"].get<int>());
+  EXPECT_EQ(slurp(one / "generalization.csv"), slurp(two / "generalization.csv"));
   // the Wilson interval beside the rate: 27 of 27 gives [27/(27 + z²), 1]
   const auto& ci = t["validation_success"][m]["scenario1"]["wilson95"];
   EXPECT_NEAR(ci[0].get<double>(), 27.0 / (27.0 + 1.959963984540054 * 1.959963984540054), 1e-12);
