@@ -1,4 +1,4 @@
-// fuselab world corridors|gap|arena [options] --out FILE.sdf
+// fuselab world corridors|gap|fork|arena [options] --out FILE.sdf
 #include <sstream>
 
 #include "app/commands.h"
@@ -27,11 +27,12 @@ std::vector<double> parse_list(const std::string& text, const std::string& flag)
 }  // namespace
 
 void register_world(CLI::App& app, Action& action) {
-  CLI::App* w = app.add_subcommand("world", "write a generated SDF world (the paper's corridors, the gap, an arena)");
+  CLI::App* w = app.add_subcommand("world", "write a generated SDF world (the paper's corridors, the gap, the fork, an arena)");
   w->require_subcommand(1);
   static std::string out, widths, name;
   static CorridorsOptions co;
   static GapOptions go;
+  static ForkOptions fo;
   static ArenaOptions ao;
 
   CLI::App* c = w->add_subcommand("corridors", "parallel corridors along +x from a start area to a goal (scenario 1)");
@@ -70,6 +71,27 @@ void register_world(CLI::App& app, Action& action) {
   g->callback([&action] {
     action = [] {
       write_file_atomic(out, generate_gap(go));
+      return 0;
+    };
+  });
+
+  CLI::App* f = w->add_subcommand("fork", "a narrow direct corridor to the goal and a wide detour out of its sight (scenario 3)");
+  f->add_option("--narrow-width", fo.narrow_width_m, "clear width of the direct corridor (m)");
+  f->add_option("--narrow-length", fo.narrow_length_m, "its length (m)");
+  f->add_option("--approach-width", fo.approach_width_m, "clear width of the approach corridor west of the fork (m)");
+  f->add_option("--approach-length", fo.approach_length_m, "from the approach's west wall to the direct corridor's mouth (m)");
+  f->add_option("--detour-width", fo.detour_width_m, "clear width of the detour's legs (m)");
+  f->add_option("--block-width", fo.block_width_m, "block between the direct corridor and the detour (m)");
+  f->add_option("--goal-depth", fo.goal_depth_m, "depth of the goal area east of the direct corridor (m)");
+  f->add_option("--goal-offset", fo.goal_offset_m, "goal east of the direct corridor's exit (m)");
+  f->add_option("--goal-id", fo.goal_fiducial_id, "goal fiducial id (0-63)");
+  f->add_option("--wall-thickness", fo.walls.thickness_m, "(m)");
+  f->add_option("--wall-height", fo.walls.height_m, "(m)");
+  f->add_option("--name", fo.world_name, "world name");
+  f->add_option("--out", out, "output SDF file")->required();
+  f->callback([&action] {
+    action = [] {
+      write_file_atomic(out, generate_fork(fo));
       return 0;
     };
   });

@@ -301,6 +301,87 @@ std::string generate_gap(const GapOptions& o, GapLayout* layout_out) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Fork.
+
+ForkLayout fork_layout(const ForkOptions& o) {
+  require_positive(o.narrow_width_m, "--narrow-width");
+  require_positive(o.narrow_length_m, "--narrow-length");
+  require_positive(o.approach_width_m, "--approach-width");
+  require(o.approach_width_m > o.narrow_width_m, "--approach-width",
+          "must be wider than the direct corridor (" + num(o.narrow_width_m) + " m), got " + num(o.approach_width_m));
+  require_at_least(o.detour_width_m, 1.5, "--detour-width");
+  require_positive(o.block_width_m, "--block-width");
+  require(o.narrow_width_m / 2 + o.block_width_m > o.approach_width_m / 2, "--block-width",
+          "must reach north of the approach corridor's north wall (more than " +
+              num(o.approach_width_m / 2 - o.narrow_width_m / 2) + " m), got " + num(o.block_width_m));
+  require(std::isfinite(o.approach_length_m) && o.approach_length_m >= o.detour_width_m + 2.0, "--approach-length",
+          "must be at least the detour's width + 2 m (" + num(o.detour_width_m + 2.0) + " m), got " + num(o.approach_length_m));
+  require_at_least(o.goal_depth_m, 3.0, "--goal-depth");
+  check_goal_offset(o.goal_offset_m, o.goal_depth_m);
+  check_fiducial_id(o.goal_fiducial_id);
+  check_walls(o.walls);
+  check_name(o.world_name);
+
+  ForkLayout L;
+  const double hn = o.narrow_width_m / 2, ha = o.approach_width_m / 2, dw = o.detour_width_m;
+  const double ln = o.narrow_length_m, x_west = -o.approach_length_m, x_east = ln + o.goal_depth_m;
+  const double y_top = hn + o.block_width_m + dw;
+  L.approach = {x_west, 0.0, -ha, ha};
+  L.narrow = {0.0, ln, -hn, hn};
+  L.detour_north = {-dw, 0.0, ha, y_top};
+  L.detour_east = {-dw, ln, y_top - dw, y_top};
+  L.block_middle = {0.0, ln, hn, y_top - dw};
+  L.block_south = {0.0, ln, -ha, -hn};
+  L.block_west = {x_west, -dw, ha, y_top};
+  L.goal_area = {ln, x_east, -ha, y_top};
+  L.interior = {x_west, x_east, -ha, y_top};
+  L.start_xy = {x_west + 1.0, 0.0};
+  L.fork_xy = {-dw / 2, 0.0};
+  L.goal_xy = {ln + o.goal_offset_m, 0.0};
+  L.goal_fiducial_id = o.goal_fiducial_id;
+  // The teachers stop 0.6 m before the fiducial (an obstacle too): from the west on the axis, or
+  // from the north above it.
+  const double y_east = y_top - dw / 2;
+  L.direct_waypoints = {L.fork_xy, {L.goal_xy.x - 0.6, 0.0}};
+  L.detour_waypoints = {L.fork_xy, {-dw / 2, y_east}, {L.goal_xy.x, y_east}, {L.goal_xy.x, 0.6}};
+  return L;
+}
+
+std::string generate_fork(const ForkOptions& o, ForkLayout* layout_out) {
+  const ForkLayout L = fork_layout(o);
+  auto points = [](const std::vector<Vec2>& ps) {
+    std::string t;
+    for (const auto& p : ps) t += " (" + num(p.x) + ", " + num(p.y) + ")";
+    return t;
+  };
+  std::string c = "generator: fork\n";
+  c += "approach: " + rect_text(L.approach) + "\n";
+  c += "narrow: " + rect_text(L.narrow) + "\n";
+  c += "detour_north: " + rect_text(L.detour_north) + "\n";
+  c += "detour_east: " + rect_text(L.detour_east) + "\n";
+  c += "block_middle: " + rect_text(L.block_middle) + "\n";
+  c += "block_south: " + rect_text(L.block_south) + "\n";
+  c += "block_west: " + rect_text(L.block_west) + "\n";
+  c += "goal_area: " + rect_text(L.goal_area) + "\n";
+  c += "interior: " + rect_text(L.interior) + "\n";
+  c += "start: x_m=" + num(L.start_xy.x) + " y_m=" + num(L.start_xy.y) + "\n";
+  c += "fork: x_m=" + num(L.fork_xy.x) + " y_m=" + num(L.fork_xy.y) + "\n";
+  c += "direct_waypoints:" + points(L.direct_waypoints) + "\n";
+  c += "detour_waypoints:" + points(L.detour_waypoints) + "\n";
+  c += "goal: x_m=" + num(L.goal_xy.x) + " y_m=" + num(L.goal_xy.y) + " fiducial_id=" + std::to_string(L.goal_fiducial_id) + "\n";
+
+  SdfWriter w(o.world_name, c, ground_size(L.interior));
+  boundary(w, L.interior, o.walls);
+  for (const auto& [name, r] : {std::pair<const char*, const Rect2&>{"block_middle", L.block_middle},
+                                {"block_south", L.block_south},
+                                {"block_west", L.block_west}})
+    block(w, name, r.x_min_m, r.x_max_m, r.y_min_m, r.y_max_m, o.walls.height_m);
+  w.fiducial("goal_fiducial", L.goal_xy, L.goal_fiducial_id);
+  if (layout_out) *layout_out = L;
+  return w.finish();
+}
+
+// ---------------------------------------------------------------------------------------------
 // Arena.
 
 double ArenaObstacle::bounding_radius_m() const {

@@ -1,6 +1,7 @@
 #pragma once
 /// \file World generators: SDF text for the paper's scenario worlds (parallel corridors; a narrow
-/// gap with a bypass) and for benchmark arenas. Each returns SDF that loads with load_sdf_world and
+/// gap with a bypass), FuseLab's third scenario (a fork: a narrow direct way and a wide detour) and
+/// for benchmark arenas. Each returns SDF that loads with load_sdf_world and
 /// opens in Gazebo, with its layout both as a C++ struct and as an XML comment near the top of the
 /// file (`<!-- fuselab-layout ... -->`). Every number is written in shortest round-trip form.
 ///
@@ -111,6 +112,62 @@ struct GapLayout {
 
 GapLayout gap_layout(const GapOptions& options);
 std::string generate_gap(const GapOptions& options, GapLayout* layout_out = nullptr);
+
+// ---------------------------------------------------------------------------------------------
+// Scenario 3: a fork. An approach corridor along +x ends at the mouth of a narrow corridor that
+// runs straight on towards the goal (the direct way, in the goal's line of sight); just before the
+// mouth a wide detour turns north, runs east behind a block (out of the goal's sight for most of
+// the way) and opens into the goal area at its north-west end.
+//
+//   y_top  +--------------+--------------------------------+--------------+
+//          |              |          detour_east           |              |
+//  hn + bw |  block_west  |detour_ +-----------------------+              |
+//          |              | north  |     block_middle      |              |
+//      ha  +--------------+        |                       |  goal_area   |
+//      hn  |                       +-----------------------+              |
+//          |  approach     fork ->    narrow                     goal *   |
+//     -hn  |                       +-----------------------+              |
+//     -ha  +-----------------------+------block_south------+--------------+
+//       x_west           -dw       0                       ln      ln + goal_depth
+//
+// (ha, hn: half the approach's and the narrow corridor's widths; bw: --block-width; dw: --detour-width)
+
+/// Options of `fuselab world fork`.
+struct ForkOptions {
+  double narrow_width_m = 1.0;      ///< clear width of the direct corridor (unit: m), CLI --narrow-width
+  double narrow_length_m = 3.0;     ///< its length along +x, mouth at x = 0 (unit: m), CLI --narrow-length
+  double approach_width_m = 2.0;    ///< clear width of the approach corridor west of the mouth, > --narrow-width (unit: m), CLI --approach-width
+  double approach_length_m = 6.0;   ///< from the approach's west wall to the mouth, >= --detour-width + 2 (unit: m), CLI --approach-length
+  double detour_width_m = 2.0;      ///< clear width of both legs of the detour, >= 1.5 (unit: m), CLI --detour-width
+  double block_width_m = 1.5;       ///< block between the direct corridor's north face and the detour's east leg (unit: m), CLI --block-width
+  double goal_depth_m = 4.0;        ///< depth of the goal area east of the direct corridor, >= 3 (unit: m), CLI --goal-depth
+  double goal_offset_m = 2.0;       ///< goal fiducial's distance east of the direct corridor's exit, on its axis (unit: m), CLI --goal-offset
+  int goal_fiducial_id = 1;         ///< id of the goal fiducial, 0..63, CLI --goal-id
+  WallStyle walls;
+  std::string world_name = "fork";  ///< SDF world name, CLI --name
+};
+
+/// Where things are in a fork world. The direct way's axis is y = 0; the mouth is at (0, 0).
+struct ForkLayout {
+  Rect2 approach;        ///< the approach corridor, x from its west wall to the mouth (unit: m)
+  Rect2 narrow;          ///< the direct corridor (unit: m)
+  Rect2 detour_north;    ///< the detour's north leg, rising from the approach's north side just before the mouth (unit: m)
+  Rect2 detour_east;     ///< the detour's east leg, north of the block, from the north leg to the goal area (unit: m)
+  Rect2 block_middle;    ///< the block between the direct corridor and the detour's east leg (unit: m)
+  Rect2 block_south;     ///< the block between the direct corridor and the south wall (unit: m)
+  Rect2 block_west;      ///< the solid north of the approach and west of the detour's north leg (unit: m)
+  Rect2 goal_area;       ///< open area east of the direct corridor, the full height of the world (unit: m)
+  Rect2 interior;        ///< free space inside the boundary walls (unit: m)
+  Vec2 start_xy;         ///< the demonstrations' start: on the axis, 1 m from the approach's west wall (unit: m)
+  Vec2 fork_xy;          ///< on the axis under the middle of the detour's north leg, where the two ways part (unit: m)
+  std::vector<Vec2> direct_waypoints;  ///< centre-line route from start_xy: the fork, then through the direct corridor into the goal area
+  std::vector<Vec2> detour_waypoints;  ///< centre-line route from start_xy: the fork, up the north leg, along the east leg, down to the goal
+  Vec2 goal_xy;          ///< goal fiducial centre (unit: m)
+  int goal_fiducial_id = 1;
+};
+
+ForkLayout fork_layout(const ForkOptions& options);
+std::string generate_fork(const ForkOptions& options, ForkLayout* layout_out = nullptr);
 
 // ---------------------------------------------------------------------------------------------
 // Benchmark arena.

@@ -170,6 +170,9 @@ const std::vector<BadCase>& cases() {
       {"cli_world_arena_obstacles_negative", {"world", "arena", "--obstacles", "-4", "--out", "w.sdf"}, "obstacles"},
       {"cli_seed_fraction", drive_ok({"--seed", "1.5"}), "--seed"},
       {"cli_world_goal_id_64", {"world", "corridors", "--goal-id", "64", "--out", "w.sdf"}, "64"},
+      {"cli_world_fork_approach_not_wider", {"world", "fork", "--approach-width", "0.9", "--out", "w.sdf"}, "--approach-width: must be wider"},
+      {"cli_world_fork_detour_too_narrow", {"world", "fork", "--detour-width", "1", "--out", "w.sdf"}, "--detour-width"},
+      {"cli_world_fork_block_word", {"world", "fork", "--block-width", "wide", "--out", "w.sdf"}, "--block-width"},
   };
   return c;
 }

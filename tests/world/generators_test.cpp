@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -185,6 +186,222 @@ TEST(Gap, GeneratedWorldReloadsToTheSameLayout) {
   const int fi = w.find_fiducial(L.goal_fiducial_id);
   ASSERT_GE(fi, 0);
   EXPECT_EQ(w.models[static_cast<std::size_t>(fi)].X_WM.translation(), Eigen::Vector3d(6, 0, 0.3));
+}
+
+TEST(Fork, DefaultLayoutNumbers) {
+  const ForkLayout L = fork_layout(ForkOptions{});
+  // Defaults: narrow 1.0 m x 3 m, approach 2.0 m wide and 6 m long, detour 2.0 m, block 1.5 m,
+  // goal area 4 m deep with the goal 2 m east of the narrow exit. Top of the world:
+  // 0.5 (narrow half width) + 1.5 (block) + 2.0 (detour) = 4.
+  auto expect_rect = [](const Rect2& r, double x0, double x1, double y0, double y1) {
+    EXPECT_EQ(r.x_min_m, x0);
+    EXPECT_EQ(r.x_max_m, x1);
+    EXPECT_EQ(r.y_min_m, y0);
+    EXPECT_EQ(r.y_max_m, y1);
+  };
+  {
+    SCOPED_TRACE("approach");
+    expect_rect(L.approach, -6, 0, -1, 1);
+  }
+  {
+    SCOPED_TRACE("narrow");
+    expect_rect(L.narrow, 0, 3, -0.5, 0.5);
+  }
+  {
+    SCOPED_TRACE("detour_north");
+    expect_rect(L.detour_north, -2, 0, 1, 4);
+  }
+  {
+    SCOPED_TRACE("detour_east");
+    expect_rect(L.detour_east, -2, 3, 2, 4);
+  }
+  {
+    SCOPED_TRACE("block_middle");
+    expect_rect(L.block_middle, 0, 3, 0.5, 2);
+  }
+  {
+    SCOPED_TRACE("block_south");
+    expect_rect(L.block_south, 0, 3, -1, -0.5);
+  }
+  {
+    SCOPED_TRACE("block_west");
+    expect_rect(L.block_west, -6, -2, 1, 4);
+  }
+  {
+    SCOPED_TRACE("goal_area");
+    expect_rect(L.goal_area, 3, 7, -1, 4);
+  }
+  {
+    SCOPED_TRACE("interior");
+    expect_rect(L.interior, -6, 7, -1, 4);
+  }
+  EXPECT_EQ(L.start_xy, Vec2(-5, 0));
+  EXPECT_EQ(L.fork_xy, Vec2(-1, 0));
+  EXPECT_EQ(L.goal_xy, Vec2(5, 0));
+  EXPECT_EQ(L.goal_fiducial_id, 1);
+  ASSERT_EQ(L.direct_waypoints.size(), 2u);
+  EXPECT_EQ(L.direct_waypoints[0], Vec2(-1, 0));
+  EXPECT_EQ(L.direct_waypoints[1], Vec2(4.4, 0));  // 0.6 m before the fiducial
+  ASSERT_EQ(L.detour_waypoints.size(), 4u);
+  EXPECT_EQ(L.detour_waypoints[0], Vec2(-1, 0));
+  EXPECT_EQ(L.detour_waypoints[1], Vec2(-1, 3));  // the centre lines of both legs cross here
+  EXPECT_EQ(L.detour_waypoints[2], Vec2(5, 3));
+  EXPECT_EQ(L.detour_waypoints[3], Vec2(5, 0.6));  // 0.6 m north of the fiducial
+}
+
+// Does the segment a–b meet the closed rectangle r? (Liang–Barsky clipping.)
+bool segment_meets(Vec2 a, Vec2 b, const Rect2& r) {
+  double t0 = 0, t1 = 1;
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {a.x - r.x_min_m, r.x_max_m - a.x, a.y - r.y_min_m, r.y_max_m - a.y};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0) {
+      if (q[i] < 0) return false;
+      continue;
+    }
+    const double t = q[i] / p[i];
+    if (p[i] < 0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+TEST(Fork, RoutesStayInTheFreeSpaceAndTheDetourLosesTheGoal) {
+  const ForkLayout L = fork_layout(ForkOptions{});
+  const std::vector<Rect2> solid = {L.block_middle, L.block_south, L.block_west};
+  const std::vector<Rect2> free = {L.approach, L.narrow, L.detour_north, L.detour_east, L.goal_area};
+  // Every leg of both routes, from the start, keeps 0.3 m (more than the Pioneer's half width, 0.2 m)
+  // from every block: grow the blocks by 0.3 m and test the legs against them.
+  for (const auto* route : {&L.direct_waypoints, &L.detour_waypoints}) {
+    Vec2 from = L.start_xy;
+    for (const Vec2& to : *route) {
+      for (const Rect2& b : solid) {
+        const Rect2 grown{b.x_min_m - 0.3, b.x_max_m + 0.3, b.y_min_m - 0.3, b.y_max_m + 0.3};
+        EXPECT_FALSE(segment_meets(from, to, grown)) << "(" << from.x << ", " << from.y << ") -> (" << to.x << ", " << to.y << ")";
+      }
+      from = to;
+    }
+  }
+  // The free rectangles and the blocks tile the interior: their areas add up to the interior's
+  // (13 x 5 = 65 m²), counting the detour's legs' common square (2 x 2 at x -2..0, y 2..4) once.
+  auto area = [](const Rect2& r) { return (r.x_max_m - r.x_min_m) * (r.y_max_m - r.y_min_m); };
+  double sum = 0;
+  for (const Rect2& r : solid) sum += area(r);
+  for (const Rect2& r : free) sum += area(r);
+  EXPECT_NEAR(sum - 4.0, 65.0, kTol);
+  // Line of sight to the goal: clear from the fork along the axis (through the narrow corridor), and
+  // through block_middle from the detour's north leg and from the east leg's west part (x <= 2: at
+  // y = 3, the ray to (5, 0) crosses the block's top y = 2 at x + (5 - x)/3 <= 3).
+  for (const Rect2& b : solid) EXPECT_FALSE(segment_meets(L.fork_xy, L.goal_xy, b));
+  for (const Vec2 p : {Vec2(-1, 1.5), Vec2(-1, 3), Vec2(0, 3), Vec2(1, 3), Vec2(2, 3), Vec2(1, 2.2)})
+    EXPECT_TRUE(segment_meets(p, L.goal_xy, L.block_middle)) << p.x << ", " << p.y;
+  // Out of block_middle's shadow east of x = 2 at y = 3 (the detour's last stretch sees the goal).
+  EXPECT_FALSE(segment_meets(Vec2(2.5, 3), L.goal_xy, L.block_middle));
+}
+
+TEST(Fork, GeneratedWorldReloadsToTheSameLayout) {
+  ForkLayout L;
+  const WorldDesc w = parse_sdf_world(generate_fork(ForkOptions{}, &L), "fork.sdf");
+  const auto m = by_name(w);
+  EXPECT_EQ(w.models.size(), 9u);  // ground, 4 walls, 3 blocks, fiducial
+  const Box2 mid = footprint(*m.at("block_middle")), south = footprint(*m.at("block_south")),
+             west = footprint(*m.at("block_west"));
+  const Box2 wn = footprint(*m.at("wall_north")), ws = footprint(*m.at("wall_south")), ww = footprint(*m.at("wall_west")),
+             we = footprint(*m.at("wall_east"));
+  // Clear widths, face to face: the narrow corridor 1.0, the approach 2.0, the detour's north leg
+  // (between block_west and block_middle's west face) 2.0, its east leg (block_middle to the north wall) 2.0.
+  EXPECT_NEAR(mid.y0 - south.y1, 1.0, kTol);
+  EXPECT_NEAR(west.y0 - ws.y1, 2.0, kTol);
+  EXPECT_NEAR(mid.x0 - west.x1, 2.0, kTol);
+  EXPECT_NEAR(wn.y0 - mid.y1, 2.0, kTol);
+  // The narrow corridor: 3 m from the mouth at x = 0, centred on y = 0.
+  EXPECT_NEAR(mid.x0, 0.0, kTol);
+  EXPECT_NEAR(mid.x1, 3.0, kTol);
+  EXPECT_NEAR(south.x0, 0.0, kTol);
+  EXPECT_NEAR(south.x1, 3.0, kTol);
+  EXPECT_NEAR((mid.y0 + south.y1) / 2, 0.0, kTol);
+  // Closed around: block_south on the south wall, block_west on the west and north walls.
+  EXPECT_NEAR(south.y0, ws.y1, kTol);
+  EXPECT_NEAR(west.x0, ww.x1, kTol);
+  EXPECT_NEAR(west.y1, wn.y0, kTol);
+  // The goal area: 4 m from the narrow exit to the east wall.
+  EXPECT_NEAR(we.x0 - mid.x1, 4.0, kTol);
+  const int fi = w.find_fiducial(1);
+  ASSERT_GE(fi, 0);
+  EXPECT_EQ(w.models[static_cast<std::size_t>(fi)].X_WM.translation(), Eigen::Vector3d(5, 0, 0.3));
+  EXPECT_EQ(w.name, "fork");
+}
+
+TEST(Fork, LayoutCommentAndCustomOptions) {
+  ForkOptions o;
+  o.narrow_width_m = 0.9;
+  o.narrow_length_m = 4.0;
+  o.detour_width_m = 2.5;
+  o.goal_offset_m = 1.5;
+  o.goal_fiducial_id = 7;
+  ForkLayout L;
+  const std::string sdf = generate_fork(o, &L);
+  EXPECT_LT(sdf.find("<!-- fuselab-layout"), sdf.find("<sdf "));
+  // y_top = 0.45 + 1.5 + 2.5 = 4.45; the east leg from 4.45 - 2.5 = 1.95; goal at 4 + 1.5.
+  EXPECT_NE(sdf.find("narrow: x_min_m=0 x_max_m=4 y_min_m=-0.45 y_max_m=0.45\n"), std::string::npos);
+  EXPECT_NE(sdf.find("detour_east: x_min_m=-2.5 x_max_m=4 y_min_m=1.9500000000000002 y_max_m=4.45\n"), std::string::npos)
+      << sdf.substr(0, 1200);
+  EXPECT_NE(sdf.find("goal: x_m=5.5 y_m=0 fiducial_id=7\n"), std::string::npos);
+  EXPECT_EQ(L.fork_xy, Vec2(-1.25, 0));
+  const WorldDesc w = parse_sdf_world(sdf, "f.sdf");
+  EXPECT_GE(w.find_fiducial(7), 0);
+}
+
+TEST(Fork, BadOptionsNameTheFlag) {
+  struct Case {
+    const char* flag;
+    std::function<void(ForkOptions&)> set;
+  };
+  const std::vector<Case> cases = {
+      {"--narrow-width", [](ForkOptions& o) { o.narrow_width_m = 0; }},
+      {"--narrow-length", [](ForkOptions& o) { o.narrow_length_m = -1; }},
+      {"--approach-width", [](ForkOptions& o) { o.approach_width_m = 1.0; }},  // not wider than the 1.0 m narrow corridor
+      {"--approach-length", [](ForkOptions& o) { o.approach_length_m = 3.9; }},  // < detour 2 + 2
+      {"--detour-width", [](ForkOptions& o) { o.detour_width_m = 1.4; }},
+      {"--block-width", [](ForkOptions& o) { o.block_width_m = 0.5; }},  // 0.5 + 0.5 does not reach past the approach's 1.0
+      {"--block-width", [](ForkOptions& o) { o.block_width_m = NAN; }},
+      {"--goal-depth", [](ForkOptions& o) { o.goal_depth_m = 2.9; }},
+      {"--goal-offset", [](ForkOptions& o) { o.goal_offset_m = 3.95; }},
+      {"--goal-id", [](ForkOptions& o) { o.goal_fiducial_id = 64; }},
+      {"--wall-height", [](ForkOptions& o) { o.walls.height_m = 0; }},
+      {"--name", [](ForkOptions& o) { o.world_name = ""; }},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.flag);
+    ForkOptions o;
+    c.set(o);
+    try {
+      fork_layout(o);
+      ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), c.flag) << e.what();
+      EXPECT_EQ(e.line(), 0);
+    }
+  }
+  // The limits themselves are allowed.
+  ForkOptions o;
+  o.approach_length_m = 4.0;
+  o.detour_width_m = 2.0;
+  o.goal_depth_m = 3.0;
+  o.goal_offset_m = 1.5;
+  EXPECT_NO_THROW(fork_layout(o));
+}
+
+TEST(CommittedWorlds, Scenario3IsTheForkGeneratorsDefaultOutput) {
+  ForkOptions f;
+  f.world_name = "scenario3";
+  EXPECT_TRUE(read_file(kWorlds + "/scenario3.sdf") == generate_fork(f)) << "worlds/scenario3.sdf is stale";
+  const WorldDesc w = load_sdf_world(kWorlds + "/scenario3.sdf");
+  EXPECT_EQ(w.name, "scenario3");
+  EXPECT_EQ(w.models.size(), 9u);
+  EXPECT_GE(w.find_fiducial(1), 0);
 }
 
 TEST(Arena, ObstaclesDoNotOverlapAndStayInside) {
