@@ -1,6 +1,7 @@
 #include "experiment/experiment.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -19,6 +20,22 @@ std::string ValidationStart::expected(const std::string& demo) const {
   for (const auto& [d, o] : expect)
     if (d == demo) return o;
   return "";
+}
+
+std::vector<std::string> ValidationStart::outcome_names() const {
+  switch (judge) {
+    case Judge::kCorridor:
+      return {"traversed", "refused"};
+    case Judge::kGoal:
+      return {"reached_goal", "stopped"};
+    case Judge::kVia:
+      break;
+  }
+  std::vector<std::string> names;
+  for (const auto& r : via) names.push_back("via_" + r.name);
+  names.push_back("reached_goal");
+  names.push_back("stopped");
+  return names;
 }
 
 const Demonstration* Experiment::find_demo(const std::string& n) const {
@@ -63,6 +80,47 @@ std::string resolve(const std::string& exp_file, const std::string& name, YamlMa
   const fs::path data = data_dir() / p;
   if (fs::exists(data, ec)) return data.string();
   throw m.error(key, "file not found: " + name + " (looked beside the experiment and in " + data_dir().string() + ")");
+}
+
+// validation.starts[i].via: a map of region name → [x_min, x_max, y_min, y_max], no two overlapping.
+std::vector<ViaRegion> via_regions(YamlMap& s, const std::string& path, const std::string& where) {
+  if (!s.has("via")) {
+    s.node("via");
+    throw s.error("via", "is required for a via start (a map of region name: [x_min, x_max, y_min, y_max])");
+  }
+  const YAML::Node n = s.node("via");
+  if (!n.IsMap() || n.size() == 0)
+    throw s.error("via", "expected a non-empty map of region name: [x_min, x_max, y_min, y_max]");
+  std::vector<ViaRegion> regions;
+  for (const auto& kv : n) {
+    const std::string name = kv.first.Scalar();
+    const int line = yaml_line(kv.first);
+    const std::string field = where + ".via." + name;
+    const bool ok_name = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+      return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+    });
+    if (!ok_name)
+      throw InputError(path, line, where + ".via: region name '" + name + "' may hold only a-z, 0-9 and '_'");
+    for (const auto& r : regions)
+      if (r.name == name) throw InputError(path, line, where + ".via: region '" + name + "' is defined twice");
+    std::vector<double> b;
+    try {
+      b = kv.second.as<std::vector<double>>();
+    } catch (const YAML::Exception&) {
+      throw InputError(path, yaml_line(kv.second), field + ": expected [x_min, x_max, y_min, y_max]");
+    }
+    if (b.size() != 4) throw InputError(path, yaml_line(kv.second), field + ": expected a list of 4 numbers");
+    for (double v : b)
+      if (!std::isfinite(v)) throw InputError(path, yaml_line(kv.second), field + ": the numbers must be finite");
+    if (!(b[0] < b[1] && b[2] < b[3]))
+      throw InputError(path, yaml_line(kv.second), field + ": empty region: expected [x_min, x_max, y_min, y_max] with min < max");
+    ViaRegion v{name, {b[0], b[1], b[2], b[3]}};
+    for (const auto& r : regions)
+      if (std::max(r.box[0], v.box[0]) < std::min(r.box[1], v.box[1]) && std::max(r.box[2], v.box[2]) < std::min(r.box[3], v.box[3]))
+        throw InputError(path, yaml_line(kv.second), field + ": overlaps region '" + r.name + "' (the first region entered would be ambiguous)");
+    regions.push_back(v);
+  }
+  return regions;
 }
 
 }  // namespace
@@ -209,8 +267,15 @@ Experiment load_experiment(const std::string& path) {
           const auto g = numbers(s, "goal", 3, true);
           if (!(g[2] > 0)) throw s.error("goal", "the radius must be > 0");
           vs.goal = {g[0], g[1], g[2]};
+        } else if (judge == "via") {
+          vs.judge = Judge::kVia;
+          vs.via = via_regions(s, path, where);
+          if (!s.has("goal")) throw s.error("goal", "is required for a via start (the goal the ways lead to: [x_m, y_m, r_m])");
+          const auto g = numbers(s, "goal", 3, true);
+          if (!(g[2] > 0)) throw s.error("goal", "the radius must be > 0");
+          vs.goal = {g[0], g[1], g[2]};
         } else {
-          throw s.error("judge", "expected corridor or goal, got '" + judge + "'");
+          throw s.error("judge", "expected corridor, goal or via, got '" + judge + "'");
         }
         if (YAML::Node ex = s.node("expect")) {
           if (!ex.IsMap()) throw s.error("expect", "expected a map of demonstration name: outcome");
@@ -218,10 +283,21 @@ Experiment load_experiment(const std::string& path) {
             const std::string dn = kv.first.Scalar(), out = kv.second.Scalar();
             if (!e.find_demo(dn))
               throw InputError(path, yaml_line(kv.first), where + ".expect: no demonstration named '" + dn + "'");
-            if (!is_outcome_name(out, vs.judge))
+            if (vs.judge != Judge::kVia && !is_outcome_name(out, vs.judge))
               throw InputError(path, yaml_line(kv.second), where + ".expect." + dn + ": '" + out + "' is not an outcome of a " +
                                                                judge + " start (" +
                                                                (vs.judge == Judge::kCorridor ? "traversed, refused" : "reached_goal, stopped") + ")");
+            if (vs.judge == Judge::kVia) {
+              const auto names = vs.outcome_names();
+              if (std::find(names.begin(), names.end(), out) == names.end()) {
+                std::string list;
+                for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+                const bool unknown_region = out.rfind("via_", 0) == 0;
+                throw InputError(path, yaml_line(kv.second),
+                                 where + ".expect." + dn + ": '" + out + "' is not an outcome of this via start" +
+                                     (unknown_region ? " (no region named '" + out.substr(4) + "')" : "") + " (" + list + ")");
+              }
+            }
             vs.expect.emplace_back(dn, out);
           }
         }

@@ -17,8 +17,17 @@
 
 namespace fuselab {
 
-/// Outcomes (DESIGN.md): traversed / refused for corridor starts, reached_goal / stopped for goal starts.
-enum class Judge { kCorridor, kGoal };
+/// Outcomes (DESIGN.md): traversed / refused for corridor starts, reached_goal / stopped for goal starts;
+/// via starts: via_<region> (the first named region the robot was in, then the goal), reached_goal
+/// (the goal without any named region), stopped (no goal).
+enum class Judge { kCorridor, kGoal, kVia };
+
+/// A named region of a via start: the robot went "via" it when it was inside (closed box).
+struct ViaRegion {
+  std::string name;                        ///< [a-z0-9_]+, unique within the start
+  std::array<double, 4> box{0, 0, 0, 0};   ///< [x_min, x_max, y_min, y_max] (unit: m), min < max
+  bool contains(double x, double y) const { return x >= box[0] && x <= box[1] && y >= box[2] && y <= box[3]; }
+};
 
 struct Demonstration {
   std::string name;
@@ -37,11 +46,17 @@ struct ValidationStart {
   /// corridor: refused as soon as the robot is back in this region (it backed or turned out of the
   /// corridor's entrance); optional (x_min > x_max when absent)
   std::array<double, 4> back_out{1, 0, 1, 0};
-  std::array<double, 3> goal{0, 0, 0};     ///< goal: reached once within r of (x, y)
+  std::array<double, 3> goal{0, 0, 0};     ///< goal and via: reached once within r of (x, y)
+  /// via: the named regions in the file's order; no two overlap (boxes that only touch may: a pose on
+  /// the shared edge counts for the earlier one)
+  std::vector<ViaRegion> via;
   std::vector<std::pair<std::string, std::string>> expect;  ///< demonstration name → expected outcome
   int line = 0;
   /// The expected outcome for demonstration `demo` ("" when none is given).
   std::string expected(const std::string& demo) const;
+  /// Every outcome this start can give, in a fixed order: traversed, refused (corridor);
+  /// reached_goal, stopped (goal); via_<region> for each region in order, reached_goal, stopped (via).
+  std::vector<std::string> outcome_names() const;
 };
 
 struct Experiment {
@@ -70,7 +85,8 @@ struct Experiment {
 /// demonstrations or outcomes are errors with file, line and field).
 Experiment load_experiment(const std::string& path);
 
-/// The outcome names: "traversed", "refused", "reached_goal", "stopped".
+/// The outcome names: "traversed", "refused", "reached_goal", "stopped" (for kVia only the last two:
+/// the via_<region> names depend on the start, see ValidationStart::outcome_names()).
 bool is_outcome_name(const std::string& s, Judge judge);
 
 }  // namespace fuselab

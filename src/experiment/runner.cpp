@@ -173,10 +173,30 @@ ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart
       backed_out = p.x >= b[0] && p.x <= b[1] && p.y >= b[2] && p.y <= b[3];
     }
     v.observed = traversed ? "traversed" : "refused";
-  } else {
+  } else if (start.judge == Judge::kGoal) {
     sim.set_goal(Goal{{start.goal[0], start.goal[1]}, start.goal[2]});
     sim.run();
     v.observed = sim.outcome().reached_goal ? "reached_goal" : "stopped";
+  } else {
+    // via: the first named region the robot is in (the start pose counts), then whether it reached
+    // the goal; the run ends at the goal, at the duration or when stalled, as a goal run does
+    sim.set_goal(Goal{{start.goal[0], start.goal[1]}, start.goal[2]});
+    const ViaRegion* first = nullptr;
+    auto look = [&] {
+      if (first) return;
+      const Pose2 p = sim.pose();
+      for (const auto& r : start.via)
+        if (r.contains(p.x, p.y)) {
+          first = &r;
+          return;
+        }
+    };
+    look();
+    while (sim.end_reason() == EndReason::kRunning) {
+      sim.step();
+      look();
+    }
+    v.observed = !sim.outcome().reached_goal ? "stopped" : first ? "via_" + first->name : "reached_goal";
   }
   v.outcome = sim.outcome();
   if (snapshot) {

@@ -5,6 +5,8 @@
 #include <ostream>
 #include <stdlib.h>
 
+#include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -230,6 +232,168 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"start_outside_world", 10, "    start: [-30.0, 0.0, 0]", 9, "start", true},
         BadCase{"validation_start_outside_world", 16, "      start: [0.6, -30.0, 0]", 15, "outside", true}),
     [](const ::testing::TestParamInfo<BadCase>& i) { return std::string(i.param.name); });
+
+TEST(LoadExperiment, Scenario3ViaStarts) {
+  const Experiment e = load_experiment(kSource + "/config/scenario3.yaml");
+  EXPECT_EQ(e.name, "scenario3");
+  EXPECT_TRUE(fs::equivalent(e.world, kSource + "/worlds/scenario3.sdf"));
+  EXPECT_EQ(e.seed, 3u);
+  EXPECT_EQ(e.repetitions, 3);
+  EXPECT_EQ(e.behaviors, (std::vector<std::string>{"avoid", "wander", "attract"}));
+  EXPECT_EQ(e.methods, (std::vector<std::string>{"lsq"}));
+  EXPECT_EQ(e.default_method, "lsq");
+  ASSERT_EQ(e.demonstrations.size(), 2u);
+  EXPECT_EQ(e.demonstrations[0].name, "direct");
+  EXPECT_EQ(e.demonstrations[1].name, "detour");
+  // the detour's route: the fork, the north leg's centre line x = -1, the east leg's y = 3, the goal's x = 5
+  const auto& w = e.demonstrations[1].route.waypoints_W;
+  ASSERT_EQ(w.size(), 4u);
+  EXPECT_EQ(w[1], Vec2(-1.0, 3.0));
+  EXPECT_EQ(w[2], Vec2(5.0, 3.0));
+  ASSERT_EQ(e.validation.size(), 3u);
+  const char* names[] = {"fork", "approach", "east_leg"};
+  for (int i = 0; i < 3; ++i) {
+    const ValidationStart& v = e.validation[i];
+    SCOPED_TRACE(names[i]);
+    EXPECT_EQ(v.name, names[i]);
+    EXPECT_EQ(v.judge, Judge::kVia);
+    ASSERT_EQ(v.via.size(), 2u);
+    EXPECT_EQ(v.via[0].name, "narrow");
+    EXPECT_EQ(v.via[0].box, (std::array<double, 4>{0.5, 2.5, -0.5, 0.5}));
+    EXPECT_EQ(v.via[1].name, "detour");
+    EXPECT_EQ(v.via[1].box, (std::array<double, 4>{-2.0, 2.0, 2.0, 4.0}));
+    EXPECT_EQ(v.goal, (std::array<double, 3>{5.0, 0.0, 1.0}));
+    EXPECT_EQ(v.outcome_names(), (std::vector<std::string>{"via_narrow", "via_detour", "reached_goal", "stopped"}));
+    EXPECT_EQ(v.expected("detour"), "via_detour");
+  }
+  EXPECT_EQ(e.validation[0].expected("direct"), "via_narrow");
+  EXPECT_EQ(e.validation[1].expected("direct"), "via_narrow");
+  EXPECT_EQ(e.validation[2].expected("direct"), "via_detour");
+  EXPECT_EQ(e.validation[0].start.x, -1.0);
+  EXPECT_EQ(e.validation[1].start.x, -4.0);
+  // the east leg's start is inside the detour region (the start pose counts as entered)
+  EXPECT_TRUE(e.validation[2].via[1].contains(e.validation[2].start.x, e.validation[2].start.y));
+  EXPECT_FALSE(e.validation[0].via[0].contains(e.validation[0].start.x, e.validation[0].start.y));
+  EXPECT_FALSE(e.validation[0].via[1].contains(e.validation[0].start.x, e.validation[0].start.y));
+  // the loader's checks against the world: starts and routes inside, no route through a block
+  const LoadedExperiment x = load_experiment_inputs(kSource + "/config/scenario3.yaml");
+  EXPECT_EQ(x.world.models.size(), 9u);
+}
+
+TEST(ValidationStart, OutcomeNamesOfTheOtherJudges) {
+  ValidationStart c;
+  EXPECT_EQ(c.outcome_names(), (std::vector<std::string>{"traversed", "refused"}));
+  c.judge = Judge::kGoal;
+  EXPECT_EQ(c.outcome_names(), (std::vector<std::string>{"reached_goal", "stopped"}));
+  c.judge = Judge::kVia;
+  EXPECT_EQ(c.outcome_names(), (std::vector<std::string>{"reached_goal", "stopped"}));  // no regions
+  ViaRegion r{"a", {0, 1, 0, 1}};
+  EXPECT_TRUE(r.contains(0, 1));  // closed: the edges count
+  EXPECT_TRUE(r.contains(0.5, 0.5));
+  EXPECT_FALSE(r.contains(1.0000001, 0.5));
+  EXPECT_FALSE(r.contains(0.5, -1e-9));
+}
+
+// A valid experiment with one via start, one line per entry.
+std::vector<std::string> via_lines() {
+  return {
+      "name: t",                                                                              // 1
+      "world: " + kSource + "/worlds/scenario3.sdf",                                          // 2
+      "behaviors: [avoid, wander, attract]",                                                  // 3
+      "methods: [lsq]",                                                                       // 4
+      "demonstrations:",                                                                      // 5
+      "  - name: direct",                                                                     // 6
+      "    start: [-5.0, 0.0, 0]",                                                            // 7
+      "    route: {waypoints: [[-1.0, 0.0], [4.4, 0.0]]}",                                    // 8
+      "  - name: detour",                                                                     // 9
+      "    start: [-5.0, 0.0, 0]",                                                            // 10
+      "    route: {waypoints: [[-1.0, 0.0], [-1.0, 3.0], [5.0, 3.0], [5.0, 0.6]]}",           // 11
+      "validation:",                                                                          // 12
+      "  starts:",                                                                            // 13
+      "    - name: fork",                                                                     // 14
+      "      start: [-1.0, 0.0, 0]",                                                          // 15
+      "      judge: via",                                                                     // 16
+      "      via:",                                                                           // 17
+      "        narrow: [0.5, 2.5, -0.5, 0.5]",                                                // 18
+      "        detour: [-2.0, 2.0, 2.0, 4.0]",                                                // 19
+      "      goal: [5.0, 0.0, 1.0]",                                                          // 20
+      "      expect: {direct: via_narrow, detour: via_detour}",                               // 21
+  };
+}
+
+TEST(LoadExperiment, TheBaseOfTheViaCasesIsValid) {
+  TempDir tmp;
+  const Experiment e = load_experiment(write_experiment(tmp.path, "via", via_lines()));
+  ASSERT_EQ(e.validation.size(), 1u);
+  EXPECT_EQ(e.validation[0].via.size(), 2u);
+  EXPECT_EQ(e.validation[0].expected("direct"), "via_narrow");
+  // reached_goal and stopped are outcomes of a via start too; regions that only touch are allowed
+  std::vector<std::string> l = via_lines();
+  l[18] = "        detour: [2.5, 3.0, -0.5, 0.5]";  // shares the edge x = 2.5 with narrow
+  l[20] = "      expect: {direct: reached_goal, detour: stopped}";
+  const Experiment e2 = load_experiment(write_experiment(tmp.path, "via2", l));
+  EXPECT_EQ(e2.validation[0].expected("detour"), "stopped");
+}
+
+struct ViaBadCase {
+  const char* name;
+  std::vector<std::pair<int, std::string>> edits;  ///< (1-based line of via_lines(), replacement; "" removes it)
+  int expected_line;
+  const char* message;
+};
+
+void PrintTo(const ViaBadCase& c, std::ostream* os) { *os << c.name; }
+
+class BadViaStart : public ::testing::TestWithParam<ViaBadCase> {};
+
+TEST_P(BadViaStart, ThrowsInputErrorWithFileAndLine) {
+  const ViaBadCase c = GetParam();
+  std::vector<std::string> lines = via_lines();
+  std::vector<std::pair<int, std::string>> edits = c.edits;
+  std::sort(edits.begin(), edits.end(), [](const auto& a, const auto& b) { return a.first > b.first; });  // bottom up
+  for (const auto& [line, text] : edits) {
+    if (text.empty())
+      lines.erase(lines.begin() + (line - 1));
+    else
+      lines[line - 1] = text;
+  }
+  TempDir tmp;
+  const std::string f = write_experiment(tmp.path, c.name, lines);
+  try {
+    load_experiment(f);
+    ADD_FAILURE() << c.name << ": no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), f);
+    EXPECT_EQ(e.line(), c.expected_line) << e.what();
+    EXPECT_NE(e.message().find(c.message), std::string::npos) << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, BadViaStart,
+    ::testing::Values(
+        ViaBadCase{"unknown_judge", {{16, "      judge: vai"}}, 16, "expected corridor, goal or via, got 'vai'"},
+        ViaBadCase{"no_goal", {{20, ""}}, 14, "goal: is required for a via start"},
+        ViaBadCase{"goal_radius_zero", {{20, "      goal: [5.0, 0.0, 0]"}}, 20, "radius"},
+        ViaBadCase{"no_regions", {{17, ""}, {18, ""}, {19, ""}}, 14, "via: is required for a via start"},
+        ViaBadCase{"regions_not_a_map", {{17, "      via: [0.5, 2.5, -0.5, 0.5]"}, {18, ""}, {19, ""}}, 17, "non-empty map"},
+        ViaBadCase{"regions_empty_map", {{17, "      via: {}"}, {18, ""}, {19, ""}}, 17, "non-empty map"},
+        ViaBadCase{"region_x_reversed", {{18, "        narrow: [2.5, 0.5, -0.5, 0.5]"}}, 18, "via.narrow: empty region"},
+        ViaBadCase{"region_no_height", {{18, "        narrow: [0.5, 2.5, 0.5, 0.5]"}}, 18, "empty region"},
+        ViaBadCase{"region_three_numbers", {{18, "        narrow: [0.5, 2.5, -0.5]"}}, 18, "4 numbers"},
+        ViaBadCase{"region_word", {{18, "        narrow: [0.5, 2.5, -0.5, high]"}}, 18, "expected [x_min, x_max, y_min, y_max]"},
+        ViaBadCase{"region_infinite", {{18, "        narrow: [0.5, .inf, -0.5, 0.5]"}}, 18, "finite"},
+        ViaBadCase{"region_bad_name", {{18, "        Narrow-1: [0.5, 2.5, -0.5, 0.5]"}}, 18, "may hold only a-z, 0-9 and '_'"},
+        ViaBadCase{"regions_overlap", {{19, "        detour: [2.0, 3.0, 0.0, 4.0]"}}, 19, "overlaps region 'narrow'"},
+        ViaBadCase{"region_twice", {{19, "        narrow: [-2.0, 2.0, 2.0, 4.0]"}}, 19, "defined twice"},
+        ViaBadCase{"expect_unknown_region", {{21, "      expect: {direct: via_narow, detour: via_detour}"}}, 21,
+                   "no region named 'narow'"},
+        ViaBadCase{"expect_corridor_outcome", {{21, "      expect: {direct: traversed}"}}, 21,
+                   "'traversed' is not an outcome of this via start (via_narrow, via_detour, reached_goal, stopped)"},
+        ViaBadCase{"expect_unknown_demo", {{21, "      expect: {bold: via_narrow}"}}, 21, "no demonstration named 'bold'"},
+        ViaBadCase{"via_on_a_goal_start", {{16, "      judge: goal"}, {21, "      expect: {direct: reached_goal}"}}, 17, "unknown key 'validation.starts[0].via'"},
+        ViaBadCase{"exit_on_a_via_start", {{20, "      goal: [5.0, 0.0, 1.0]\n      exit: [5.3, 9.0, -4.1, 4.1]"}}, 21, "exit"}),
+    [](const ::testing::TestParamInfo<ViaBadCase>& i) { return std::string(i.param.name); });
 
 }  // namespace
 }  // namespace fuselab
