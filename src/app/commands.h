@@ -15,5 +15,6 @@ void register_render(CLI::App& app, Action& action);
 void register_demo(CLI::App& app, Action& action);
 void register_experiment(CLI::App& app, Action& action);  // paper, run, merge
 void register_bench(CLI::App& app, Action& action);
+void register_map(CLI::App& app, Action& action);
 
 }  // namespace fuselab::app

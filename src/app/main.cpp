@@ -82,6 +82,7 @@ int main(int argc, char** argv) {
   app::register_demo(cli, action);
   app::register_experiment(cli, action);
   app::register_bench(cli, action);
+  app::register_map(cli, action);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -54,6 +54,13 @@ std::vector<std::string> learn(std::string rec, std::vector<std::string> more = 
   a.insert(a.end(), more.begin(), more.end());
   return a;
 }
+// fuselab map on scenario 3 (or another experiment) into m.csv, with --start fork unless given.
+std::vector<std::string> map(std::vector<std::string> more, std::string experiment = "@src/config/scenario3.yaml") {
+  std::vector<std::string> a = {"map", std::move(experiment), "--out", "m.csv"};
+  if (std::find(more.begin(), more.end(), "--start") == more.end()) a.insert(a.end(), {"--start", "fork"});
+  a.insert(a.end(), more.begin(), more.end());
+  return a;
+}
 // drive with a CLI argument replaced: the base command minus `flag`'s value, then flag=value.
 std::vector<std::string> drive_arg(const std::string& flag, const std::string& value) {
   std::vector<std::string> a = {"drive", "@bad/good_small.sdf"};
@@ -172,6 +179,17 @@ const std::vector<BadCase>& cases() {
       {"cli_world_goal_id_64", {"world", "corridors", "--goal-id", "64", "--out", "w.sdf"}, "64"},
       {"cli_world_fork_approach_not_wider", {"world", "fork", "--approach-width", "0.9", "--out", "w.sdf"}, "--approach-width: must be wider"},
       {"cli_world_fork_detour_too_narrow", {"world", "fork", "--detour-width", "1", "--out", "w.sdf"}, "--detour-width"},
+      {"experiment_via_overlap", {"run", "@bad/experiment_via_overlap.yaml", "--out", "out"},
+       "@bad/experiment_via_overlap.yaml:17: validation.starts[0].via.detour: overlaps region 'narrow'"},
+      {"cli_map_via_overlap", map({"--weights-grid", "wander=1:2:2"}, "@bad/experiment_via_overlap.yaml"),
+       "@bad/experiment_via_overlap.yaml:17:"},
+      {"cli_map_unknown_start", map({"--start", "nowhere", "--weights-grid", "wander=1:2:2"}),
+       "--start: no validation start 'nowhere'"},
+      {"cli_map_grid_unknown_behavior", map({"--weights-grid", "wonder=1:2:2"}), "--weights-grid: 'wonder' is not a behavior"},
+      {"cli_map_log_grid_from_zero", map({"--weights-grid", "wander=0:2:3", "--log"}), "--weights-grid:"},
+      {"cli_map_weight_also_on_grid", map({"--weights-grid", "wander=1:2:2,attract=1:2:2", "--weights", "wander=3"}),
+       "--weights: 'wander' is on the grid"},
+      {"cli_map_weight_missing", map({"--weights-grid", "wander=1:2:2"}), "--weights: give the weight of 'attract'"},
       {"cli_world_fork_block_word", {"world", "fork", "--block-width", "wide", "--out", "w.sdf"}, "--block-width"},
   };
   return c;
