@@ -1,0 +1,96 @@
+// The runner's via judge on scenario 3, with real drives: the generated fork world and the experiment
+// load, and weight pairs chosen deep inside the regions of the outcome map in docs/learning.md
+// (`fuselab map config/scenario3.yaml ...`, seed 3) give the way the map shows.
+#include "experiment/runner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "world/generators.h"
+#include "world/sdf_loader.h"
+
+namespace fuselab {
+namespace {
+
+const std::string kSource = FUSELAB_SOURCE_DIR;
+constexpr double kPi = 3.14159265358979323846;
+
+const LoadedExperiment& scenario3() {
+  static const LoadedExperiment x = load_experiment_inputs(kSource + "/config/scenario3.yaml");
+  return x;
+}
+
+const ValidationStart& start_named(const std::string& name) {
+  for (const auto& s : scenario3().experiment.validation)
+    if (s.name == name) return s;
+  throw std::runtime_error("no start " + name);
+}
+
+TEST(Scenario3, TheGeneratedWorldAndTheExperimentLoad) {
+  ForkOptions o;
+  o.world_name = "scenario3";
+  const WorldDesc w = parse_sdf_world(generate_fork(o), "scenario3.sdf");
+  EXPECT_EQ(w.models.size(), 9u);
+  const LoadedExperiment& x = scenario3();
+  EXPECT_EQ(x.world.name, "scenario3");
+  EXPECT_EQ(x.world.models.size(), w.models.size());
+  EXPECT_EQ(x.experiment.behaviors.size(), 3u);
+  EXPECT_EQ(x.experiment.validation.size(), 3u);
+}
+
+// avoid, wander, attract; the experiment's seed, as the map in docs/learning.md.
+ValidationResult drive(const std::string& start, double wander, double attract) {
+  return run_validation(scenario3(), start_named(start), {1.0, wander, attract}, scenario3().experiment.seed, false);
+}
+
+TEST(Scenario3ViaJudge, StrongGoalModerateWanderTakesTheNarrowWay) {
+  // Map cell wander 1, attract 562: N from the fork and from the approach.
+  for (const char* s : {"fork", "approach"}) {
+    SCOPED_TRACE(s);
+    const ValidationResult v = drive(s, 1.0, 562.0);
+    EXPECT_EQ(v.observed, "via_narrow");
+    EXPECT_TRUE(v.outcome.reached_goal);
+    EXPECT_LE(std::hypot(v.outcome.final_pose.x - 5.0, v.outcome.final_pose.y), 1.0);
+  }
+}
+
+TEST(Scenario3ViaJudge, WeakGoalStrongWanderTakesTheDetour) {
+  // Map cell wander 10, attract 10: D from the fork and from the approach.
+  for (const char* s : {"fork", "approach"}) {
+    SCOPED_TRACE(s);
+    const ValidationResult v = drive(s, 10.0, 10.0);
+    EXPECT_EQ(v.observed, "via_detour");
+    EXPECT_TRUE(v.outcome.reached_goal);
+  }
+}
+
+TEST(Scenario3ViaJudge, OneWeightChangedFlipsTheWay) {
+  // From the narrow cell (1, 562): attract down to 10 gives the detour; from the approach, wander
+  // up to 31.6 does too (docs/learning.md, the separation).
+  EXPECT_EQ(drive("fork", 1.0, 10.0).observed, "via_detour");
+  EXPECT_EQ(drive("approach", 31.6, 562.0).observed, "via_detour");
+}
+
+TEST(Scenario3ViaJudge, TooLittleWanderStopsAndTheRunSaysSo) {
+  // wander 0.178, attract 10: avoid wins at the fork; the robot never reaches the goal.
+  const ValidationResult v = drive("fork", 0.178, 10.0);
+  EXPECT_EQ(v.observed, "stopped");
+  EXPECT_FALSE(v.outcome.reached_goal);
+}
+
+TEST(Scenario3ViaJudge, TheGoalThroughNoRegionIsReachedGoal) {
+  // From inside the goal area, facing south with the goal 27° to the left: no region on the way.
+  ValidationStart s = start_named("fork");
+  s.name = "goal_area";
+  s.start = Pose2{4.0, 2.0, -kPi / 2};
+  const ValidationResult v = run_validation(scenario3(), s, {1.0, 1.0, 100.0}, 3, false);
+  EXPECT_EQ(v.observed, "reached_goal");
+  // The same run with the start inside a region: the start pose counts as entered.
+  s.via[1].box = {3.5, 4.5, 1.5, 2.5};
+  EXPECT_EQ(run_validation(scenario3(), s, {1.0, 1.0, 100.0}, 3, false).observed, "via_detour");
+}
+
+}  // namespace
+}  // namespace fuselab
