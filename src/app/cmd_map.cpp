@@ -12,7 +12,9 @@
 namespace fuselab::app {
 
 void register_map(CLI::App& app, Action& action) {
-  CLI::App* c = app.add_subcommand("map", "validation outcomes from one start over a grid of weights (CSV, and a text grid on stdout)");
+  CLI::App* c = app.add_subcommand("map",
+                                   "validation outcomes from one start over a grid of weights (CSV, and a text grid on "
+                                   "stdout); every cell runs with the experiment's seed unless --seed");
   static std::string experiment, start, grid, weights, out;
   static bool log = false;
   static RobotOptions ro;
@@ -35,7 +37,9 @@ void register_map(CLI::App& app, Action& action) {
         if (s.name == start) vs = &s;
         names += (names.empty() ? "" : ", ") + s.name;
       }
-      if (!vs) throw InputError("--start", 0, "no validation start '" + start + "' in " + experiment + " (it has " + (names.empty() ? "none" : names) + ")");
+      if (!vs)
+        throw InputError("--start", 0,
+                         "no validation start '" + start + "' in " + experiment + " (it has " + (names.empty() ? "none" : names) + ")");
       const std::vector<MapAxis> axes = parse_weights_grid(grid, log, e.behaviors);
       WeightedBehaviors given;
       if (!weights.empty()) given = parse_weights(weights, e.behaviors, "--weights");
