@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "core/csv.h"
 #include "core/error.h"
 #include "world/generators.h"
 #include "world/sdf_loader.h"
@@ -38,6 +39,46 @@ TEST(Scenario3, TheGeneratedWorldAndTheExperimentLoad) {
   EXPECT_EQ(x.world.models.size(), w.models.size());
   EXPECT_EQ(x.experiment.behaviors.size(), 3u);
   EXPECT_EQ(x.experiment.validation.size(), 3u);
+}
+
+// The demonstrations: both teachers arrive without touching a wall, and attract is zero exactly where
+// the geometry hides the goal: the fiducial's face (x = 4.9) more than the laser's 8 m from the laser
+// (18 mm ahead of the axle), i.e. axle x < -3.118, and, on the detour, behind the block (north of the
+// fork and west of x = 2, where the line to (5, 0) from y = 3 crosses the block's top y = 2 at
+// x + (5 - x)/3 < 3).
+TEST(Scenario3Demonstrations, BothTeachersArriveAndTheGoalIsOutOfSightWhereTheGeometrySays) {
+  const LoadedExperiment& x = scenario3();
+  for (std::size_t d = 0; d < 2; ++d) {
+    const DemoResult r = run_demonstration(x, d, 0, false);
+    SCOPED_TRACE(r.demo);
+    EXPECT_TRUE(r.arrived);
+    EXPECT_EQ(r.outcome.collisions, 0);
+    EXPECT_GT(r.outcome.min_clearance_m, 0.1);
+    const CsvTable t = parse_csv(r.recording_csv, r.demo + ".csv");
+    const int cx = t.require_column("x_m"), cy = t.require_column("y_m"), ax = t.require_column("attract_x"),
+              ay = t.require_column("attract_y");
+    int hidden = 0, seen = 0;
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+      const double px = t.number(i, cx), py = t.number(i, cy);
+      const bool zero = t.number(i, ax) == 0.0 && t.number(i, ay) == 0.0;
+      if (px < -3.2 || (d == 1 && py > 0.7 && px < 1.9)) {
+        EXPECT_TRUE(zero) << "attract at (" << px << ", " << py << ")";
+        ++hidden;
+      }
+      if (d == 0 && px > -3.0) {  // on the axis, in range: straight ahead
+        EXPECT_FALSE(zero) << "no attract at (" << px << ", " << py << ")";
+        ++seen;
+      }
+      // the east leg's last stretch and the goal area's top, heading east: the goal at -50° (x = 2.3)
+      // to -80° (x = 4.5); further east it passes the scan's -90° edge while the teacher turns south
+      if (d == 1 && px > 2.3 && px < 4.5 && py > 2.0) {
+        EXPECT_FALSE(zero) << "no attract at (" << px << ", " << py << ")";
+        ++seen;
+      }
+    }
+    EXPECT_GT(hidden, d == 0 ? 50 : 300);
+    EXPECT_GT(seen, d == 0 ? 200 : 60);
+  }
 }
 
 // avoid, wander, attract; the experiment's seed, as the map in docs/learning.md.
