@@ -22,7 +22,7 @@ world: worlds/scenario3.sdf
 seed: 3
 repetitions: 3
 behaviors: [avoid, wander, attract]   # avoid is the reference: the learner finds wander's and attract's weights
-methods: [lsq]                         # paper and median learn pairs only
+methods: [knee, lsq]                   # paper and median learn pairs only
 default_method: lsq
 learning:
   bootstrap_resamples: 200

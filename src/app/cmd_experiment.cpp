@@ -513,7 +513,9 @@ void register_experiment(CLI::App& app, Action& action) {
       int si, sn;
       parse_shard(pc.shard, si, sn);
       std::vector<std::string> paths;
-      for (const char* name : {"config/scenario1.yaml", "config/scenario2.yaml"}) paths.push_back(resolve_data_path(name).string());
+      // the paper's two scenarios, and FuseLab's third (three behaviors) beside them
+      for (const char* name : {"config/scenario1.yaml", "config/scenario2.yaml", "config/scenario3.yaml"})
+        paths.push_back(resolve_data_path(name).string());
       std::vector<LoadedExperiment> xs = load_experiments(paths, pc);
       if (reps > 0)
         for (auto& x : xs) x.experiment.repetitions = reps;

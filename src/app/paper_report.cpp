@@ -132,8 +132,10 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
   for (const auto& s : sums) {
     const nlohmann::json w = s.weights();
     for (const auto& method : s.methods) {
-      md += "## " + s.name + ": " + (s.behaviors.size() == 2 ? s.behaviors[1] + " vs. " + s.behaviors[0] : "weights") +
-            " weight, method " + method + (method == s.default_method ? " (default)" : "") + "\n\n";
+      std::string free;
+      for (std::size_t b = 1; b < s.behaviors.size(); ++b) free += (b > 1 ? (b + 1 == s.behaviors.size() ? " and " : ", ") : "") + s.behaviors[b];
+      md += "## " + s.name + ": " + free + (s.behaviors.size() == 2 ? " vs. " + s.behaviors[0] + " weight" : " vs. " + s.behaviors[0] + " weights") +
+            ", method " + method + (method == s.default_method ? " (default)" : "") + "\n\n";
       md += "| demonstration | width (m) |";
       const int reps = static_cast<int>(w[method][s.demos[0]].size());
       for (int r = 0; r < reps; ++r) md += " Exp. " + std::to_string(r + 1) + " |";
@@ -145,8 +147,19 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
                                   : widths.contains(s.name) ? fmt(widths[s.name].get<double>(), 2)
                                                             : "";
         md += "| " + d + " | " + width + " |";
-        for (const auto& v : w[method][d])
-          md += v.is_number() ? " " + fmt(v.get<double>(), 1) + " |" : v.is_null() ? " no estimate |" : " " + v.dump() + " |";
+        for (const auto& v : w[method][d]) {
+          if (v.is_number()) md += " " + fmt(v.get<double>(), 1) + " |";
+          else if (v.is_object()) {  // several free weights: each but the reference's
+            std::string cell;
+            for (std::size_t b = 1; b < s.behaviors.size(); ++b) {
+              const auto& x = v[s.behaviors[b]];
+              cell += (cell.empty() ? "" : ", ") + s.behaviors[b] + " " + (x.is_number() ? fmt(x.get<double>(), 2) : "no estimate");
+            }
+            md += " " + cell + " |";
+          } else {
+            md += " no estimate |";
+          }
+        }
         md += s.behaviors.size() == 2 ? " " + fmt(mean(w[method][d]), 1) + " |" : " |";
         if (paper && kPaper.count(d)) {
           const auto& p = kPaper.at(d);

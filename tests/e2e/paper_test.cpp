@@ -179,9 +179,10 @@ TEST_F(Paper, FiveWorkersWriteTheSameFilesAsOneProcess) {
       EXPECT_EQ(slurp(e.path()), slurp(other)) << e.path().filename();
       ++compared;
     }
-  // 5 unit files; 2 recordings each (the CSV and the joystick log); snapshots: a demonstration and
-  // 4 methods × 3 starts for each of scenario 1's 3 units, and 1 + 4 × 2 for each of scenario 2's 2
-  EXPECT_EQ(compared, 5 + 5 * 2 + 3 * (1 + 4 * 3) + 2 * (1 + 4 * 2)) << "files compared";
+  // 7 unit files; 2 recordings each (the CSV and the joystick log); snapshots: a demonstration and
+  // 4 methods × 3 starts for each of scenario 1's 3 units, 1 + 4 × 2 for each of scenario 2's 2, and
+  // 1 + 2 × 3 for each of scenario 3's 2
+  EXPECT_EQ(compared, 7 + 7 * 2 + 3 * (1 + 4 * 3) + 2 * (1 + 4 * 2) + 2 * (1 + 2 * 3)) << "files compared";
   for (const char* sub : {"units", "recordings", "snapshots"}) {
     std::size_t a = 0, b = 0;
     for ([[maybe_unused]] const auto& e : fs::directory_iterator(one / sub)) ++a;
