@@ -269,6 +269,8 @@ void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment
       try {
         UnitResult r;
         r.demo = run_demonstration(x, u.demo, u.rep, snapshots);
+        r.demo.reproduction = reproduce(x, r.demo, r.demo.learned[default_method_index(e)].weights);
+        r.demo.reproduction.method = e.default_method;
         write_demo_files(dir, x, r.demo, snapshots);
         write_json(part_path(t), unit_json(e.name, r));
         for (std::size_t m = 0; m < e.methods.size(); ++m)

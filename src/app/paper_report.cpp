@@ -1,5 +1,6 @@
 #include "app/paper_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <regex>
@@ -10,6 +11,7 @@
 #include "core/files.h"
 #include "core/format.h"
 #include "experiment/report.h"
+#include "experiment/runner.h"
 
 namespace fuselab::app {
 namespace {
@@ -213,6 +215,32 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
            "the demonstrated one and refuse the narrower ones: " + generalization_count(s).text() +
            " of the judged runs as expected (the matrix is in `" + std::string(paper ? "table1.md" : "results.md") +
            "`, every run in `generalization.csv`).\n";
+  r += "\n## Closed-loop reproduction\n\nEach demonstration's default-method controller started every " +
+       fmt(kReproductionEvery_s, 0) + " s of the recording from the teacher's pose and speed, for " + fmt(kReproductionHorizon_s, 0) +
+       " s: a start succeeds when it gets at least " + fmt(100 * kReproductionShare, 0) +
+       " % as far along the teacher's path as the teacher did, without a collision (docs/learning.md). Per repetition: the "
+       "learned weights, and the starts that succeeded.\n\n";
+  for (const auto& s : sums) {
+    r += "| " + s.name + " | repetitions |\n|---|---|\n";
+    for (const auto& d : s.demos) {
+      std::string cells;
+      for (const auto& u : s.units) {
+        if (u["demo"] != d || !u.contains("reproduction")) continue;
+        const auto& rp = u["reproduction"];
+        std::string w;
+        for (std::size_t b = 1; b < s.behaviors.size(); ++b) {
+          const auto& m = s.methods;
+          const std::size_t k = static_cast<std::size_t>(std::find(m.begin(), m.end(), rp["method"].get<std::string>()) - m.begin());
+          const auto& x = u["learned"][k]["weights"][s.behaviors[b]];
+          w += (w.empty() ? "" : ", ") + s.behaviors[b] + " " + (x.is_number() ? fmt(x.get<double>(), 2) : "no estimate");
+        }
+        cells += (cells.empty() ? "" : "; ") + w + ": " + std::to_string(rp["successes"].get<int>()) + "/" +
+                 std::to_string(rp["starts"].size());
+      }
+      r += "| " + d + " (" + s.default_method + ") | " + cells + " |\n";
+    }
+    r += "\n";
+  }
   r += "\n## Comparison with the paper\n\n";
   for (const auto& s : sums) {
     if (s.behaviors.size() != 2) continue;

@@ -28,6 +28,15 @@ nlohmann::json unit_json(const std::string& experiment, const UnitResult& u) {
   j["seed"] = u.demo.seed;
   j["arrived"] = u.demo.arrived;
   j["outcome"] = outcome_j(u.demo.outcome);
+  if (!u.demo.reproduction.method.empty()) {
+    nlohmann::json starts = nlohmann::json::array();
+    for (const auto& s : u.demo.reproduction.starts)
+      starts.push_back({{"t_s", s.t_s}, {"teacher_progress_m", s.teacher_progress_m}, {"progress_m", s.progress_m},
+                        {"collisions", s.collisions}, {"success", s.success}});
+    j["reproduction"] = {{"method", u.demo.reproduction.method}, {"starts", starts},
+                         {"successes", u.demo.reproduction.successes()}, {"every_s", kReproductionEvery_s},
+                         {"horizon_s", kReproductionHorizon_s}, {"share", kReproductionShare}};
+  }
   j["learned"] = nlohmann::json::array();
   for (const auto& l : u.demo.learned) j["learned"].push_back(learn_json(l));
   j["validations"] = nlohmann::json::array();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "behaviors/behavior_factory.h"
 #include "core/error.h"
@@ -138,6 +139,7 @@ DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, 
   sim.run();
   r.arrived = sim.end_reason() == EndReason::kSourceFinished;
   r.outcome = sim.outcome();
+  r.trajectory = sim.trajectory();
   r.recording_csv = sim.recording()->text();
   r.joystick_csv = sim.joystick_log()->to_csv();
   if (perception) {
@@ -149,6 +151,64 @@ DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, 
     SimulationScene scene(x.world);
     r.snapshot = overhead_snapshot_of(sim, scene, thread_renderer(),
                                       e.name + " demonstration " + d.name + " rep " + std::to_string(rep + 1), 40.0);
+  }
+  return r;
+}
+
+int Reproduction::successes() const {
+  return static_cast<int>(std::count_if(starts.begin(), starts.end(), [](const ReproductionStart& s) { return s.success; }));
+}
+
+namespace {
+
+// Arc length along a polyline to the point nearest q on its segments from index `from` to `to`.
+double arc_of_nearest(const std::vector<TrajectorySample>& p, const std::vector<double>& s, std::size_t from, std::size_t to, Vec2 q) {
+  double best_d = std::numeric_limits<double>::infinity(), best_s = s[from];
+  for (std::size_t i = from; i + 1 <= to && i + 1 < p.size(); ++i) {
+    const Vec2 a = p[i].X_WR.position(), b = p[i + 1].X_WR.position(), ab = b - a;
+    const double len2 = dot(ab, ab);
+    const double u = len2 > 0.0 ? std::clamp(dot(q - a, ab) / len2, 0.0, 1.0) : 0.0;
+    const Vec2 c = a + ab * u;
+    const double d = (q - c).norm();
+    if (d < best_d) {
+      best_d = d;
+      best_s = s[i] + u * std::sqrt(len2);
+    }
+  }
+  return best_s;
+}
+
+}  // namespace
+
+Reproduction reproduce(const LoadedExperiment& x, const DemoResult& d, const std::vector<double>& weights) {
+  Reproduction r;
+  const auto& p = d.trajectory;
+  if (p.size() < 2 || !std::all_of(weights.begin(), weights.end(), [](double w) { return std::isfinite(w); })) return r;
+  std::vector<double> s(p.size(), 0.0);
+  for (std::size_t i = 1; i < p.size(); ++i) s[i] = s[i - 1] + (p[i].X_WR.position() - p[i - 1].X_WR.position()).norm();
+  const double t_end = p.back().t_s;
+  std::size_t i0 = 0;
+  for (int k = 0;; ++k) {
+    const double t0 = k * kReproductionEvery_s;
+    if (t0 + kReproductionHorizon_s > t_end + 1e-9) break;
+    while (i0 + 1 < p.size() && p[i0].t_s < t0 - 1e-9) ++i0;
+    std::size_t i1 = i0;
+    while (i1 + 1 < p.size() && p[i1].t_s < t0 + kReproductionHorizon_s - 1e-9) ++i1;
+    std::size_t window = i1;  // the controller is looked for on the teacher's path up to 10 s on
+    while (window + 1 < p.size() && p[window].t_s < t0 + 10.0) ++window;
+    Simulation sim(x.world, x.robot, x.robot_config, p[i0].X_WR, d.seed + 9000 + static_cast<std::uint64_t>(k));
+    add_behaviors(sim, x, weights);
+    sim.command_controller();
+    sim.set_start_velocity(p[i0].v_mps, p[i0].omega_radps);
+    sim.set_duration(kReproductionHorizon_s);
+    sim.run();
+    ReproductionStart st;
+    st.t_s = p[i0].t_s;
+    st.teacher_progress_m = s[i1] - s[i0];
+    st.progress_m = arc_of_nearest(p, s, i0, window, sim.pose().position()) - s[i0];
+    st.collisions = sim.outcome().collisions;
+    st.success = st.progress_m >= kReproductionShare * st.teacher_progress_m && st.collisions == 0;
+    r.starts.push_back(st);
   }
   return r;
 }
@@ -241,6 +301,8 @@ UnitResult run_unit(const LoadedExperiment& x, std::size_t demo_index, int rep, 
   UnitResult u;
   u.demo = run_demonstration(x, demo_index, rep, snapshots);
   const Experiment& e = x.experiment;
+  u.demo.reproduction = reproduce(x, u.demo, u.demo.learned[default_method_index(e)].weights);
+  u.demo.reproduction.method = e.default_method;
   for (std::size_t k = 0; k < validations_per_unit(e); ++k)
     u.validations.push_back(run_unit_validation(x, u.demo.demo, rep, u.demo.seed, k,
                                                 u.demo.learned[validation_method(e, k)].weights, snapshots));

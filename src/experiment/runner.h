@@ -32,6 +32,24 @@ struct LoadedExperiment {
 LoadedExperiment load_experiment_inputs(const std::string& path, const std::string& robot_config_override = "",
                                         const std::string& robot_override = "");
 
+/// One start of the closed-loop reproduction diagnostic (docs/learning.md).
+struct ReproductionStart {
+  double t_s = 0.0;                ///< the recording's time the controller starts from (unit: s)
+  double teacher_progress_m = 0.0; ///< the teacher's arc length over the horizon (unit: m)
+  double progress_m = 0.0;         ///< the controller's, along the teacher's path (unit: m)
+  int collisions = 0;
+  bool success = false;            ///< progress ≥ share × the teacher's, no collision
+};
+/// The learned controller started from the demonstration's pose and speed every `every_s` of it,
+/// driving `horizon_s`; a start succeeds when it gets along the teacher's path at least `share` as
+/// far as the teacher did over the same time, without a collision.
+struct Reproduction {
+  std::string method;
+  std::vector<ReproductionStart> starts;
+  int successes() const;
+};
+inline constexpr double kReproductionEvery_s = 5.0, kReproductionHorizon_s = 3.0, kReproductionShare = 0.8;
+
 struct DemoResult {
   std::string demo;
   int rep = 0;
@@ -44,6 +62,8 @@ struct DemoResult {
   Image snapshot;                    ///< overhead view at the end (empty when snapshots are off)
   std::string perception_csv;        ///< raw perception per tick (when asked for)
   std::string perception_json;
+  std::vector<TrajectorySample> trajectory;  ///< the teacher's drive, one sample per control tick
+  Reproduction reproduction;                 ///< the default method's (empty until reproduce() fills it)
 };
 
 struct ValidationResult {
@@ -93,6 +113,10 @@ std::uint64_t unit_seed(std::uint64_t experiment_seed, std::size_t demo_index, i
 /// One demonstration: the scripted teacher drives, behaviors predict, the learner learns, all recorded.
 DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, int rep, bool snapshot,
                              bool perception = false);
+/// The closed-loop reproduction of demonstration `d` by `weights` (Reproduction); the method's name
+/// is the caller's. No start when the weights are not finite (no estimate).
+Reproduction reproduce(const LoadedExperiment& x, const DemoResult& d, const std::vector<double>& weights);
+
 /// One validation run of weights from `start`.
 ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart& start, const std::vector<double>& weights,
                                 std::uint64_t seed, bool snapshot);

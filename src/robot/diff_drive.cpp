@@ -70,6 +70,17 @@ void DiffDrive::reset(const Pose2& start) {
   odom_ = Odometry{start, 0.0, 0.0};
 }
 
+void DiffDrive::start_moving(double v, double w) {
+  set_command(v, w);
+  v_set_ = v_cmd_;
+  w_set_ = w_cmd_;
+  robot_.set_planar_velocity(v_set_, w_set_);
+  robot_.add_joint_rate(left_, (v_set_ - 0.5 * w_set_ * b_) / r_);
+  robot_.add_joint_rate(right_, (v_set_ + 0.5 * w_set_ * b_) / r_);
+  odom_.v_mps = v_set_;
+  odom_.omega_radps = w_set_;
+}
+
 void DiffDrive::pre_tick(double dt) {
   // odometry over the tick that just ended, from the wheels' measured joint velocities
   const double wl = robot_.joint_velocity(left_), wr = robot_.joint_velocity(right_);

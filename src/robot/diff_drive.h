@@ -53,6 +53,10 @@ class DiffDrive {
   void pre_tick(double dt_s);
   /// Resets the setpoint, odometry (to `start`) and motors.
   void reset(const Pose2& start);
+  /// The robot already drives at (v, omega): the bodies move so (Robot::set_planar_velocity), the wheels
+  /// turn at the rates that roll without slipping, and the setpoint and command are (v, omega), so the
+  /// ramps start from there (unit: m/s, rad/s).
+  void start_moving(double v_mps, double omega_radps);
 
   double wheel_radius_m() const { return r_; }
   double wheel_separation_m() const { return b_; }

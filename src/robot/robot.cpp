@@ -316,4 +316,22 @@ void Robot::reset(const Eigen::Isometry3d& X_W_root) {
   }
 }
 
+void Robot::set_planar_velocity(double v, double omega) {
+  const Eigen::Isometry3d X_WR = root_pose();
+  const Eigen::Vector3d p_root = X_WR.translation(), w(0.0, 0.0, omega);
+  const Eigen::Vector3d v_root = X_WR.linear() * Eigen::Vector3d(v, 0.0, 0.0);
+  for (btRigidBody* rb : bodies_) {
+    const Eigen::Vector3d p = from_bt(rb->getCenterOfMassPosition());
+    rb->setLinearVelocity(to_bt(Eigen::Vector3d(v_root + w.cross(p - p_root))));
+    rb->setAngularVelocity(to_bt(w));
+  }
+}
+
+void Robot::add_joint_rate(int joint, double rate) {
+  const RobotJoint& j = model_.joints[static_cast<std::size_t>(joint)];
+  btRigidBody* c = body_of_link(j.child);
+  const Eigen::Vector3d axis_W = link_pose(j.child).linear() * j.axis;
+  c->setAngularVelocity(to_bt(Eigen::Vector3d(from_bt(c->getAngularVelocity()) + rate * axis_W)));
+}
+
 }  // namespace fuselab

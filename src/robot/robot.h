@@ -57,6 +57,12 @@ class Robot {
 
   /// Puts the robot at X_W_root with every joint at 0 and every body at rest.
   void reset(const Eigen::Isometry3d& X_W_root);
+  /// Every body moves with the root as one rigid body driving in the floor plane: forward at v along
+  /// the root's x axis, turning at omega about W's z (unit: m/s, rad/s). Joint rates are then 0.
+  void set_planar_velocity(double v_mps, double omega_radps);
+  /// Adds `rate` about a revolute or continuous joint's axis to its child body's angular velocity,
+  /// so that joint_velocity(joint) grows by `rate` (unit: rad/s).
+  void add_joint_rate(int joint, double rate);
 
   /// Simulated bodies, body of a link.
   const std::vector<btRigidBody*>& bodies() const { return bodies_; }

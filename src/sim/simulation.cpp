@@ -200,6 +200,8 @@ void Simulation::command() {
   }
 }
 
+void Simulation::set_start_velocity(double v_mps, double omega_radps) { drive_->start_moving(v_mps, omega_radps); }
+
 void Simulation::step() {
   PhaseClock clock(time_phases_, phase_times_);
   // 1. sense

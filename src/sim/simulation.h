@@ -112,6 +112,9 @@ class Simulation {
   /// Ends the run when the robot has stalled (outcome config), as the controller's runs do.
   void set_stop_when_stalled(bool on) { stop_when_stalled_ = on; }
   void set_duration(double seconds) { duration_s_ = seconds; }
+  /// Starts the robot already driving at (v, omega) (DiffDrive::start_moving): call before the first
+  /// step (unit: m/s, rad/s).
+  void set_start_velocity(double v_mps, double omega_radps);
 
   // --- running ------------------------------------------------------------------------------------
   /// One control period (see the file comment). Throws RunError when a numeric guard trips.

@@ -132,7 +132,7 @@ TEST_F(Paper, DefaultMethodValidationShowsThePapersPatternAndSucceeds) {
       {{"wide", "narrow"}, "refused"},     {{"wide", "medium"}, "refused"},     {{"wide", "wide"}, "traversed"}};
   int cells = 0, rows_m = 0, successes = 0;
   for (const auto& r : rows) {
-    if (r.at("method") != m) continue;
+    if (r.at("method") != m || r.at("scenario") == "scenario3") continue;  // the paper's two scenarios
     if (!r.at("expected").empty()) {
       ++rows_m;
       successes += r.at("success") == "1";

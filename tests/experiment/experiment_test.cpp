@@ -240,7 +240,7 @@ TEST(LoadExperiment, Scenario3ViaStarts) {
   EXPECT_EQ(e.seed, 3u);
   EXPECT_EQ(e.repetitions, 3);
   EXPECT_EQ(e.behaviors, (std::vector<std::string>{"avoid", "wander", "attract"}));
-  EXPECT_EQ(e.methods, (std::vector<std::string>{"lsq"}));
+  EXPECT_EQ(e.methods, (std::vector<std::string>{"knee", "lsq"}));
   EXPECT_EQ(e.default_method, "lsq");
   ASSERT_EQ(e.demonstrations.size(), 2u);
   EXPECT_EQ(e.demonstrations[0].name, "direct");
