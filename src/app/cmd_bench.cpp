@@ -19,6 +19,7 @@
 #include <thread>
 #include <utility>
 
+#include "app/bench_paper.h"
 #include "app/commands.h"
 #include "app/common.h"
 #include "behaviors/behavior_factory.h"
@@ -473,6 +474,13 @@ void print_table(const nlohmann::json& j) {
     std::cout << it.key() << " " << format_double(std::round(it.value().get<double>() * 1000) / 1000) << "  ";
   std::cout << "\n";
   if (j.contains("scaling")) std::cout << "  scaling: " << j["scaling"].dump() << "\n";
+  if (j.contains("paper_reps20_jobs2")) {
+    const auto& p = j["paper_reps20_jobs2"];
+    std::cout << "  fuselab paper --reps 20 --jobs 2: " << format_double(std::round(p["wall_s"].get<double>() * 10) / 10)
+              << " s wall; process time by part (s): ";
+    for (const auto& [k, v] : p["process_s"].items()) std::cout << k << " " << format_double(std::round(v.get<double>() * 10) / 10) << "  ";
+    std::cout << "\n";
+  }
 }
 
 }  // namespace
@@ -492,6 +500,8 @@ void register_bench(CLI::App& app, Action& action) {
   c->add_option("--camera-start", camera_start,
                  "start pose of the camera-identification run (default 0.6,0,0: the medium corridor's mouth, facing the goal beacon)");
   c->add_flag("--scaling", scaling, "also measure how the figures grow: laser samples, obstacles, run length, jobs");
+  static bool paper = false;
+  c->add_flag("--paper", paper, "also time fuselab paper --reps 20 --jobs 2 (about a minute), split by part");
   ro.add_to(*c);
   c->callback([&action] {
     action = [] {
@@ -508,6 +518,11 @@ void register_bench(CLI::App& app, Action& action) {
       set_stage("benchmarking");
 
       nlohmann::json j;
+      if (paper) {
+        set_stage("timing fuselab paper --reps 20 --jobs 2");
+        j["paper_reps20_jobs2"] = paper_timing(20, 2);
+        set_stage("benchmarking");
+      }
       RunSpec spec;
       spec.world = &in.world;
       spec.in = &in;

@@ -32,6 +32,7 @@
 #include "core/format.h"
 #include "core/hash.h"
 #include "experiment/generalization.h"
+#include "experiment/part_times.h"
 #include "experiment/report.h"
 #include "experiment/runner.h"
 #include "render/image.h"
@@ -175,6 +176,8 @@ struct SharedQueue {
   // code. Claimed once (claimed 0 -> 1); `line` is complete once `code` is non-zero.
   std::atomic<int> claimed{0}, code{0};
   char line[1024] = {};
+  // Each forked worker's time per part, left here as it ends (slot k for the k-th fork).
+  PartSeconds part_seconds[256] = {};
   // True for the first caller only: that caller's failure is the one reported.
   bool claim(int exit_code, const std::string& text) {
     int expected = 0;
@@ -335,6 +338,7 @@ void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment
     if (pid == 0) {
       clear_workers();  // a worker has none of its own
       set_worker_process();
+      process_part_seconds() = PartSeconds{};  // its own time, not the parent's so far
       // Gone with the parent (it may be running the demonstration a validation here waits for); its
       // SIGTERM handler removes its half-written files. The parent may have died before the prctl.
       ::prctl(PR_SET_PDEATHSIG, SIGTERM);
@@ -345,6 +349,7 @@ void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment
       } catch (...) {
         code = claim_failure(std::current_exception());
       }
+      queue->part_seconds[k] = process_part_seconds();
       std::fflush(nullptr);
       ::_exit(code);
     }
@@ -396,6 +401,8 @@ void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment
   if (queue->claimed.load() != 0) stop_others();
   reap(true);
   clear_workers();
+  for (int k = 0; k < jobs - 1; ++k)
+    for (std::size_t i = 0; i < kPartCount; ++i) process_part_seconds()[i] += queue->part_seconds[k][i];
   for (pid_t pid : killed) remove_temp_files_of(dir, pid);  // no half-written file stays behind
   const bool all_done = queue->done.load() == tasks.size();
   const int code = queue->code.load(std::memory_order_acquire);
@@ -500,6 +507,7 @@ nlohmann::json read_manifest(const std::string& dir) {
 void register_experiment(CLI::App& app, Action& action) {
   static Common pc, rc;
   static int reps = 0;
+  static std::string timings;
   CLI::App* p = app.add_subcommand("paper", "reproduce the paper's two experiments: demonstrate, learn, validate, report");
   p->add_option("--out", pc.out, "output folder (default runs/paper)");
   p->add_option("--jobs", pc.jobs, "parallel simulations (default: the number of cores)");
@@ -507,6 +515,7 @@ void register_experiment(CLI::App& app, Action& action) {
   p->add_option("--shard", pc.shard, "run the I-th of N slices (I/N), to merge later");
   p->add_flag("--force", pc.force, "replace the contents of a non-empty --out");
   p->add_flag("--no-snapshots", pc.no_snapshots, "skip the overhead snapshots");
+  p->add_option("--timings", timings, "also write the run's wall time and its processes' time per part to this JSON file");
   pc.ro.add_to(*p);
   p->callback([&action] {
     action = [] {
@@ -529,8 +538,14 @@ void register_experiment(CLI::App& app, Action& action) {
       prepare_output_dir(dir, pc.force);
       const auto t0 = std::chrono::steady_clock::now();
       run_into(dir, xs, pc, "paper");
-      if (sn == 1) finish_outputs(dir, {read_manifest(dir)}, {read_units(dir)});
+      if (sn == 1) {
+        const PartTimer report(Part::kReport);
+        finish_outputs(dir, {read_manifest(dir)}, {read_units(dir)});
+      }
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (!timings.empty())
+        write_json(timings, {{"wall_s", wall}, {"jobs", pc.jobs > 0 ? pc.jobs : default_jobs()},
+                             {"process_s", part_seconds_json(process_part_seconds())}});
       std::cerr << "fuselab paper: wrote " << dir << " in " << format_double(std::round(wall * 10) / 10) << " s\n";
       return 0;
     };

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/format.h"
 #include "experiment/calibration.h"
+#include "experiment/part_times.h"
 
 namespace fuselab {
 
@@ -54,6 +55,7 @@ const LoadedExperiment& corridor_of(const LoadedExperiment& x, double width_m) {
 
 GeneralizationResult run_unit_generalization(const LoadedExperiment& x, const std::string& demo, int rep,
                                              std::uint64_t demo_seed, std::size_t i, const std::vector<double>& weights) {
+  const PartTimer timer(Part::kGeneralization);
   const Experiment& e = x.experiment;
   GeneralizationResult r;
   r.demo = demo;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "behaviors/behavior_factory.h"
 #include "core/error.h"
@@ -12,6 +13,7 @@
 #include "core/hash.h"
 #include "demo/scripted_teacher.h"
 #include "experiment/generalization.h"
+#include "experiment/part_times.h"
 #include "render/renderer.h"
 #include "sim/scene_builder.h"
 #include "world/mesh.h"
@@ -122,6 +124,7 @@ void preload_snapshot_inputs(const LoadedExperiment& x) {
 DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, int rep, bool snapshot, bool perception) {
   const Experiment& e = x.experiment;
   const Demonstration& d = e.demonstrations[demo_index];
+  std::optional<PartTimer> timer(std::in_place, Part::kDemonstration);
   DemoResult r;
   r.demo = d.name;
   r.rep = rep;
@@ -146,7 +149,12 @@ DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, 
     r.perception_csv = sim.perception_csv();
     r.perception_json = sim.perception_json().dump(1) + "\n";
   }
-  for (const auto& m : e.methods) r.learned.push_back(sim.learner()->finish(parse_method(m)));
+  timer.reset();
+  {
+    const PartTimer learning(Part::kLearning);
+    for (const auto& m : e.methods) r.learned.push_back(sim.learner()->finish(parse_method(m)));
+  }
+  timer.emplace(Part::kDemonstration);
   if (snapshot) {
     SimulationScene scene(x.world);
     r.snapshot = overhead_snapshot_of(sim, scene, thread_renderer(),
@@ -181,6 +189,7 @@ double arc_of_nearest(const std::vector<TrajectorySample>& p, const std::vector<
 }  // namespace
 
 Reproduction reproduce(const LoadedExperiment& x, const DemoResult& d, const std::vector<double>& weights) {
+  const PartTimer timer(Part::kDiagnostics);
   Reproduction r;
   const auto& p = d.trajectory;
   if (p.size() < 2 || !std::all_of(weights.begin(), weights.end(), [](double w) { return std::isfinite(w); })) return r;
@@ -279,6 +288,7 @@ ValidationResult run_unit_validation(const LoadedExperiment& x, const std::strin
   const Experiment& e = x.experiment;
   const std::size_t m = validation_method(e, k), s = k % e.validation.size();
   const ValidationStart& vs = e.validation[s];
+  const PartTimer timer(Part::kValidation);
   // A method that gave no estimate (knee: J flat) has no controller to run: the validation fails.
   const bool estimated = std::all_of(weights.begin(), weights.end(), [](double w) { return std::isfinite(w); });
   ValidationResult v;
