@@ -22,14 +22,9 @@ struct CalibrateOptions {
 };
 
 std::vector<double> widths_of(const std::string& text, const std::string& flag) {
-  std::vector<double> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    double v;
-    if (!parse_double(item, v) || !(v > 0.0)) throw InputError(flag, 0, "'" + item + "' is not a width > 0 (m)");
-    out.push_back(v);
-  }
+  std::vector<double> out = parse_number_list(text, flag);
+  for (double v : out)
+    if (!(v > 0.0)) throw InputError(flag, 0, format_double(v) + " is not a width > 0 (m)");
   return out;
 }
 

@@ -9,22 +9,6 @@
 #include "world/generators.h"
 
 namespace fuselab::app {
-namespace {
-
-std::vector<double> parse_list(const std::string& text, const std::string& flag) {
-  std::vector<double> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    double v;
-    if (!parse_double(item, v)) throw InputError(flag, 0, "'" + item + "' is not a finite number");
-    out.push_back(v);
-  }
-  if (out.empty()) throw InputError(flag, 0, "expected a comma-separated list of numbers");
-  return out;
-}
-
-}  // namespace
 
 void register_world(CLI::App& app, Action& action) {
   CLI::App* w = app.add_subcommand("world", "write a generated SDF world (the paper's corridors, the gap, the fork, an arena)");
@@ -49,7 +33,7 @@ void register_world(CLI::App& app, Action& action) {
   c->add_option("--out", out, "output SDF file")->required();
   c->callback([&action] {
     action = [] {
-      if (!widths.empty()) co.widths_m = parse_list(widths, "--widths");
+      if (!widths.empty()) co.widths_m = parse_number_list(widths, "--widths");
       write_file_atomic(out, generate_corridors(co));
       return 0;
     };

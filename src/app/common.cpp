@@ -103,4 +103,18 @@ nlohmann::json outcome_json(const Outcome& o) {
 
 std::string default_out(const std::string& command) { return "runs/" + command; }
 
+std::vector<double> parse_number_list(const std::string& text, const std::string& flag) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    double v;
+    if (!parse_double(item, v)) throw InputError(flag, 0, "'" + item + "' is not a finite number");
+    out.push_back(v);
+  }
+  if (out.empty()) throw InputError(flag, 0, "expected a comma-separated list of numbers");
+  return out;
+}
+
+
 }  // namespace fuselab::app

@@ -35,6 +35,8 @@ Loaded load_inputs(const std::string& world_path, const RobotOptions& opts);
 /// Loads only the robot config and URDF.
 void load_robot(const RobotOptions& opts, Loaded& out);
 
+/// Parses "a,b,c" into one or more finite numbers; InputError(flag, 0, ...) otherwise.
+std::vector<double> parse_number_list(const std::string& text, const std::string& flag);
 /// Parses "a,b,c" into exactly `n` finite numbers; InputError(flag, 0, ...) otherwise.
 std::vector<double> parse_numbers(const std::string& text, std::size_t n, const std::string& flag, const std::string& form);
 /// "X,Y,YAW_DEG" → a pose (yaw converted to radians).

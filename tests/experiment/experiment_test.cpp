@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -21,6 +22,19 @@ namespace {
 
 namespace fs = std::filesystem;
 const std::string kSource = FUSELAB_SOURCE_DIR;
+
+// `f` throws InputError naming `file`, `line` and a message containing `message`.
+void expect_input_error(const std::function<void()>& f, const std::string& file, int line, const std::string& message,
+                        const std::string& what) {
+  try {
+    f();
+    ADD_FAILURE() << what << ": no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), file) << what;
+    EXPECT_EQ(e.line(), line) << what << ": " << e.what();
+    EXPECT_NE(e.message().find(message), std::string::npos) << what << ": " << e.what();
+  }
+}
 constexpr double kPi = 3.14159265358979323846;
 
 struct TempDir {
@@ -193,25 +207,11 @@ TEST_P(BadExperiment, ThrowsInputErrorWithFileAndLine) {
   TempDir tmp;
   const std::string f = write_experiment(tmp.path, c.name, lines);
   if (!c.via_inputs) {
-    try {
-      load_experiment(f);
-      ADD_FAILURE() << c.name << ": no error";
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.file(), f);
-      EXPECT_EQ(e.line(), c.expected_line) << e.what();
-      EXPECT_NE(e.message().find(c.message), std::string::npos) << e.what();
-    }
+    expect_input_error([&] { load_experiment(f); }, f, c.expected_line, c.message, c.name);
   } else {
     EXPECT_NO_THROW(load_experiment(f));  // the file alone is well formed
   }
-  try {
-    load_experiment_inputs(f);
-    ADD_FAILURE() << c.name << ": no error from load_experiment_inputs";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), f);
-    EXPECT_EQ(e.line(), c.expected_line) << e.what();
-    EXPECT_NE(e.message().find(c.message), std::string::npos) << e.what();
-  }
+  expect_input_error([&] { load_experiment_inputs(f); }, f, c.expected_line, c.message, c.name);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -359,14 +359,7 @@ TEST_P(BadViaStart, ThrowsInputErrorWithFileAndLine) {
   }
   TempDir tmp;
   const std::string f = write_experiment(tmp.path, c.name, lines);
-  try {
-    load_experiment(f);
-    ADD_FAILURE() << c.name << ": no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), f);
-    EXPECT_EQ(e.line(), c.expected_line) << e.what();
-    EXPECT_NE(e.message().find(c.message), std::string::npos) << e.what();
-  }
+  expect_input_error([&] { load_experiment(f); }, f, c.expected_line, c.message, c.name);
 }
 
 INSTANTIATE_TEST_SUITE_P(
