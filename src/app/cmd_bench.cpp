@@ -150,6 +150,8 @@ RunFigures demo_run(const RunSpec& s, Renderer* renderer) {
     }
   }
   f.wall_s = seconds_since(t1);
+  // a benchmark run measures the loop over its whole duration: one that ended early is no figure
+  if (!sim.end_message().empty()) throw RunError("bench: " + sim.end_message());
   f.sim_s = sim.time_s();
   f.phases = sim.phase_times();
   if (const CameraIdentifier* id = sim.camera_identifier()) {

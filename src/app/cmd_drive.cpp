@@ -138,6 +138,9 @@ void register_drive(CLI::App& app, Action& action) {
       nlohmann::json o = outcome_json(sim.outcome());
       o["provenance"] = prov;
       write_json(dir + "/outcome.json", o);
+      // leaving the world is an outcome like any other end; tipping over fails the run, its outputs kept
+      if (sim.end_reason() == EndReason::kTippedOver)
+        throw RunError(sim.end_message() + " (outputs written to " + dir + ")");
       return 0;
     };
   });

@@ -98,7 +98,8 @@ nlohmann::json outcome_json(const Outcome& o) {
           {"distance_m", o.distance_m},
           {"duration_s", o.duration_s},
           {"collisions", o.collisions},
-          {"min_clearance_m", o.min_clearance_m}};
+          {"min_clearance_m", o.min_clearance_m},
+          {"end", end_reason_name(o.end)}};
 }
 
 std::string default_out(const std::string& command) { return "runs/" + command; }

@@ -159,8 +159,9 @@ std::string outcome_map_text(const OutcomeMap& m) {
   auto char_of = [&](const std::string& o) {
     for (std::size_t k = 0; k < m.outcomes.size(); ++k)
       if (m.outcomes[k] == o) return chars[k];
-    return '?';
+    return o == kLeftWorld ? 'x' : '?';  // no start's outcome, so no letter of its own
   };
+  const bool left = std::any_of(m.cells.begin(), m.cells.end(), [](const OutcomeMapCell& c) { return c.observed == kLeftWorld; });
   const std::vector<double> v0 = m.axes.at(0).values();
   const std::vector<double> v1 = m.axes.size() > 1 ? m.axes[1].values() : std::vector<double>{};
   const std::size_t n0 = v0.size(), n1 = std::max<std::size_t>(v1.size(), 1);
@@ -183,6 +184,7 @@ std::string outcome_map_text(const OutcomeMap& m) {
   for (double w : v0) s += " " + short_number(w);
   s += "\nlegend:";
   for (std::size_t k = 0; k < m.outcomes.size(); ++k) s += std::string(" ") + chars[k] + " " + m.outcomes[k];
+  if (left) s += std::string(" x ") + kLeftWorld;
   s += "\n";
   return s;
 }

@@ -136,6 +136,10 @@ DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, 
   sim.enable_learning(lc);
   sim.set_duration(d.max_duration_s);
   sim.run();
+  // a teacher who drove the robot out of the world or over gave no demonstration to learn from
+  if (sim.end_reason() == EndReason::kLeftWorld || sim.end_reason() == EndReason::kTippedOver)
+    throw RunError(e.name + " demonstration '" + d.name + "' rep " + std::to_string(rep + 1) + ": " + sim.end_message() +
+                   " while the teacher drove route '" + d.name + "'");
   r.arrived = sim.end_reason() == EndReason::kSourceFinished;
   r.outcome = sim.outcome();
   r.recording_csv = sim.recording()->text();
@@ -202,6 +206,10 @@ ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart
     }
     v.observed = !sim.outcome().reached_goal ? "stopped" : first ? "via_" + first->name : "reached_goal";
   }
+  // leaving the world is an outcome no start expects; tipping over fails the run
+  if (sim.end_reason() == EndReason::kLeftWorld) v.observed = kLeftWorld;
+  if (sim.end_reason() == EndReason::kTippedOver)
+    throw RunError(e.name + " validation from '" + start.name + "': " + sim.end_message());
   v.outcome = sim.outcome();
   if (snapshot) {
     SimulationScene scene(x.validation_world);

@@ -91,9 +91,13 @@ void preload_snapshot_inputs(const LoadedExperiment& x);
 std::uint64_t unit_seed(std::uint64_t experiment_seed, std::size_t demo_index, int rep);
 
 /// One demonstration: the scripted teacher drives, behaviors predict, the learner learns, all recorded.
+/// Throws RunError when the robot leaves the world or tips over during it.
 DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, int rep, bool snapshot,
                              bool perception = false);
-/// One validation run of weights from `start`.
+/// The observed outcome of a validation run that left the world's bounds (it is never expected).
+inline constexpr const char* kLeftWorld = "left_world";
+/// One validation run of weights from `start`. A run that leaves the world ends there, observed
+/// kLeftWorld; one that tips over throws RunError.
 ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart& start, const std::vector<double>& weights,
                                 std::uint64_t seed, bool snapshot);
 /// The observed outcome of a validation whose method gave no estimate (it is never expected).

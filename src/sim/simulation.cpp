@@ -322,12 +322,6 @@ void Simulation::bookkeeping() {
   const Eigen::Isometry3d X = robot_->root_pose();
   if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw) || !std::isfinite(X.translation().z()))
     throw RunError("the simulation state is not finite at t = " + format_double(time_s_) + " s (physics blew up)");
-  if (X.linear()(2, 2) < std::cos(config_.outcome.tip_angle_rad))
-    throw RunError("the robot tipped over at t = " + format_double(time_s_) + " s (x " + format_double(p.x) + ", y " +
-                   format_double(p.y) + ")");
-  if (!world_->bounds().contains_xy(p.x, p.y))
-    throw RunError("the robot left the world at t = " + format_double(time_s_) + " s (x " + format_double(p.x) + ", y " +
-                   format_double(p.y) + ")");
   if (!trajectory_.empty()) {
     const Pose2& q = trajectory_.back().X_WR;
     distance_m_ += std::hypot(p.x - q.x, p.y - q.y);
@@ -349,7 +343,14 @@ void Simulation::bookkeeping() {
   }
   if (goal_ && std::hypot(p.x - goal_->xy_W.x, p.y - goal_->xy_W.y) <= goal_->radius_m) reached_goal_ = true;
 
-  if (reached_goal_) end_ = EndReason::kGoal;
+  // the guards end the run where they find the robot, which the trajectory's last sample then shows
+  const bool tipped = X.linear()(2, 2) < std::cos(config_.outcome.tip_angle_rad);
+  const bool outside = !world_->bounds().contains_xy(p.x, p.y);
+  if (tipped || outside) trajectory_.push_back(TrajectorySample{time_s_, p, forward_speed_mps(), turn_rate_radps()});
+
+  if (tipped) end_ = EndReason::kTippedOver;
+  else if (outside) end_ = EndReason::kLeftWorld;
+  else if (reached_goal_) end_ = EndReason::kGoal;
   else if (stop_when_stalled_ && stalled_) end_ = EndReason::kStalled;
   else if (source_ == Source::kJoystick && joystick_->finished()) end_ = EndReason::kSourceFinished;
   else if (time_s_ >= duration_s_ - 1e-9) end_ = EndReason::kDuration;
@@ -370,6 +371,26 @@ nlohmann::json Simulation::perception_json() const {
   return j;
 }
 
+const char* end_reason_name(EndReason r) {
+  switch (r) {
+    case EndReason::kRunning: return "running";
+    case EndReason::kGoal: return "goal";
+    case EndReason::kDuration: return "duration";
+    case EndReason::kStalled: return "stalled";
+    case EndReason::kSourceFinished: return "source_finished";
+    case EndReason::kLeftWorld: return "left_world";
+    case EndReason::kTippedOver: return "tipped_over";
+  }
+  return "running";
+}
+
+std::string Simulation::end_message() const {
+  if (end_ != EndReason::kLeftWorld && end_ != EndReason::kTippedOver) return "";
+  const Pose2 p = pose();
+  return std::string(end_ == EndReason::kLeftWorld ? "the robot left the world" : "the robot tipped over") + " at t = " +
+         format_double(time_s_) + " s (x " + format_double(p.x) + ", y " + format_double(p.y) + ")";
+}
+
 EndReason Simulation::run() {
   while (end_ == EndReason::kRunning) step();
   return end_;
@@ -384,6 +405,7 @@ Outcome Simulation::outcome() const {
   o.duration_s = time_s_;
   o.collisions = collisions_;
   o.min_clearance_m = min_clearance_m_ > 1e299 ? config_.sensors.laser.max_range_m : min_clearance_m_;
+  o.end = end_;
   return o;
 }
 

@@ -13,8 +13,8 @@
 ///     6. actuate   (v, ω) → the drive's target, ramped and turned into wheel motors at every physics tick
 ///     7. physics   N fixed steps of dt (World::step: stepSimulation(dt, 0)); no wall clock anywhere
 ///
-/// Then the numeric guards (finite state, not tipped, inside the world) and the outcome bookkeeping
-/// (path length, contacts, clearance, stall, goal).
+/// Then the outcome bookkeeping (path length, contacts, clearance, stall, goal) and the guards: a
+/// non-finite state throws; a robot tipped over or outside the world's bounds ends the run.
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -48,6 +48,12 @@ struct TrajectorySample {
   double omega_radps = 0.0;  ///< ground-truth turn rate
 };
 
+/// Why a run ended. kLeftWorld and kTippedOver end it where the guard found the robot: outside the
+/// world's bounds (World::bounds()), or tilted beyond outcome.tip_angle_rad.
+enum class EndReason { kRunning, kGoal, kDuration, kStalled, kSourceFinished, kLeftWorld, kTippedOver };
+/// outcome.json's `end`: "running", "goal", "duration", "stalled", "source_finished", "left_world", "tipped_over".
+const char* end_reason_name(EndReason r);
+
 /// outcome.json.
 struct Outcome {
   bool reached_goal = false;
@@ -57,6 +63,7 @@ struct Outcome {
   double duration_s = 0.0;
   int collisions = 0;        ///< contacts begun between the robot and anything but the floor
   double min_clearance_m = 0.0;  ///< smallest gap between the robot's footprint and a laser hit
+  EndReason end = EndReason::kRunning;  ///< why the run ended (kRunning while it runs)
 };
 
 /// A goal disc in the world (unit: m).
@@ -74,9 +81,6 @@ struct StepPhaseTimes {
   double seconds[kCount] = {};  ///< per phase, summed over the timed steps (unit: s)
   std::uint64_t steps = 0;      ///< timed steps
 };
-
-/// Why a run ended.
-enum class EndReason { kRunning, kGoal, kDuration, kStalled, kSourceFinished };
 
 class Simulation {
  public:
@@ -114,13 +118,18 @@ class Simulation {
   void set_duration(double seconds) { duration_s_ = seconds; }
 
   // --- running ------------------------------------------------------------------------------------
-  /// One control period (see the file comment). Throws RunError when a numeric guard trips.
+  /// One control period (see the file comment). Throws RunError when the state is not finite (the
+  /// physics blew up); a robot that tipped over or left the world ends the run instead (end_reason()),
+  /// and the trajectory then ends with one more sample: the pose where the guard found it.
   void step();
   /// Takes every sensor reading and behavior vector now, without stepping (fuselab scan).
   void sense_now();
   /// Steps until the run ends (goal, duration, stall when asked, or the joystick source finished).
   EndReason run();
   EndReason end_reason() const { return end_; }
+  /// For a run that ended kLeftWorld or kTippedOver: "the robot left the world at t = T s (x X, y Y)"
+  /// or "the robot tipped over at …"; "" for any other end.
+  std::string end_message() const;
   /// Times every phase of step() with a steady clock from now on (on) or stops (off); resets the sums.
   void enable_phase_timer(bool on);
   /// The phase sums since enable_phase_timer(true).

@@ -10,7 +10,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -251,7 +253,7 @@ TEST(BadInputTable, HasAtLeastFortyCasesWithUniqueNames) {
 }
 
 
-// --- runs that fail: the numeric guards of Simulation::bookkeeping end the run with exit 1 ------------
+// --- the guards of Simulation::bookkeeping: leaving the world ends a run (exit 0), tipping fails it ---
 
 /// Reads the number after `key` ("x 1.25" → 1.25) in a guard's message; NaN when absent.
 double number_after(const std::string& text, const std::string& key) {
@@ -263,6 +265,8 @@ double number_after(const std::string& text, const std::string& key) {
 struct GuardRun {
   Result r;
   std::vector<std::string> out_files;  ///< what the run left in its --out folder
+  nlohmann::json outcome;              ///< its outcome.json (null when none)
+  std::vector<std::vector<double>> trajectory;  ///< its trajectory.csv rows (t, x, y, yaw, v, omega)
 };
 
 GuardRun run_guarded(std::vector<std::string> args) {
@@ -275,6 +279,16 @@ GuardRun run_guarded(std::vector<std::string> args) {
   GuardRun g;
   g.r = run_fuselab(args, cwd, capture);
   if (fs::exists(cwd / "out")) g.out_files = listing(cwd / "out");
+  if (fs::exists(cwd / "out/outcome.json")) g.outcome = nlohmann::json::parse(slurp(cwd / "out/outcome.json"));
+  std::istringstream csv(slurp(cwd / "out/trajectory.csv"));
+  std::string line;
+  std::getline(csv, line);  // the header
+  while (std::getline(csv, line)) {
+    std::vector<double> row;
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
+    g.trajectory.push_back(row);
+  }
   return g;
 }
 
@@ -284,36 +298,96 @@ void expect_one_failure_line(const Result& r, const std::string& what) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
+const std::vector<std::string> kDriveOutputs = {"outcome.json", "trajectory.csv", "trajectory.json"};
+
 // good_small.sdf's only model is a 1 x 1 m box at (3, 0), so the world's bounds (its models' box grown
 // by 5 m) end at y = 0.5 + 5 = 5.5 m. Driving north at 1 m/s from the origin with the drive's 0.3 m/s²
 // ramp takes at least 3.33 s + (5.5 - 1.67 m) / 1 m/s = 7.17 s; the guard runs once per 0.1 s tick,
-// in which the robot moves at most 0.1 m.
+// in which the robot moves at most 0.1 m. The run ends there, an outcome like any other: exit 0.
 TEST(NumericGuards, RobotLeavingTheWorldEndsTheRunWhereItLeft) {
   const GuardRun g = run_guarded({"drive", "@bad/good_small.sdf", "--start", "0,0,90", "--cmd", "1,0", "--duration", "30"});
-  expect_one_failure_line(g.r, "the robot left the world");
-  const double t = number_after(g.r.err, "t = "), y = number_after(g.r.err, "y ");
+  EXPECT_EQ(g.r.exit_code, 0) << g.r.err;
+  EXPECT_EQ(g.r.err, "");
+  EXPECT_EQ(g.out_files, kDriveOutputs);
+  ASSERT_TRUE(g.outcome.is_object());
+  EXPECT_EQ(g.outcome["end"], "left_world");
+  const double t = g.outcome["duration_s"].get<double>(), y = g.outcome["final"]["y_m"].get<double>();
   EXPECT_GE(y, 5.5);
   EXPECT_LE(y, 5.5 + 0.1 + 1e-9);
   EXPECT_GE(t, 7.17 - 0.1);
   EXPECT_LE(t, 8.0);
-  EXPECT_TRUE(g.out_files.empty()) << "a failed run left " << g.out_files.size() << " files";
+  ASSERT_FALSE(g.trajectory.empty());
+  EXPECT_EQ(g.trajectory.back()[0], t);
+  EXPECT_EQ(g.trajectory.back()[2], y);
+}
+
+// tests/data/worlds/open_wall.sdf: one 6 m wall through the origin at 45°, so the bounds are
+// |x|, |y| <= (3 + 0.1) cos 45° + 5 = 7.1920310216782974 m. From (1, -1) facing south-east, away from
+// the wall, avoid + wander sees nothing within 2 m and free space ahead: the controller drives straight
+// at v_fwd = 0.3 m/s (1 s of the 0.3 m/s² ramp costs 0.5 s) and crosses x = 7.192 after
+// (7.192 - 1) * sqrt(2) / 0.3 + 0.5 = 29.69 s, long before the 60 s.
+TEST(NumericGuards, AWanderingRobotThatLeavesAnOpenWorldEndsThereWithItsOutputs) {
+  const double bound = 3.1 * std::cos(M_PI / 4) + 5.0;
+  const GuardRun g = run_guarded({"drive", FUSELAB_TEST_DATA_DIR "/worlds/open_wall.sdf", "--start", "1,-1,-45", "--weights",
+                                  "avoid=1,wander=1", "--duration", "60"});
+  EXPECT_EQ(g.r.exit_code, 0) << g.r.err;
+  EXPECT_EQ(g.out_files, kDriveOutputs);
+  ASSERT_TRUE(g.outcome.is_object());
+  EXPECT_EQ(g.outcome["end"], "left_world");
+  EXPECT_FALSE(g.outcome["stalled"].get<bool>());
+  const double t = g.outcome["duration_s"].get<double>();
+  EXPECT_NEAR(t, (bound - 1.0) * std::sqrt(2.0) / 0.3 + 0.5, 0.3);
+  ASSERT_GE(g.trajectory.size(), 2u);
+  auto outside = [&](const std::vector<double>& row) { return std::abs(row[1]) > bound || std::abs(row[2]) > bound; };
+  // the last row is where the guard found the robot: outside, by at most one tick at 0.3 m/s
+  const std::vector<double>& last = g.trajectory.back();
+  EXPECT_TRUE(outside(last)) << last[1] << ", " << last[2];
+  EXPECT_LE(std::max(std::abs(last[1]), std::abs(last[2])), bound + 0.03 + 1e-6);
+  EXPECT_EQ(last[0], t);
+  EXPECT_EQ(last[1], g.outcome["final"]["x_m"].get<double>());
+  EXPECT_EQ(last[2], g.outcome["final"]["y_m"].get<double>());
+  for (std::size_t i = 0; i + 1 < g.trajectory.size(); ++i) {
+    EXPECT_FALSE(outside(g.trajectory[i])) << "row " << i;
+    EXPECT_NEAR(g.trajectory[i][0], 0.1 * static_cast<double>(i), 1e-9);
+  }
+}
+
+// The same drive for 20 s ends at its duration, inside the world: a normal end as well.
+TEST(NumericGuards, TheEndOfTheDurationIsANormalEnd) {
+  const GuardRun g = run_guarded({"drive", FUSELAB_TEST_DATA_DIR "/worlds/open_wall.sdf", "--start", "1,-1,-45", "--weights",
+                                  "avoid=1,wander=1", "--duration", "20"});
+  EXPECT_EQ(g.r.exit_code, 0) << g.r.err;
+  EXPECT_EQ(g.out_files, kDriveOutputs);
+  ASSERT_TRUE(g.outcome.is_object());
+  EXPECT_EQ(g.outcome["end"], "duration");
+  EXPECT_NEAR(g.outcome["duration_s"].get<double>(), 20.0, 1e-9);
+  EXPECT_EQ(g.trajectory.size(), 200u);
 }
 
 // ramp10.sdf: a 10° ramp whose top face meets the ground at x = 1.013 m. With the tip guard at 5° the
-// run ends when the robot climbs onto it; at 20° the same 12 s drive climbs it and succeeds.
-TEST(NumericGuards, RobotTiltedPastTheTipAngleEndsTheRunAtTheRamp) {
+// run fails when the robot climbs onto it, with its outputs written up to that moment; at 20° the
+// same 12 s drive climbs it and succeeds.
+TEST(NumericGuards, RobotTiltedPastTheTipAngleFailsTheRunAtTheRampWithItsOutputs) {
   const GuardRun g = run_guarded({"drive", "@bad/ramp10.sdf", "--start", "0,0,0", "--cmd", "0.3,0", "--duration", "12",
                                   "--robot-config", "@bad/config_tip5.yaml"});
   expect_one_failure_line(g.r, "the robot tipped over");
   const double x = number_after(g.r.err, "(x ");
   EXPECT_GE(x, 1.013 - 0.3) << g.r.err;  // the robot frame is at the axle: the wheels reach the ramp first
   EXPECT_LE(x, 1.013 + 0.6) << g.r.err;
-  EXPECT_TRUE(g.out_files.empty());
+  EXPECT_EQ(g.out_files, kDriveOutputs);
+  ASSERT_TRUE(g.outcome.is_object());
+  EXPECT_EQ(g.outcome["end"], "tipped_over");
+  EXPECT_EQ(g.outcome["final"]["x_m"].get<double>(), x);
+  EXPECT_LT(g.outcome["duration_s"].get<double>(), 12.0);
+  ASSERT_FALSE(g.trajectory.empty());
+  EXPECT_EQ(g.trajectory.back()[1], x);
+  EXPECT_EQ(g.trajectory.back()[0], g.outcome["duration_s"].get<double>());
 
   const GuardRun ok = run_guarded({"drive", "@bad/ramp10.sdf", "--start", "0,0,0", "--cmd", "0.3,0", "--duration", "12",
                                    "--robot-config", "@bad/config_tip20.yaml"});
   EXPECT_EQ(ok.r.exit_code, 0) << ok.r.err;
-  EXPECT_EQ(ok.out_files, (std::vector<std::string>{"outcome.json", "trajectory.csv", "trajectory.json"}));
+  EXPECT_EQ(ok.out_files, kDriveOutputs);
+  EXPECT_EQ(ok.outcome["end"], "duration");
 }
 
 // The NaN/Inf guard (physics blew up) cannot be reached through valid inputs: every loader rejects
