@@ -1,6 +1,7 @@
 #include "app/paper_report.h"
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -45,7 +46,50 @@ bool strictly_decreasing(const std::vector<double>& v) {
   return true;
 }
 
+// `path` relative to `dir` when it lies inside it ("" when it does not), symbolic links resolved.
+std::string inside(const std::filesystem::path& path, const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  if (dir.empty()) return "";
+  std::error_code ec1, ec2;
+  const fs::path p = fs::weakly_canonical(path, ec1), d = fs::weakly_canonical(dir, ec2);
+  const fs::path rel = (ec1 ? path.lexically_normal() : p).lexically_relative(ec2 ? dir.lexically_normal() : d);
+  if (rel.empty() || rel.is_absolute() || *rel.begin() == "..") return "";
+  return rel.generic_string();
+}
+
+// The experiment file of each experiment of a manifest, from its provenance: every experiment lists
+// its files in the same order (the experiment, its world, ...), so the one before its world's first
+// entry after the previous experiment's is its experiment file ("" when that cannot be told).
+std::vector<std::string> experiment_files(const nlohmann::json& man) {
+  std::vector<std::string> out;
+  const nlohmann::json& inputs = man["provenance"].value("inputs", nlohmann::json::array());
+  std::size_t at = 0;
+  for (const auto& d : man["experiments"]) {
+    std::string file;
+    for (std::size_t i = at + 1; i < inputs.size(); ++i)
+      if (inputs[i] == d["world"] && inputs[i - 1].is_string()) {
+        file = inputs[i - 1].get<std::string>();
+        at = i + 1;
+        break;
+      }
+    out.push_back(file);
+  }
+  return out;
+}
+
 }  // namespace
+
+std::string report_path(const std::string& path, const std::string& experiment_file) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  if (p.is_relative()) return p.lexically_normal().generic_string();
+  if (const std::string r = inside(p, data_dir()); !r.empty()) return r;
+  if (!experiment_file.empty()) {
+    const fs::path dir = fs::path(experiment_file).parent_path();
+    if (const std::string r = inside(p, dir); !r.empty()) return r;
+  }
+  return p.filename().string();
+}
 
 nlohmann::json world_layout(const std::string& world_path) {
   nlohmann::json l = nlohmann::json::object();
@@ -190,11 +234,13 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
        "potential-field vector; learners infer the weights (reference behavior fixed at 1) that make the fused vector "
        "point where the teacher steered; the learned controller then drives alone from the validation starts.\n\n";
   r += "## What was run\n\n";
-  for (const auto& d : man["experiments"]) {
+  const std::vector<std::string> exp_files = experiment_files(man);
+  for (std::size_t k = 0; k < man["experiments"].size(); ++k) {
+    const nlohmann::json& d = man["experiments"][k];
     r += "- **" + d["name"].get<std::string>() + "**: behaviors " + d["behaviors"].dump() + ", demonstrations " +
          d["demos"].dump() + " × " + std::to_string(d["repetitions"].get<int>()) + " repetitions (different teacher seeds), "
          "methods " + d["methods"].dump() + ", validation starts " + d["starts"].dump() + "; world `" +
-         d["world"].get<std::string>() + "`.\n";
+         report_path(d["world"].get<std::string>(), exp_files[k]) + "`.\n";
   }
   r += "\nProvenance: FuseLab " + man["provenance"]["fuselab_version"].get<std::string>() + ", commit " +
        man["provenance"]["commit"].get<std::string>() + ", inputs hash " + man["provenance"]["inputs_hash"].get<std::string>() +

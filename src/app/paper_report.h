@@ -7,6 +7,12 @@
 
 namespace fuselab::app {
 
+/// `path` as report.md names it, never as an absolute path of the machine that ran: relative to the
+/// data folder (the source tree, or share/fuselab when installed; core/files.h data_dir()) when it is
+/// inside it, else relative to the folder of `experiment_file` (when given) when inside that, else
+/// its file name alone. A relative path is kept (normalised).
+std::string report_path(const std::string& path, const std::string& experiment_file);
+
 /// The layout a generated world carries in its `fuselab-layout` comment (corridor widths, the gap).
 nlohmann::json world_layout(const std::string& world_path);
 

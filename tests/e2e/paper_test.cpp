@@ -99,6 +99,16 @@ TEST_F(Paper, WritesEveryOutput) {
   EXPECT_GE(recordings, 5);
 }
 
+// report.md names each scenario's world by its path in the repository, never by where this checkout
+// happens to be (the run's folder is a temporary one, so the run cannot be in the report either).
+TEST_F(Paper, TheReportNamesTheWorldsWithoutTheCheckoutsPath) {
+  const std::string report = slurp(out() / "report.md");
+  EXPECT_EQ(report.find(kSource), std::string::npos) << report;
+  EXPECT_EQ(report.find(tmp_->path().string()), std::string::npos);
+  for (const char* w : {"scenario1", "scenario2", "scenario3"})
+    EXPECT_NE(report.find("; world `worlds/" + std::string(w) + ".sdf`.\n"), std::string::npos) << w << "\n" << report;
+}
+
 TEST_F(Paper, Table1OrderForTheDefaultMethod) {
   const nlohmann::json t = table1();
   const std::string m = t.at("default_method").get<std::string>();
