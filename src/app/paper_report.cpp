@@ -40,12 +40,6 @@ double mean(const nlohmann::json& a) {
   return n ? s / n : std::nan("");
 }
 
-bool strictly_decreasing(const std::vector<double>& v) {
-  for (std::size_t i = 1; i < v.size(); ++i)
-    if (!(v[i - 1] > v[i])) return false;
-  return true;
-}
-
 // `path` relative to `dir` when it lies inside it ("" when it does not), symbolic links resolved.
 std::string inside(const std::filesystem::path& path, const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
@@ -78,6 +72,33 @@ std::vector<std::string> experiment_files(const nlohmann::json& man) {
 }
 
 }  // namespace
+
+std::string order_sentence(const std::vector<std::string>& names, const std::vector<double>& means) {
+  // compared as printed, so that the signs agree with the numbers beside them
+  std::vector<double> shown;
+  for (double m : means) shown.push_back(std::round(m * 100.0) / 100.0);
+  std::string list, equal_groups;
+  bool decreasing = true, all_equal = names.size() > 1;
+  std::size_t group = 0;  // the first demonstration of the current run of equal means
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) {
+      const double a = shown[i - 1], b = shown[i];
+      list += a > b ? " > " : a == b ? " = " : a < b ? " < " : " ? ";
+      decreasing = decreasing && a > b;
+      all_equal = all_equal && a == b;
+      if (a != b) group = i;
+    }
+    list += names[i] + " " + fmt(means[i], 2);
+    const bool group_ends = i + 1 == names.size() || !(shown[i] == shown[i + 1]);
+    if (group_ends && i > group) {
+      std::string members;
+      for (std::size_t k = group; k <= i; ++k) members += (k == group ? "" : k == i ? " and " : ", ") + names[k];
+      equal_groups += members + " equal, ";
+    }
+  }
+  if (all_equal) return list + ": equal, the paper's order does NOT hold";
+  return list + ": " + equal_groups + "the paper's order " + (decreasing ? "holds" : "does NOT hold");
+}
 
 std::string report_path(const std::string& path, const std::string& experiment_file) {
   namespace fs = std::filesystem;
@@ -265,14 +286,8 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
     const nlohmann::json w = s.weights();
     for (const auto& m : s.methods) {
       std::vector<double> means;
-      std::string list;
-      for (const auto& d : s.demos) {
-        means.push_back(mean(w[m][d]));
-        list += (list.empty() ? "" : " > ") + d + " " + fmt(means.back(), 2);
-      }
-      const bool order = strictly_decreasing(means);
-      r += "- " + s.name + ", " + m + ": mean " + s.behaviors[1] + " weight " + list + " — the paper's order (" +
-           std::string(order ? "holds" : "does NOT hold") + ").\n";
+      for (const auto& d : s.demos) means.push_back(mean(w[m][d]));
+      r += "- " + s.name + ", " + m + ": mean " + s.behaviors[1] + " weight " + order_sentence(s.demos, means) + ".\n";
     }
   }
   r += "\nThe paper's exact values depend on its geometry, laser resolution and human teacher; what must carry over is "

@@ -13,6 +13,14 @@ namespace fuselab::app {
 /// its file name alone. A relative path is kept (normalised).
 std::string report_path(const std::string& path, const std::string& experiment_file);
 
+/// report.md's sentence on the paper's order of the mean weights (demonstrations in the experiment's
+/// order, which the paper's weights decrease along), means compared as printed (2 decimals):
+///   "narrow 31.44 > medium 13.74 > wide 3.16: the paper's order holds"
+///   "narrow 5.00 > medium 3.00 = wide 3.00: medium and wide equal, the paper's order does NOT hold"
+///   "narrow 1000.00 = medium 1000.00 = wide 1000.00: equal, the paper's order does NOT hold"
+/// ("<" where a mean rises, "?" beside a mean that is not a number).
+std::string order_sentence(const std::vector<std::string>& names, const std::vector<double>& means);
+
 /// The layout a generated world carries in its `fuselab-layout` comment (corridor widths, the gap).
 nlohmann::json world_layout(const std::string& world_path);
 

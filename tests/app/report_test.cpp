@@ -1,6 +1,6 @@
 // report.md as `fuselab merge` writes it from shard folders made here by hand (a manifest and unit
-// files, docs/formats.md): the world named without the machine's absolute path, and a validation
-// that left the world listed as a failure.
+// files, docs/formats.md): the order sentence where mean weights are equal, the world named without
+// the machine's absolute path, and a validation that left the world listed as a failure.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -79,6 +79,22 @@ class Report : public ::testing::Test {
   Result result_;
   std::string report_, validation_;
 };
+
+TEST_F(Report, EqualMeansAreEqualAndBreakThePaperOrder) {
+  ASSERT_EQ(result_.exit_code, 0) << result_.err;
+  EXPECT_NE(report_.find("- corridors, paper: mean wander weight narrow 1000.00 = medium 1000.00 = wide 1000.00: equal, "
+                         "the paper's order does NOT hold.\n"),
+            std::string::npos)
+      << report_;
+  EXPECT_NE(report_.find("- gap, paper: mean attract weight a 5.00 > b 3.00 = c 3.00: b and c equal, the paper's order "
+                         "does NOT hold.\n"),
+            std::string::npos)
+      << report_;
+  EXPECT_NE(report_.find("- order, paper: mean wander weight x 4.00 > y 2.00 > z 1.00: the paper's order holds.\n"),
+            std::string::npos)
+      << report_;
+  EXPECT_EQ(report_.find(" > medium 1000.00"), std::string::npos);
+}
 
 TEST_F(Report, WorldsAreNamedWithoutTheMachinesAbsolutePaths) {
   ASSERT_EQ(result_.exit_code, 0) << result_.err;
