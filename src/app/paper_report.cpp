@@ -254,6 +254,10 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
        "simulated Pioneer 3-DX (Bullet physics, ray-cast SICK laser, sonar ring) while every behavior predicts its "
        "potential-field vector; learners infer the weights (reference behavior fixed at 1) that make the fused vector "
        "point where the teacher steered; the learned controller then drives alone from the validation starts.\n\n";
+  r += std::string(paper ? "The paper reproduced here" : "The method comes from") +
+       ": Adam Olenderski, Monica Nicolescu, Sushil Louis, \"Robot learning by demonstration using forward models of "
+       "schema-based behaviors\", Proceedings of the 2nd International Conference on Informatics in Control, Automation "
+       "and Robotics (ICINCO 2005), SciTePress, 2005.\n\n";
   r += "## What was run\n\n";
   const std::vector<std::string> exp_files = experiment_files(man);
   for (std::size_t k = 0; k < man["experiments"].size(); ++k) {

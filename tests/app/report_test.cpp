@@ -1,6 +1,6 @@
 // report.md as `fuselab merge` writes it from shard folders made here by hand (a manifest and unit
 // files, docs/formats.md): the order sentence where mean weights are equal, the world named without
-// the machine's absolute path, and a validation that left the world listed as a failure.
+// the machine's absolute path, a validation that left the world listed as a failure, and the paper.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -112,6 +112,15 @@ TEST_F(Report, AValidationThatLeftTheWorldIsAListedFailure) {
             std::string::npos)
       << report_;
   EXPECT_NE(report_.find("| gap | paper (default) | 0 % of 1 | 0/1, 95 % CI"), std::string::npos) << report_;
+}
+
+TEST_F(Report, NamesThePaperWithItsAuthors) {
+  ASSERT_EQ(result_.exit_code, 0) << result_.err;
+  EXPECT_NE(report_.find("Adam Olenderski, Monica Nicolescu, Sushil Louis, \"Robot learning by demonstration using "
+                         "forward models of schema-based behaviors\", Proceedings of the 2nd International Conference on "
+                         "Informatics in Control, Automation and Robotics (ICINCO 2005), SciTePress"),
+            std::string::npos)
+      << report_;
 }
 
 }  // namespace

@@ -109,6 +109,16 @@ TEST_F(Paper, TheReportNamesTheWorldsWithoutTheCheckoutsPath) {
     EXPECT_NE(report.find("; world `worlds/" + std::string(w) + ".sdf`.\n"), std::string::npos) << w << "\n" << report;
 }
 
+TEST_F(Paper, TheReportNamesThePaperWithItsAuthors) {
+  const std::string report = slurp(out() / "report.md");
+  EXPECT_NE(report.find("The paper reproduced here: Adam Olenderski, Monica Nicolescu, Sushil Louis, \"Robot learning by "
+                        "demonstration using forward models of schema-based behaviors\", Proceedings of the 2nd "
+                        "International Conference on Informatics in Control, Automation and Robotics (ICINCO 2005), "
+                        "SciTePress, 2005.\n"),
+            std::string::npos)
+      << report;
+}
+
 TEST_F(Paper, Table1OrderForTheDefaultMethod) {
   const nlohmann::json t = table1();
   const std::string m = t.at("default_method").get<std::string>();
