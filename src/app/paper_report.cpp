@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -41,13 +42,77 @@ double mean(const nlohmann::json& a) {
   return n ? s / n : std::nan("");
 }
 
-bool strictly_decreasing(const std::vector<double>& v) {
-  for (std::size_t i = 1; i < v.size(); ++i)
-    if (!(v[i - 1] > v[i])) return false;
-  return true;
+// `path` relative to `dir` when it lies inside it ("" when it does not), symbolic links resolved.
+std::string inside(const std::filesystem::path& path, const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  if (dir.empty()) return "";
+  std::error_code ec1, ec2;
+  const fs::path p = fs::weakly_canonical(path, ec1), d = fs::weakly_canonical(dir, ec2);
+  const fs::path rel = (ec1 ? path.lexically_normal() : p).lexically_relative(ec2 ? dir.lexically_normal() : d);
+  if (rel.empty() || rel.is_absolute() || *rel.begin() == "..") return "";
+  return rel.generic_string();
+}
+
+// The experiment file of each experiment of a manifest, from its provenance: every experiment lists
+// its files in the same order (the experiment, its world, ...), so the one before its world's first
+// entry after the previous experiment's is its experiment file ("" when that cannot be told).
+std::vector<std::string> experiment_files(const nlohmann::json& man) {
+  std::vector<std::string> out;
+  const nlohmann::json& inputs = man["provenance"].value("inputs", nlohmann::json::array());
+  std::size_t at = 0;
+  for (const auto& d : man["experiments"]) {
+    std::string file;
+    for (std::size_t i = at + 1; i < inputs.size(); ++i)
+      if (inputs[i] == d["world"] && inputs[i - 1].is_string()) {
+        file = inputs[i - 1].get<std::string>();
+        at = i + 1;
+        break;
+      }
+    out.push_back(file);
+  }
+  return out;
 }
 
 }  // namespace
+
+std::string order_sentence(const std::vector<std::string>& names, const std::vector<double>& means) {
+  // compared as printed, so that the signs agree with the numbers beside them
+  std::vector<double> shown;
+  for (double m : means) shown.push_back(std::round(m * 100.0) / 100.0);
+  std::string list, equal_groups;
+  bool decreasing = true, all_equal = names.size() > 1;
+  std::size_t group = 0;  // the first demonstration of the current run of equal means
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) {
+      const double a = shown[i - 1], b = shown[i];
+      list += a > b ? " > " : a == b ? " = " : a < b ? " < " : " ? ";
+      decreasing = decreasing && a > b;
+      all_equal = all_equal && a == b;
+      if (a != b) group = i;
+    }
+    list += names[i] + " " + fmt(means[i], 2);
+    const bool group_ends = i + 1 == names.size() || !(shown[i] == shown[i + 1]);
+    if (group_ends && i > group) {
+      std::string members;
+      for (std::size_t k = group; k <= i; ++k) members += (k == group ? "" : k == i ? " and " : ", ") + names[k];
+      equal_groups += members + " equal, ";
+    }
+  }
+  if (all_equal) return list + ": equal, the paper's order does NOT hold";
+  return list + ": " + equal_groups + "the paper's order " + (decreasing ? "holds" : "does NOT hold");
+}
+
+std::string report_path(const std::string& path, const std::string& experiment_file) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  if (p.is_relative()) return p.lexically_normal().generic_string();
+  if (const std::string r = inside(p, data_dir()); !r.empty()) return r;
+  if (!experiment_file.empty()) {
+    const fs::path dir = fs::path(experiment_file).parent_path();
+    if (const std::string r = inside(p, dir); !r.empty()) return r;
+  }
+  return p.filename().string();
+}
 
 nlohmann::json world_layout(const std::string& world_path) {
   nlohmann::json l = nlohmann::json::object();
@@ -191,12 +256,18 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
        "simulated Pioneer 3-DX (Bullet physics, ray-cast SICK laser, sonar ring) while every behavior predicts its "
        "potential-field vector; learners infer the weights (reference behavior fixed at 1) that make the fused vector "
        "point where the teacher steered; the learned controller then drives alone from the validation starts.\n\n";
+  r += std::string(paper ? "The paper reproduced here" : "The method comes from") +
+       ": Adam Olenderski, Monica Nicolescu, Sushil Louis, \"Robot learning by demonstration using forward models of "
+       "schema-based behaviors\", Proceedings of the 2nd International Conference on Informatics in Control, Automation "
+       "and Robotics (ICINCO 2005), SciTePress, 2005.\n\n";
   r += "## What was run\n\n";
-  for (const auto& d : man["experiments"]) {
+  const std::vector<std::string> exp_files = experiment_files(man);
+  for (std::size_t k = 0; k < man["experiments"].size(); ++k) {
+    const nlohmann::json& d = man["experiments"][k];
     r += "- **" + d["name"].get<std::string>() + "**: behaviors " + d["behaviors"].dump() + ", demonstrations " +
          d["demos"].dump() + " × " + std::to_string(d["repetitions"].get<int>()) + " repetitions (different teacher seeds), "
          "methods " + d["methods"].dump() + ", validation starts " + d["starts"].dump() + "; world `" +
-         d["world"].get<std::string>() + "`.\n";
+         report_path(d["world"].get<std::string>(), exp_files[k]) + "`.\n";
   }
   r += "\nProvenance: FuseLab " + man["provenance"]["fuselab_version"].get<std::string>() + ", commit " +
        man["provenance"]["commit"].get<std::string>() + ", inputs hash " + man["provenance"]["inputs_hash"].get<std::string>() +
@@ -247,14 +318,8 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
     const nlohmann::json w = s.weights();
     for (const auto& m : s.methods) {
       std::vector<double> means;
-      std::string list;
-      for (const auto& d : s.demos) {
-        means.push_back(mean(w[m][d]));
-        list += (list.empty() ? "" : " > ") + d + " " + fmt(means.back(), 2);
-      }
-      const bool order = strictly_decreasing(means);
-      r += "- " + s.name + ", " + m + ": mean " + s.behaviors[1] + " weight " + list + " — the paper's order (" +
-           std::string(order ? "holds" : "does NOT hold") + ").\n";
+      for (const auto& d : s.demos) means.push_back(mean(w[m][d]));
+      r += "- " + s.name + ", " + m + ": mean " + s.behaviors[1] + " weight " + order_sentence(s.demos, means) + ".\n";
     }
   }
   r += "\nThe paper's exact values depend on its geometry, laser resolution and human teacher; what must carry over is "
