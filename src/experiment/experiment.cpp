@@ -151,6 +151,7 @@ Experiment load_experiment(const std::string& path) {
   e.seed = seed;
   m.get("repetitions", e.repetitions, 1, 1000);
   if (YAML::Node b = m.node("behaviors")) {
+    e.behaviors_line = yaml_line(b);
     if (!b.IsSequence() || b.size() < 2) throw m.error("behaviors", "expected a list of at least two behavior names, the reference first");
     std::set<std::string> seen;
     for (const auto& n : b) {

@@ -84,6 +84,7 @@ struct Experiment {
   std::uint64_t seed = 1;
   int repetitions = 3;
   std::vector<std::string> behaviors;
+  int behaviors_line = 0;  ///< the line of `behaviors` in the file
   YAML::Node behavior_config;  ///< map name → settings (may be null)
   LearnerConfig learning;
   std::vector<std::string> methods{"paper", "median", "lsq"};

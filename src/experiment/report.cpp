@@ -102,8 +102,9 @@ nlohmann::json SuccessCount::to_json() const {
 
 std::string SuccessCount::text() const {
   const auto [lo, hi] = wilson_interval(successes, rows);
-  auto pc = [](double x) { return std::to_string(static_cast<int>(std::lround(100.0 * x))); };
-  return std::to_string(successes) + "/" + std::to_string(rows) + ", 95 % CI " + pc(lo) + "–" + pc(hi) + " %";
+  // whole percents rounded outwards, so that the printed interval contains the interval
+  const int l = static_cast<int>(std::floor(100.0 * lo + 1e-9)), h = static_cast<int>(std::ceil(100.0 * hi - 1e-9));
+  return std::to_string(successes) + "/" + std::to_string(rows) + ", 95 % CI " + std::to_string(l) + "–" + std::to_string(h) + " %";
 }
 
 SuccessCount ExperimentSummary::success_count(const std::string& method) const {

@@ -6,6 +6,7 @@
 #include <limits>
 #include <optional>
 
+#include "behaviors/attract.h"
 #include "behaviors/behavior_factory.h"
 #include "core/error.h"
 #include "core/files.h"
@@ -42,6 +43,21 @@ LoadedExperiment load_experiment_inputs(const std::string& path, const std::stri
   const std::string urdf = robot_override.empty() ? resolve_data_path(x.robot_config.urdf).string() : robot_override;
   x.robot = load_urdf(urdf);
   x.files.push_back(urdf);
+  // attract needs its goal: a fiducial (of one of its goal ids, when it names them) in every world
+  if (std::find(x.experiment.behaviors.begin(), x.experiment.behaviors.end(), "attract") != x.experiment.behaviors.end()) {
+    const YAML::Node bc = x.experiment.behavior_config;
+    const AttractConfig ac = AttractConfig::from_yaml(bc && bc.IsMap() && bc["attract"] ? bc["attract"] : YAML::Node(), path);
+    for (const std::string& wp : {x.experiment.world, x.experiment.validation_world}) {
+      const WorldDesc& w = wp == x.experiment.world ? x.world : x.validation_world;
+      const bool has_goal = std::any_of(w.models.begin(), w.models.end(), [&](const ModelDesc& m) {
+        return m.fiducial_id && (ac.goal_ids.empty() || std::count(ac.goal_ids.begin(), ac.goal_ids.end(), *m.fiducial_id) > 0);
+      });
+      if (!has_goal)
+        throw InputError(path, x.experiment.behaviors_line,
+                         "behaviors: attract needs a goal, and the world " + wp + " has no fiducial" +
+                             (ac.goal_ids.empty() ? "" : " with one of attract's goal_ids"));
+    }
+  }
   // a start or waypoint outside the world is an error of the experiment
   const Aabb b = x.world.bounds(0.0);
   for (const auto& d : x.experiment.demonstrations) {

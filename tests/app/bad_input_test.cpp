@@ -182,6 +182,8 @@ const std::vector<BadCase>& cases() {
        "@bad/exp_generalization_too_narrow.yaml:51: generalization.widths_m: the robot (0.381 m across) does not fit a 0.45 m corridor"},
       {"exp_generalization_demo_missing", {"run", "@bad/exp_generalization_demo_missing.yaml", "--out", "out"},
        "@bad/exp_generalization_demo_missing.yaml:51: generalization.demonstrated_width_m: demonstration 'medium' has no width"},
+      {"exp_scenario3_no_goal", {"run", "@bad/exp_scenario3_no_goal.yaml", "--out", "out"},
+       "@bad/exp_scenario3_no_goal.yaml:7: behaviors: attract needs a goal, and the world"},
       {"cli_calibrate_seeds_zero", {"calibrate", "--seeds", "0"}, "--seeds"},
       {"cli_calibrate_width_word", {"calibrate", "--corridors", "0.9,wide"}, "--corridors"},
       {"cli_calibrate_headroom_below_one", {"calibrate", "--headroom", "0.5"}, "--headroom"},
