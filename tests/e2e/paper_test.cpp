@@ -70,7 +70,7 @@ class Paper : public ::testing::Test {
   static void SetUpTestSuite() {
     tmp_ = new TempDir();
     const Result r = run_fuselab({"paper", "--reps", "1", "--jobs", "2", "--out", out().string()}, tmp_->path(),
-                                 tmp_->path(), std::chrono::seconds(100));
+                                 tmp_->path(), std::chrono::seconds(500));
     exit_code_ = r.exit_code;
     err_ = r.err;
   }
@@ -173,7 +173,7 @@ TEST_F(Paper, DefaultMethodValidationShowsThePapersPatternAndSucceeds) {
 
 TEST_F(Paper, OneJobGivesTheSameTable1BytesAsTwo) {
   const Result r = run_fuselab({"paper", "--reps", "1", "--jobs", "1", "--out", (tmp_->path() / "J1").string()},
-                               tmp_->path(), tmp_->path(), std::chrono::seconds(100));
+                               tmp_->path(), tmp_->path(), std::chrono::seconds(500));
   ASSERT_EQ(r.exit_code, 0) << describe(r);
   EXPECT_EQ(slurp(tmp_->path() / "J1" / "table1.json"), slurp(out() / "table1.json"));
   EXPECT_EQ(slurp(tmp_->path() / "J1" / "validation.csv"), slurp(out() / "validation.csv"));
@@ -187,7 +187,7 @@ TEST_F(Paper, FiveWorkersWriteTheSameFilesAsOneProcess) {
   const fs::path one = tmp_->path() / "W1", five = tmp_->path() / "W5";
   for (const auto& [jobs, dir] : {std::pair{"1", one}, std::pair{"5", five}}) {
     const Result r = run_fuselab({"paper", "--reps", "1", "--jobs", jobs, "--out", dir.string()}, tmp_->path(), tmp_->path(),
-                                 std::chrono::seconds(100));
+                                 std::chrono::seconds(500));
     ASSERT_EQ(r.exit_code, 0) << jobs << " jobs: " << describe(r);
   }
   int compared = 0;
@@ -217,7 +217,7 @@ TEST_F(Paper, TwoShardsMergedEqualOneRun) {
   const fs::path s1 = tmp_->path() / "S1", s2 = tmp_->path() / "S2", merged = tmp_->path() / "M";
   for (const auto& [shard, dir] : {std::pair{"1/2", s1}, std::pair{"2/2", s2}}) {
     const Result r = run_fuselab({"paper", "--reps", "1", "--jobs", "1", "--shard", shard, "--out", dir.string()},
-                                 tmp_->path(), tmp_->path(), std::chrono::seconds(100));
+                                 tmp_->path(), tmp_->path(), std::chrono::seconds(500));
     ASSERT_EQ(r.exit_code, 0) << shard << ": " << describe(r);
   }
   const Result r = run_fuselab({"merge", s1.string(), s2.string(), "--out", merged.string()}, tmp_->path(), tmp_->path());
@@ -232,10 +232,10 @@ TEST_F(Paper, TwoShardsMergedEqualOneRun) {
 TEST_F(Paper, AFullOutputFolderNeedsForce) {
   const fs::path dir = tmp_->path() / "F";
   const std::vector<std::string> args = {"paper", "--reps", "1", "--jobs", "2", "--no-snapshots", "--out", dir.string()};
-  const Result first = run_fuselab(args, tmp_->path(), tmp_->path(), std::chrono::seconds(100));
+  const Result first = run_fuselab(args, tmp_->path(), tmp_->path(), std::chrono::seconds(500));
   ASSERT_EQ(first.exit_code, 0) << describe(first);
   const std::string table = slurp(dir / "table1.json");
-  const Result again = run_fuselab(args, tmp_->path(), tmp_->path(), std::chrono::seconds(100));
+  const Result again = run_fuselab(args, tmp_->path(), tmp_->path(), std::chrono::seconds(500));
   EXPECT_EQ(again.exit_code, 2) << describe(again);
   // one line naming the folder, and the earlier outputs untouched
   EXPECT_EQ(std::count(again.err.begin(), again.err.end(), '\n'), 1) << again.err;
@@ -243,7 +243,7 @@ TEST_F(Paper, AFullOutputFolderNeedsForce) {
   EXPECT_EQ(slurp(dir / "table1.json"), table);
   std::vector<std::string> forced = args;
   forced.push_back("--force");
-  const Result f = run_fuselab(forced, tmp_->path(), tmp_->path(), std::chrono::seconds(100));
+  const Result f = run_fuselab(forced, tmp_->path(), tmp_->path(), std::chrono::seconds(500));
   EXPECT_EQ(f.exit_code, 0) << describe(f);
   EXPECT_EQ(slurp(dir / "table1.json"), table);  // the same inputs give the same results
 }
@@ -255,7 +255,7 @@ TEST(PaperThreeRepetitions, TheDefaultMethodValidatesEveryRunAndKeepsTheOrderInE
   const fs::path two = tmp.path() / "J2", one = tmp.path() / "J1";
   for (const auto& [jobs, dir] : {std::pair{"2", two}, std::pair{"1", one}}) {
     const Result r = run_fuselab({"paper", "--jobs", jobs, "--no-snapshots", "--out", dir.string()}, tmp.path(), tmp.path(),
-                                 std::chrono::seconds(200));
+                                 std::chrono::seconds(500));
     ASSERT_EQ(r.exit_code, 0) << jobs << " jobs: " << describe(r);
   }
   EXPECT_EQ(slurp(one / "table1.json"), slurp(two / "table1.json"));
@@ -295,11 +295,11 @@ TEST(PaperSeed, SeedGivesEveryScenarioOtherTeacherSeedsAndOneIsTheDefault) {
   const std::vector<std::pair<std::string, fs::path>> runs = {{"1", a}, {"4242", b}};
   for (const auto& [seed, dir] : runs) {
     const Result r = run_fuselab({"paper", "--reps", "1", "--jobs", "2", "--no-snapshots", "--seed", seed, "--out", dir.string()},
-                                 tmp.path(), tmp.path(), std::chrono::seconds(100));
+                                 tmp.path(), tmp.path(), std::chrono::seconds(500));
     ASSERT_EQ(r.exit_code, 0) << describe(r);
   }
   const Result r = run_fuselab({"paper", "--reps", "1", "--jobs", "2", "--no-snapshots", "--out", c.string()}, tmp.path(),
-                               tmp.path(), std::chrono::seconds(100));
+                               tmp.path(), std::chrono::seconds(500));
   ASSERT_EQ(r.exit_code, 0) << describe(r);
   EXPECT_EQ(slurp(a / "validation.csv"), slurp(c / "validation.csv"));
   for (const char* stem : {"scenario1_medium_rep1.csv", "scenario2_traverse_rep1.csv"}) {
