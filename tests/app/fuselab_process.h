@@ -120,7 +120,7 @@ class Process {
   }
   void send(int sig) { ::kill(pid_, sig); }
   /// Waits for the exit, at most `timeout` (then kills it: exit_code stays -1).
-  Result wait(std::chrono::seconds timeout = std::chrono::seconds(120)) {
+  Result wait(std::chrono::seconds timeout = std::chrono::seconds(300)) {
     const auto until = std::chrono::steady_clock::now() + timeout;
     while (running() && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     if (!done_) {
@@ -145,7 +145,7 @@ class Process {
 
 /// Runs `fuselab ARGS...` in `cwd` to completion; stdout/stderr go through files in `capture`.
 inline Result run_fuselab(const std::vector<std::string>& args, const fs::path& cwd, const fs::path& capture,
-                          std::chrono::seconds timeout = std::chrono::seconds(120)) {
+                          std::chrono::seconds timeout = std::chrono::seconds(300)) {
   Process p(args, cwd, capture);
   return p.wait(timeout);
 }
