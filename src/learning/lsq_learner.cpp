@@ -13,7 +13,6 @@
 namespace fuselab {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 using Problem = AngleProblem;
 
