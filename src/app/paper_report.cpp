@@ -292,7 +292,7 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
        " % as far along the teacher's path as the teacher did, without a collision (docs/learning.md). Per repetition: the "
        "learned weights, and the starts that succeeded.\n\n";
   for (const auto& s : sums) {
-    r += "| " + s.name + " | repetitions |\n|---|---|\n";
+    r += "| " + s.name + ": demonstration (method) | per repetition: learned weights: starts reproduced |\n|---|---|\n";
     for (const auto& d : s.demos) {
       std::string cells;
       for (const auto& u : s.units) {
