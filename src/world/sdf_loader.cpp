@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/format.h"
+#include "world/world_check.h"
 #include "world/world_prefetch.h"
 
 namespace fuselab {
@@ -177,17 +178,21 @@ int line_of(sdf::ElementPtr e, std::initializer_list<const char*> path) {
   return line;
 }
 
+// The values are converted here and checked by check_world_desc (world_check.h) once the whole world is
+// converted; the conversion notes the line of every value it checks, so that the check's error names
+// the line of the element that holds it. What only the SDF text can get wrong (unsupported elements,
+// fiducial attributes, mesh URIs that resolve to no file) is refused here.
 struct Context {
   std::string file;
   fs::path base_dir;
   std::string text;
+  std::map<DescPlace, int>* lines = nullptr;
   InputError error(int line, const std::string& msg) const { return InputError(file, line, msg); }
+  void note(DescPlace at, DescPlace::Field field, int line) const {
+    at.field = field;
+    (*lines)[at] = line;
+  }
 };
-
-void check_positive(const Context& ctx, double v, int line, const std::string& what) {
-  if (!std::isfinite(v) || v <= 0.0)
-    throw ctx.error(line, what + " must be a positive finite number, got " + format_double(v));
-}
 
 /// The name of the shape element inside <geometry> ("box", "heightmap", …).
 std::string shape_name(const sdf::ElementPtr& geometry) {
@@ -197,29 +202,31 @@ std::string shape_name(const sdf::ElementPtr& geometry) {
   return "";
 }
 
-Geometry convert_geometry(const Context& ctx, const sdf::Geometry& g, const std::string& owner, int owner_line) {
+Geometry convert_geometry(const Context& ctx, const sdf::Geometry& g, const std::string& owner, int owner_line,
+                          const DescPlace& at) {
+  using F = DescPlace::Field;
   const sdf::ElementPtr ge = g.Element();
   Geometry out;
+  ctx.note(at, F::kGeometry, line_of(ge, {shape_name(ge).c_str()}));
   switch (g.Type()) {
     case sdf::GeometryType::BOX: {
       out.type = GeometryType::kBox;
       const auto s = g.BoxShape()->Size();
       out.box_size = {s.X(), s.Y(), s.Z()};
-      const int line = line_of(ge, {"box", "size"});
-      for (int i = 0; i < 3; ++i) check_positive(ctx, out.box_size[i], line, owner + ": box size");
+      ctx.note(at, F::kBoxSize, line_of(ge, {"box", "size"}));
       break;
     }
     case sdf::GeometryType::CYLINDER:
       out.type = GeometryType::kCylinder;
       out.radius = g.CylinderShape()->Radius();
       out.length = g.CylinderShape()->Length();
-      check_positive(ctx, out.radius, line_of(ge, {"cylinder", "radius"}), owner + ": cylinder radius");
-      check_positive(ctx, out.length, line_of(ge, {"cylinder", "length"}), owner + ": cylinder length");
+      ctx.note(at, F::kCylinderRadius, line_of(ge, {"cylinder", "radius"}));
+      ctx.note(at, F::kCylinderLength, line_of(ge, {"cylinder", "length"}));
       break;
     case sdf::GeometryType::SPHERE:
       out.type = GeometryType::kSphere;
       out.radius = g.SphereShape()->Radius();
-      check_positive(ctx, out.radius, line_of(ge, {"sphere", "radius"}), owner + ": sphere radius");
+      ctx.note(at, F::kSphereRadius, line_of(ge, {"sphere", "radius"}));
       break;
     case sdf::GeometryType::PLANE: {
       out.type = GeometryType::kPlane;
@@ -227,10 +234,11 @@ Geometry convert_geometry(const Context& ctx, const sdf::Geometry& g, const std:
       const auto s = g.PlaneShape()->Size();
       out.plane_normal = {n.X(), n.Y(), n.Z()};
       out.plane_size = {s.X(), s.Y()};
-      const int line = line_of(ge, {"plane", "normal"});
-      if (!out.plane_normal.allFinite() || out.plane_normal.norm() < 1e-9)
-        throw ctx.error(line, owner + ": plane normal must be a non-zero finite vector");
-      out.plane_normal.normalize();
+      ctx.note(at, F::kPlaneNormal, line_of(ge, {"plane", "normal"}));
+      ctx.note(at, F::kPlaneSize, line_of(ge, {"plane", "size"}));
+      // A unit normal; one that cannot be made one is left as it is, for the check to refuse.
+      const double norm = out.plane_normal.allFinite() ? out.plane_normal.norm() : 0.0;
+      if (std::isfinite(norm) && norm >= 1e-9) out.plane_normal.normalize();
       break;
     }
     case sdf::GeometryType::MESH: {
@@ -239,7 +247,8 @@ Geometry convert_geometry(const Context& ctx, const sdf::Geometry& g, const std:
       const int line = line_of(ge, {"mesh", "uri"});
       const auto sc = m->Scale();
       out.mesh_scale = {sc.X(), sc.Y(), sc.Z()};
-      for (int i = 0; i < 3; ++i) check_positive(ctx, out.mesh_scale[i], line_of(ge, {"mesh", "scale"}), owner + ": mesh scale");
+      ctx.note(at, F::kMeshScale, line_of(ge, {"mesh", "scale"}));
+      ctx.note(at, F::kMeshPath, line);
       if (m->Uri().empty()) throw ctx.error(line, owner + ": mesh has no <uri>");
       std::vector<std::string> tried;
       out.mesh_path = resolve_uri(m->Uri(), ctx.base_dir, &tried);
@@ -286,7 +295,8 @@ int fiducial_line(const std::string& text, int from_line) {
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(hit), '\n'));
 }
 
-std::optional<int> read_fiducial(const Context& ctx, const sdf::ElementPtr& model_el, const std::string& model_name) {
+std::optional<int> read_fiducial(const Context& ctx, const sdf::ElementPtr& model_el, const std::string& model_name,
+                                 const DescPlace& at) {
   std::optional<int> id;
   int search_from = line_of(model_el);
   for (auto c = model_el->GetFirstElement(); c; c = c->GetNextElement()) {
@@ -299,14 +309,17 @@ std::optional<int> read_fiducial(const Context& ctx, const sdf::ElementPtr& mode
     long long v = 0;
     const std::string s = p->GetAsString();
     if (!parse_int(s, v)) throw ctx.error(line, "model '" + model_name + "': fiducial id '" + s + "' is not an integer");
-    if (v < 0 || v > 63)
+    // 0..63 is check_world_desc's; an id beyond an int cannot even be held
+    if (v < -1000000 || v > 1000000)
       throw ctx.error(line, "model '" + model_name + "': fiducial id " + s + " is outside 0..63");
+    ctx.note(at, DescPlace::Field::kFiducialId, line);
     id = static_cast<int>(v);
   }
   return id;
 }
 
-CollisionDesc convert_collision(const Context& ctx, const sdf::Collision& c, const std::string& owner) {
+CollisionDesc convert_collision(const Context& ctx, const sdf::Collision& c, const std::string& owner, const DescPlace& at) {
+  using F = DescPlace::Field;
   CollisionDesc out;
   out.name = c.Name();
   const std::string who = owner + " collision '" + c.Name() + "'";
@@ -314,19 +327,19 @@ CollisionDesc convert_collision(const Context& ctx, const sdf::Collision& c, con
   const sdf::Errors errs = c.SemanticPose().Resolve(X);
   if (!errs.empty()) throw ctx.error(line_of(c.Element()), who + ": " + errs.front().Message());
   out.X_LC = to_iso(X);
-  out.geometry = convert_geometry(ctx, *c.Geom(), who, line_of(c.Element()));
+  ctx.note(at, F::kPose, line_of(c.Element(), {"pose"}));
+  out.geometry = convert_geometry(ctx, *c.Geom(), who, line_of(c.Element()), at);
   int line = line_of(c.Element());
   out.laser_retro = child_double(c.Element(), {"laser_retro"}, 0.0, &line);
-  if (!std::isfinite(out.laser_retro) || out.laser_retro < 0.0)
-    throw ctx.error(line, who + ": laser_retro must be a finite number >= 0, got " + format_double(out.laser_retro));
+  ctx.note(at, F::kLaserRetro, line);
   line = line_of(c.Element());
   out.friction = child_double(c.Element(), {"surface", "friction", "ode", "mu"}, out.friction, &line);
-  if (!std::isfinite(out.friction) || out.friction < 0.0)
-    throw ctx.error(line, who + ": friction mu must be a finite number >= 0, got " + format_double(out.friction));
+  ctx.note(at, F::kFriction, line);
   return out;
 }
 
-VisualDesc convert_visual(const Context& ctx, const sdf::Visual& v, const std::string& owner) {
+VisualDesc convert_visual(const Context& ctx, const sdf::Visual& v, const std::string& owner, const DescPlace& at) {
+  using F = DescPlace::Field;
   VisualDesc out;
   out.name = v.Name();
   const std::string who = owner + " visual '" + v.Name() + "'";
@@ -334,46 +347,50 @@ VisualDesc convert_visual(const Context& ctx, const sdf::Visual& v, const std::s
   const sdf::Errors errs = v.SemanticPose().Resolve(X);
   if (!errs.empty()) throw ctx.error(line_of(v.Element()), who + ": " + errs.front().Message());
   out.X_LV = to_iso(X);
-  out.geometry = convert_geometry(ctx, *v.Geom(), who, line_of(v.Element()));
+  ctx.note(at, F::kPose, line_of(v.Element(), {"pose"}));
+  out.geometry = convert_geometry(ctx, *v.Geom(), who, line_of(v.Element()), at);
+  ctx.note(at, F::kColor, line_of(v.Element()));
   if (const sdf::Material* m = v.Material()) {
     const auto d = m->Diffuse();
     out.color = {d.R(), d.G(), d.B(), d.A()};
-    for (float k : out.color)
-      if (!std::isfinite(k) || k < 0.0f || k > 1.0f)
-        throw ctx.error(line_of(m->Element(), {"diffuse"}), who + ": diffuse colour components must be in [0, 1]");
+    ctx.note(at, F::kColor, line_of(m->Element(), {"diffuse"}));
   }
   return out;
 }
 
-LinkDesc convert_link(const Context& ctx, const sdf::Link& l, const std::string& model_name, bool is_static) {
+LinkDesc convert_link(const Context& ctx, const sdf::Link& l, const std::string& model_name, bool is_static, int mi, int li) {
+  using F = DescPlace::Field;
+  using P = DescPlace::Part;
   LinkDesc out;
   out.name = l.Name();
   const std::string who = "model '" + model_name + "' link '" + l.Name() + "'";
+  const DescPlace at{P::kLink, mi, li, -1, F::kPose};
   ignition::math::Pose3d X;
   const sdf::Errors errs = l.SemanticPose().Resolve(X);
   if (!errs.empty()) throw ctx.error(line_of(l.Element()), who + ": " + errs.front().Message());
   out.X_ML = to_iso(X);
+  ctx.note(at, F::kPose, line_of(l.Element(), {"pose"}));
   if (!is_static) {
     const auto& inertial = l.Inertial();
     const auto& mm = inertial.MassMatrix();
     out.mass_kg = mm.Mass();
-    const int mass_line = line_of(l.Element(), {"inertial", "mass"});
-    if (!std::isfinite(out.mass_kg) || out.mass_kg <= 0.0)
-      throw ctx.error(mass_line, who + ": a non-static model needs mass > 0, got " + format_double(out.mass_kg) + " kg");
+    ctx.note(at, F::kMass, line_of(l.Element(), {"inertial", "mass"}));
     // Principal moments and the rotation of the principal axes into the inertial frame.
     const auto moments = mm.PrincipalMoments();
     const auto axes = mm.PrincipalAxesOffset();
     out.inertia_diag = {moments.X(), moments.Y(), moments.Z()};
-    if (!out.inertia_diag.allFinite() || out.inertia_diag.minCoeff() < 0.0)
-      throw ctx.error(line_of(l.Element(), {"inertial", "inertia"}), who + ": inertia must be finite and positive semi-definite");
+    ctx.note(at, F::kInertia, line_of(l.Element(), {"inertial", "inertia"}));
     out.X_LI = to_iso(inertial.Pose()) * to_iso(ignition::math::Pose3d(ignition::math::Vector3d::Zero, axes));
+    ctx.note(at, F::kInertialPose, line_of(l.Element(), {"inertial", "pose"}));
   }
-  for (uint64_t i = 0; i < l.CollisionCount(); ++i) out.collisions.push_back(convert_collision(ctx, *l.CollisionByIndex(i), who));
-  for (uint64_t i = 0; i < l.VisualCount(); ++i) out.visuals.push_back(convert_visual(ctx, *l.VisualByIndex(i), who));
+  for (uint64_t i = 0; i < l.CollisionCount(); ++i)
+    out.collisions.push_back(convert_collision(ctx, *l.CollisionByIndex(i), who, DescPlace{P::kCollision, mi, li, static_cast<int>(i)}));
+  for (uint64_t i = 0; i < l.VisualCount(); ++i)
+    out.visuals.push_back(convert_visual(ctx, *l.VisualByIndex(i), who, DescPlace{P::kVisual, mi, li, static_cast<int>(i)}));
   return out;
 }
 
-ModelDesc convert_model(const Context& ctx, const sdf::Model& m) {
+ModelDesc convert_model(const Context& ctx, const sdf::Model& m, int mi) {
   ModelDesc out;
   out.name = m.Name();
   out.is_static = m.Static();
@@ -385,8 +402,11 @@ ModelDesc convert_model(const Context& ctx, const sdf::Model& m) {
   const sdf::Errors errs = m.SemanticPose().Resolve(X);
   if (!errs.empty()) throw ctx.error(out.source_line, who + ": " + errs.front().Message());
   out.X_WM = to_iso(X);
-  out.fiducial_id = read_fiducial(ctx, m.Element(), m.Name());
-  for (uint64_t i = 0; i < m.LinkCount(); ++i) out.links.push_back(convert_link(ctx, *m.LinkByIndex(i), m.Name(), out.is_static));
+  const DescPlace at{DescPlace::Part::kModel, mi, -1, -1, DescPlace::Field::kPose};
+  ctx.note(at, DescPlace::Field::kPose, line_of(m.Element(), {"pose"}));
+  out.fiducial_id = read_fiducial(ctx, m.Element(), m.Name(), at);
+  for (uint64_t i = 0; i < m.LinkCount(); ++i)
+    out.links.push_back(convert_link(ctx, *m.LinkByIndex(i), m.Name(), out.is_static, mi, static_cast<int>(i)));
   return out;
 }
 
@@ -469,17 +489,14 @@ WorldDesc parse_sdf_world(const std::string& sdf_text, const std::string& file) 
   WorldDesc out;
   out.name = w->Name();
   out.file = file;
-  for (uint64_t i = 0; i < w->ModelCount(); ++i) out.models.push_back(convert_model(ctx, *w->ModelByIndex(i)));
-  // Two models with one fiducial id would make detections ambiguous.
-  std::map<int, const ModelDesc*> seen;
-  for (const auto& m : out.models) {
-    if (!m.fiducial_id) continue;
-    auto [it, fresh] = seen.emplace(*m.fiducial_id, &m);
-    if (!fresh)
-      throw InputError(file, fiducial_line(sdf_text, m.source_line),
-                       "fiducial id " + std::to_string(*m.fiducial_id) + " of model '" + m.name +
-                           "' is already used by model '" + it->second->name + "'");
-  }
+  std::map<DescPlace, int> lines;
+  ctx.lines = &lines;
+  for (uint64_t i = 0; i < w->ModelCount(); ++i) out.models.push_back(convert_model(ctx, *w->ModelByIndex(i), static_cast<int>(i)));
+  check_world_desc(out, [&](const DescPlace& at) {
+    const auto it = lines.find(at);
+    if (it != lines.end()) return it->second;
+    return at.model >= 0 ? out.models[static_cast<std::size_t>(at.model)].source_line : 0;
+  });
   return out;
 }
 

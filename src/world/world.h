@@ -78,6 +78,8 @@ struct WorldBody {
 
 class World {
  public:
+  /// `desc` must satisfy check_world_desc (world_check.h): the loader and the codec check every desc
+  /// they build; one built by hand is the caller's to check.
   explicit World(const WorldDesc& desc, const WorldConfig& config = {});
   ~World();
   World(const World&) = delete;

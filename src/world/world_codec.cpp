@@ -1,5 +1,7 @@
 #include "world/world_codec.h"
 
+#include "world/world_check.h"
+
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
@@ -188,6 +190,7 @@ WorldDesc decode_world(const std::string& bytes) {
     }
   }
   r.finish();
+  check_world_desc(world);  // bytes from elsewhere are outside data like any file
   return world;
 }
 

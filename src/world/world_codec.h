@@ -12,7 +12,8 @@ namespace fuselab {
 std::string encode_world(const WorldDesc& w);
 
 /// The WorldDesc that encode_world wrote. Throws std::runtime_error when `bytes` are cut short,
-/// have bytes left over, or hold a value no WorldDesc has (an unknown geometry type).
+/// have bytes left over, or hold a value no WorldDesc has (an unknown geometry type), and InputError
+/// when the world they hold fails check_world_desc (world_check.h).
 WorldDesc decode_world(const std::string& bytes);
 
 /// Appends `s` with its length in front: how encode_world writes a string, for framing its output
