@@ -85,7 +85,10 @@ const SurfaceInfo& World::surface(const btCollisionObject* object, int child_ind
 }
 
 World::World(const WorldDesc& desc, const WorldConfig& config) : desc_(desc), config_(config) {
-  collision_config_ = std::make_unique<btDefaultCollisionConfiguration>();
+  btDefaultCollisionConstructionInfo pools;
+  pools.m_defaultMaxPersistentManifoldPoolSize = config_.collision_pool_size;
+  pools.m_defaultMaxCollisionAlgorithmPoolSize = config_.collision_pool_size;
+  collision_config_ = std::make_unique<btDefaultCollisionConfiguration>(pools);
   dispatcher_ = std::make_unique<btCollisionDispatcher>(collision_config_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   if (config_.solver == WorldConfig::Solver::kDantzig) {
