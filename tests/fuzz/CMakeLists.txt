@@ -23,3 +23,6 @@ target_link_libraries(fuzz_recording PRIVATE fuselab_learning)
 # The CLI parsers live in the app: compile its common.cpp into the harness (nothing is moved).
 fuselab_fuzzer(cli ${PROJECT_SOURCE_DIR}/src/app/common.cpp)
 target_link_libraries(fuzz_cli PRIVATE fuselab_all CLI11::CLI11)
+# WorldDesc straight from the bytes: check_world_desc, then World, steps and ray casts (no libsdformat).
+fuselab_fuzzer(world_desc)
+target_link_libraries(fuzz_world_desc PRIVATE fuselab_sensors)
