@@ -22,6 +22,7 @@
 #include "app/commands.h"
 #include "app/common.h"
 #include "behaviors/behavior_factory.h"
+#include "core/bench_verdict.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/format.h"
@@ -478,7 +479,8 @@ void print_table(const nlohmann::json& j) {
 }  // namespace
 
 void register_bench(CLI::App& app, Action& action) {
-  CLI::App* c = app.add_subcommand("bench", "performance figures beside their plain-Bullet baselines (docs/performance.md)");
+  CLI::App* c = app.add_subcommand("bench", "performance figures beside their plain-Bullet baselines (docs/performance.md); exits 1 after printing them "
+                                     "when the run's repetitions, or the camera-on and camera-off runs, ended in different states");
   static bool json = false, scaling = false;
   static int reps = 5;
   static double duration = 40.0;
@@ -692,6 +694,12 @@ void register_bench(CLI::App& app, Action& action) {
       j["provenance"] = provenance(in.files, ro.seed, command_line());
       if (json) std::cout << j.dump(2) << "\n";
       else print_table(j);
+      // The figures first, then the verdict: timings of runs that disagree measured a broken build.
+      if (const std::vector<BrokenFigure> broken = broken_figures(j); !broken.empty()) {
+        std::cout.flush();
+        std::cerr << "fuselab: " << bench_verdict_line(broken) << "\n";
+        return 1;
+      }
       return 0;
     };
   });
