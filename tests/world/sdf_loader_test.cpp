@@ -218,6 +218,17 @@ std::vector<BadCase> bad_cases() {
                           "          <geometry><sphere><radius>0.1</radius></sphere></geometry>\n"
                           "        </collision>\n      </link>\n    </model>\n"),
                "<laser_retr>", "unknown element <laser_retr> in <collision>"});
+  // A pose beyond check_world_desc's 1e4 m (accepted before it); a normal whose length overflows, which
+  // libsdformat normalises to zero.
+  v.push_back({"far_pose",
+               world_with("    <model name=\"p\">\n      <static>true</static>\n      <pose>20000 0 0 0 0 0</pose>\n"
+                          "      <link name=\"l\">\n        <collision name=\"c\">\n"
+                          "          <geometry><sphere><radius>0.1</radius></sphere></geometry>\n"
+                          "        </collision>\n      </link>\n    </model>\n"),
+               "<pose>", "model 'p': pose must lie within 10000 m of the origin, got 20000"});
+  v.push_back({"plane_normal_overflows",
+               world_with(static_geometry("<plane>\n<normal>1e300 1e300 0</normal><size>10 10</size></plane>")), "<normal>",
+               "plane normal must be a non-zero finite vector"});
   v.push_back({"no_geometry",
                world_with("    <model name=\"r\">\n      <static>true</static>\n      <link name=\"l\">\n        <collision name=\"c\">\n"
                           "        </collision>\n      </link>\n    </model>\n"),
