@@ -65,6 +65,11 @@ struct WorldConfig {
   /// list is not favoured (in a fixed order a straight drive yawed 2.5° in 5 s).
   bool randomize_solver_order = true;
   bool two_friction_directions = true;  ///< both tangent directions per contact
+  /// Elements in each of Bullet's pools of contact manifolds and collision algorithms (its default,
+  /// 4096, costs about 4 MB of zeroed memory per World). Past a pool's end Bullet allocates from the
+  /// heap, so the size changes where the memory comes from, not a result; the world_desc fuzz
+  /// harness, which builds a World per input, uses a small one.
+  int collision_pool_size = 4096;
 };
 
 /// One body built from the description.
@@ -78,6 +83,8 @@ struct WorldBody {
 
 class World {
  public:
+  /// `desc` must satisfy check_world_desc (world_check.h): the loader and the codec check every desc
+  /// they build; one built by hand is the caller's to check.
   explicit World(const WorldDesc& desc, const WorldConfig& config = {});
   ~World();
   World(const World&) = delete;
