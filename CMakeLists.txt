@@ -21,7 +21,7 @@ option(FUSELAB_FUZZ "Build the libFuzzer harnesses (clang only)" OFF)
 
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
-# Bullet: float build, through pkg-config (TOOLCHAIN.md traps 1 and 2). Never define BT_USE_DOUBLE_PRECISION.
+# Bullet: float build, through pkg-config (docs/toolchain.md, traps 1 and 2). Never define BT_USE_DOUBLE_PRECISION.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -79,7 +79,7 @@ target_compile_definitions(fuselab_core PRIVATE
   FUSELAB_INSTALL_DATA_DIR="${FUSELAB_INSTALL_DATA_DIR}"
   FUSELAB_VERSION="${PROJECT_VERSION}")
 fuselab_module(world fuselab_core PkgConfig::BULLET)
-# sdformat is private to the world module: its headers are slow (TOOLCHAIN.md trap 10) and force -std=c++17.
+# sdformat is private to the world module: its headers are slow (docs/toolchain.md, trap 10) and force -std=c++17.
 target_link_libraries(fuselab_world PRIVATE sdformat12::sdformat12 assimp::assimp)
 fuselab_module(robot fuselab_world)
 target_link_libraries(fuselab_robot PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2)

@@ -144,7 +144,7 @@ BENCHMARK(BM_LaserScan)
     ->ArgsProduct({{0}, {0, 1}, {361, 721}})
     ->Unit(benchmark::kMicrosecond);
 
-// One ring cycle: 16 transducers × rays_per_cone rays, the Pioneer's ring poses (ROBOT.md).
+// One ring cycle: 16 transducers × rays_per_cone rays, the Pioneer's ring poses (docs/robot.md).
 void BM_SonarCycle(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));
   SonarConfig c;

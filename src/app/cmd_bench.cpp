@@ -1,4 +1,4 @@
-// fuselab bench [--json] [--reps N] [--duration S] [--scaling]: the performance figures of issue 8, each
+// fuselab bench [--json] [--reps N] [--duration S] [--scaling]: the performance figures of docs/performance.md, each
 // beside its baseline measured in the same process (docs/performance.md). Timings are wall-clock
 // medians over repetitions; nothing here feeds back into a simulation.
 #include <BulletDynamics/MLCPSolvers/btDantzigSolver.h>

@@ -1,7 +1,7 @@
 #pragma once
 /// \file `avoid`: laser obstacle avoidance (paper §5.1). Every reading with d < horizon (2 m) gives a
 /// vector at bearing + 180° of magnitude gain·(horizon/d − 1); the behavior's vector is their sum.
-/// Readings at exactly the horizon count as free (DESIGN.md).
+/// Readings at exactly the horizon count as free (docs/architecture.md).
 #include <string>
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
 /// \file The command mapping (fused vector f → (v, ω)) and its inverse ((v, ω) → the angle θ of the
-/// vector that would have produced it), exactly as DESIGN.md writes them. One object holds the
+/// vector that would have produced it), exactly as docs/architecture.md writes them. One object holds the
 /// constants, so that the controller and the learner read commands the same way.
 ///
 ///   θ = atan2(f_y, f_x);  |f| < ε: stop (v = 0, ω = 0)

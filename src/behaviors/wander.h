@@ -1,7 +1,7 @@
 #pragma once
 /// \file `wander`: attraction to unoccupied space (paper §5.1). Every laser reading in the front
 /// 180° (|bearing| ≤ 90°) with d ≥ horizon (2 m) gives a vector of magnitude 1 at its bearing; the
-/// behavior's vector is their sum. Readings at exactly the horizon count as free (DESIGN.md).
+/// behavior's vector is their sum. Readings at exactly the horizon count as free (docs/architecture.md).
 #include <string>
 
 #include <yaml-cpp/yaml.h>

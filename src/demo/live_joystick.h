@@ -5,7 +5,7 @@
 /// returns the latest stick. Pacing the step loop in real time is the caller's job. Axis mapping:
 /// axis_lin from axis 1 (forward is negative on Linux: inverted), axis_ang from axis 0 (left stick)
 /// or 3 (right stick of most gamepads), inverted too so that stick left = turn left (counter-
-/// clockwise positive, DESIGN.md); a deadzone around the centre, rescaled so the output is continuous.
+/// clockwise positive, docs/architecture.md); a deadzone around the centre, rescaled so the output is continuous.
 #include <cstdint>
 #include <string>
 

@@ -1,7 +1,7 @@
 #pragma once
-/// \file The teleop mapping, stick → command: v = axis_lin · v_max, ω = axis_ang · ω_max (DESIGN.md).
+/// \file The teleop mapping, stick → command: v = axis_lin · v_max, ω = axis_ang · ω_max (docs/architecture.md).
 ///
-/// Defaults are the Pioneer 3-DX's spec-sheet top speeds, 1.2 m/s and 300 °/s (ROBOT.md): a stick at
+/// Defaults are the Pioneer 3-DX's spec-sheet top speeds, 1.2 m/s and 300 °/s (docs/robot.md): a stick at
 /// full deflection asks the robot for everything it can do, as ARIA's joystick drive does, so a
 /// recorded joystick.csv means the same thing on every setup. A careful person indoors uses a
 /// fraction of that range; so does the scripted teacher (cruise 0.4 m/s ≈ axis 0.33, turns up to

@@ -17,7 +17,7 @@
 
 namespace fuselab {
 
-/// Outcomes (DESIGN.md): traversed / refused for corridor starts, reached_goal / stopped for goal starts;
+/// Outcomes (docs/experiments.md): traversed / refused for corridor starts, reached_goal / stopped for goal starts;
 /// via starts: via_<region> (the first named region the robot was in, then the goal), reached_goal
 /// (the goal without any named region), stopped (no goal).
 enum class Judge { kCorridor, kGoal, kVia };

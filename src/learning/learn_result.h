@@ -1,6 +1,6 @@
 #pragma once
 /// \file What a learner reports: weights (the reference's is 1), their spread, how many records it
-/// used and why it dropped the others; the `learn --json` shape of DESIGN.md; and learn(), which runs
+/// used and why it dropped the others; the `learn --json` shape of docs/formats.md; and learn(), which runs
 /// one method.
 #include <array>
 #include <cstddef>

@@ -1,5 +1,5 @@
 #pragma once
-/// \file Recordings: one CSV row per control tick, DESIGN.md's exact header
+/// \file Recordings: one CSV row per control tick, docs/formats.md's exact header
 /// `t_s,x_m,y_m,yaw_rad,cmd_v_mps,cmd_omega_radps,cmd_angle_rad,meas_v_mps,meas_omega_radps,` then
 /// `B_x,B_y` for every behavior B in order, then any extra columns. Numbers in shortest round-trip
 /// form (core/format.h), `cmd_angle_rad` empty where the inverse cannot tell. The writer appends to one

@@ -2,7 +2,7 @@
 
 // libOSMesa is loaded with dlopen when the first Renderer is made (it maps libLLVM, ~40 MB touched at
 // load), so a run that never renders never maps it. Every GL function, GL 1.x included, comes through
-// OSMesaGetProcAddress; nothing here links against a GL symbol (TOOLCHAIN.md trap 8).
+// OSMesaGetProcAddress; nothing here links against a GL symbol (docs/toolchain.md, trap 8).
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -720,7 +720,7 @@ void Renderer::render_into(const std::vector<SceneItem>& scene, const CameraView
   gl.glBindVertexArray(0);
   gl.glFinish();
 
-  // OSMesa's rows are bottom-up (TOOLCHAIN.md trap 8): flip while dropping alpha.
+  // OSMesa's rows are bottom-up (docs/toolchain.md, trap 8): flip while dropping alpha.
   out.width = view.width;
   out.height = view.height;
   out.rgb.resize(3 * static_cast<std::size_t>(view.width) * view.height);

@@ -11,7 +11,7 @@
 /// and every mesh file it has drawn, uploaded once). Contexts are per thread: give each worker thread
 /// its own Renderer and use a Renderer from one thread at a time (render() makes its context current
 /// on the calling thread). One render is one instanced draw call per distinct mesh: object colours
-/// travel as per-instance vertex attributes, never as per-draw uniforms (TOOLCHAIN.md trap 9).
+/// travel as per-instance vertex attributes, never as per-draw uniforms (docs/toolchain.md, trap 9).
 #include <memory>
 #include <string>
 #include <vector>

@@ -168,7 +168,7 @@ Robot::Robot(World& world, const RobotModel& model, const RobotBuildOptions& opt
     btRigidBody::btRigidBodyConstructionInfo info(btScalar(m), ms.get(), shape, to_bt(moments));
     info.m_friction = btScalar(mu);
     auto rb = std::make_unique<btRigidBody>(info);
-    rb->setActivationState(DISABLE_DEACTIVATION);  // sleeping bodies ignore motors (TOOLCHAIN.md trap 11)
+    rb->setActivationState(DISABLE_DEACTIVATION);  // sleeping bodies ignore motors (docs/toolchain.md, trap 11)
     rb->setUserPointer(table.get());
     rb->setCollisionFlags(rb->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
     world_.bullet().addRigidBody(rb.get(), kGroupRobot, kGroupStatic | kGroupDynamic | kGroupFloor);
@@ -210,7 +210,7 @@ Robot::Robot(World& world, const RobotModel& model, const RobotBuildOptions& opt
       Eigen::Isometry3d A = X_Cb_J, B = X_Pb_J;
       A.linear() = A.linear() * rotation_z_to(j.axis);
       B.linear() = B.linear() * rotation_z_to(j.axis);
-      // A = child: Bullet's hinge motor drives body A relative to body B (TOOLCHAIN.md trap 4)
+      // A = child: Bullet's hinge motor drives body A relative to body B (docs/toolchain.md, trap 4)
       auto h = std::make_unique<btHingeConstraint>(*child, *parent, to_bt(A), to_bt(B), false);
       if (j.type == JointType::kRevolute) h->setLimit(btScalar(j.lower), btScalar(j.upper));
       c = std::move(h);
@@ -287,7 +287,7 @@ void Robot::set_joint_motor(int joint, double target_velocity, double max_effort
     s->setTargetLinMotorVelocity(btScalar(target_velocity));
     s->setMaxLinMotorForce(btScalar(max_effort));
   } else {
-    // the motor's limit is an impulse per step: torque × dt (TOOLCHAIN.md trap 4)
+    // the motor's limit is an impulse per step: torque × dt (docs/toolchain.md, trap 4)
     static_cast<btHingeConstraint*>(c)->enableAngularMotor(true, btScalar(target_velocity), btScalar(max_effort * dt_s));
   }
 }

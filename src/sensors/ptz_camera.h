@@ -1,5 +1,5 @@
 #pragma once
-/// \file The pan-tilt-zoom camera's state and limits (Canon VC-C4, ROBOT.md), pure logic: commands
+/// \file The pan-tilt-zoom camera's state and limits (Canon VC-C4, docs/robot.md), pure logic: commands
 /// set targets, update(dt) moves pan, tilt and zoom towards them at the rated speeds, never faster.
 /// Pan is counter-clockwise positive (left), tilt positive up; zoom is a factor F ≥ 1 with horizontal
 /// field of view 2·atan(tan(22.5°)/F).
@@ -20,8 +20,8 @@ struct PtzConfig {
   double pan_speed_radps = deg_to_rad(90.0);   ///< maximum pan rate (unit: rad/s)
   double tilt_speed_radps = deg_to_rad(69.0);  ///< maximum tilt rate (unit: rad/s)
   double wide_hfov_rad = deg_to_rad(45.0);     ///< horizontal field of view at F = 1 (unit: rad)
-  /// Largest zoom factor: tan(22.5°)/tan(0.985°) ≈ 24.09, the F at which the formula gives ROBOT.md's
-  /// 1.97° at full zoom (DESIGN.md's "F ≈ 22.8" is the ratio 45/1.97, which the formula maps to 2.08°).
+  /// Largest zoom factor: tan(22.5°)/tan(0.985°) ≈ 24.09, the F at which the formula gives docs/robot.md's
+  /// 1.97° at full zoom (the often quoted "F ≈ 22.8" is the ratio 45/1.97, which the formula maps to 2.08°).
   double zoom_max = 24.09;
   double zoom_rate_per_s = 10.0;               ///< zoom factor change per second, at most (unit: 1/s)
   double initial_zoom = 1.0;                   ///< zoom factor at start, 1..zoom_max

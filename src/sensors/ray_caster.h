@@ -14,7 +14,7 @@
 /// slice changes) are unchanged; dynamic bodies are re-sliced from their current transform at every
 /// cast, so a moving body is seen where it is in this step.
 ///
-/// Not thread-safe: one caster per thread, and one world per thread (TOOLCHAIN.md trap 6).
+/// Not thread-safe: one caster per thread, and one world per thread (docs/toolchain.md, trap 6).
 #include <btBulletDynamicsCommon.h>
 
 #include <Eigen/Geometry>

@@ -1,5 +1,5 @@
 #pragma once
-/// \file One scan for `fuselab scan`: DESIGN.md's `scan --json` object and a text table.
+/// \file One scan for `fuselab scan`: docs/formats.md's `scan --json` object and a text table.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -10,7 +10,7 @@ namespace fuselab {
 
 /// `{"laser": {"origin": {"x_m", "y_m", "yaw_rad"}, "bearing_rad": [...], "range_m": [...],
 /// "intensity": [...]}, "fiducials": [{"id", "range_m", "bearing_rad"}], "sonar": [{"index", "range_m"}]}`
-/// (DESIGN.md). Provenance is the caller's to add.
+/// (docs/formats.md). Provenance is the caller's to add.
 nlohmann::json scan_json(const LaserScan& laser, const std::vector<FiducialDetection>& fiducials, const SonarScan& sonar);
 
 /// The same for people: the laser origin, one line per laser reading (index, bearing in degrees,

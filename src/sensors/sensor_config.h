@@ -11,7 +11,7 @@
 
 namespace fuselab {
 
-/// SICK LMS-200 style planar laser (ROBOT.md). Degrees only in YAML (`fov_deg`), radians here.
+/// SICK LMS-200 style planar laser (docs/robot.md). Degrees only in YAML (`fov_deg`), radians here.
 struct LaserConfig {
   int samples = 181;                 ///< readings per scan (181, 361, 721 for 1°, 0.5°, 0.25° over 180°)
   double fov_rad = kPi;              ///< field of view, first to last reading (unit: rad); YAML `fov_deg`
@@ -22,7 +22,7 @@ struct LaserConfig {
   /// in mm mode for ranges up to 8 m (systematic error ±15 mm is not modelled).
   double noise_sigma_m = 0.005;
   double rate_hz = 10.0;             ///< scans per second (unit: Hz); the LMS-200 does 75 Hz at best
-  double bright_threshold = 1.0;     ///< a reading is bright when intensity ≥ this (DESIGN.md)
+  double bright_threshold = 1.0;     ///< a reading is bright when intensity ≥ this (docs/architecture.md)
   /// Plain per-ray btCollisionWorld::rayTest instead of the planar caster (for benchmarks and checks).
   bool use_bullet_raytest = false;
   /// The planar caster is used while the laser's z axis is within this of world up (unit: rad); beyond,

@@ -36,7 +36,7 @@ struct MountConfig {
   std::string camera_link = "camera";  ///< the optical frame: x along the axis, y left, z up
 };
 
-/// How outcomes are judged (DESIGN.md: stalled = moved less than 5 cm in the last 5 s).
+/// How outcomes are judged (docs/experiments.md: stalled = moved less than 5 cm in the last 5 s).
 struct OutcomeConfig {
   double stall_window_s = 5.0;     ///< (unit: s)
   double stall_distance_m = 0.05;  ///< (unit: m)

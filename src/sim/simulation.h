@@ -2,7 +2,7 @@
 /// \file One simulated run: a Bullet world, the robot, its sensors, the behaviors, a command source,
 /// an online learner and a recorder, advanced by step().
 ///
-/// Simulation::step() runs one control period, always in this order (DESIGN.md):
+/// Simulation::step() runs one control period, always in this order (docs/architecture.md):
 ///
 ///     1. sense     laser (+ intensity), fiducial finder, sonar ring — each when its period is due
 ///     2. behave    every active behavior maps the latest perception to a vector in R

@@ -13,7 +13,7 @@
 namespace fuselab {
 
 /// Collision filter groups. Sensor rays use kRayMask: they see walls and movable bodies, never the
-/// floor (a plane every ray would test, TOOLCHAIN.md trap 5) and never the robot's own links. A ray
+/// floor (a plane every ray would test, docs/toolchain.md, trap 5) and never the robot's own links. A ray
 /// callback must set m_collisionFilterGroup = kGroupRobot (static objects only collide with dynamic
 /// bodies and the robot) and m_collisionFilterMask = kRayMask.
 enum CollisionGroup : int {
@@ -95,7 +95,7 @@ class World {
   const WorldDesc& desc() const { return desc_; }
   const WorldConfig& config() const { return config_; }
   const std::vector<WorldBody>& bodies() const { return bodies_; }
-  /// The world's bounds (the models' box grown by 5 m, DESIGN.md).
+  /// The world's bounds (the models' box grown by 5 m, docs/architecture.md).
   const Aabb& bounds() const { return bounds_; }
 
   /// One physics step of exactly dt (stepSimulation(dt, 0): no internal sub-stepping, no clock).
@@ -109,7 +109,7 @@ class World {
   std::uint64_t structure_version() const { return structure_version_; }
   void bump_structure_version() { ++structure_version_; }
 
-  /// Called by Bullet before each internal tick (actuators hook in here, STYLE.md habit 3).
+  /// Called by Bullet before each internal tick (actuators hook in here).
   void set_pre_tick(std::function<void(double dt_s)> f) { pre_tick_ = std::move(f); }
 
   /// Surface of a collision object and child part (never null for objects of this world or a robot).

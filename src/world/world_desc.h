@@ -74,7 +74,7 @@ struct WorldDesc {
   std::string name;
   std::string file;  ///< the file it came from ("" when built by hand)
   std::vector<ModelDesc> models;
-  /// The bounding box of every model but the ground, grown by `margin_m` on each side (DESIGN.md: 5 m).
+  /// The bounding box of every model but the ground, grown by `margin_m` on each side (docs/architecture.md: 5 m).
   Aabb bounds(double margin_m = 5.0) const;
   /// Index of the model carrying fiducial `id`, or -1.
   int find_fiducial(int id) const;

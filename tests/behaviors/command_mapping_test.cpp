@@ -1,4 +1,4 @@
-// The command mapping of DESIGN.md, zone by zone and on each boundary, and its inverse.
+// The command mapping of docs/architecture.md, zone by zone and on each boundary, and its inverse.
 #include "behaviors/command_mapping.h"
 
 #include <gtest/gtest.h>

@@ -10,7 +10,7 @@
 namespace fuselab {
 namespace {
 
-// The Pioneer 3-DX front ring headings (ROBOT.md), degrees.
+// The Pioneer 3-DX front ring headings (docs/robot.md), degrees.
 const double kHeadingsDeg[8] = {90, 50, 30, 10, -10, -30, -50, -90};
 
 Perception ring(const std::vector<double>& ranges) {

@@ -1,4 +1,4 @@
-// The paper end to end through the built binary (issue 7's "What must hold"), on a reduced run
+// The paper end to end through the built binary (every output and its invariants), on a reduced run
 // (`fuselab paper --reps 1`): Table 1's order for the default method, its validation matrix and
 // success rate, identical results whatever --jobs is and whether the run is sharded and merged, the
 // --out/--force rule; and `fuselab scan` seeing the goal fiducial where the geometry puts it.

@@ -14,7 +14,7 @@ namespace {
 TEST(PtzCamera, FieldOfViewFollowsTheZoomFormula) {
   PtzCamera ptz;
   EXPECT_NEAR(rad_to_deg(ptz.hfov_rad()), 45.0, 1e-12);
-  EXPECT_NEAR(rad_to_deg(ptz.hfov_for_zoom(ptz.config().zoom_max)), 1.97, 0.005);  // ROBOT.md: full zoom
+  EXPECT_NEAR(rad_to_deg(ptz.hfov_for_zoom(ptz.config().zoom_max)), 1.97, 0.005);  // docs/robot.md: full zoom
   // F = 22.8 by the formula: 2·atan(0.41421356/22.8) = 2.0816°.
   EXPECT_NEAR(rad_to_deg(ptz.hfov_for_zoom(22.8)), 2.0816, 1e-4);
   EXPECT_NEAR(ptz.zoom_for_hfov(ptz.hfov_for_zoom(7.3)), 7.3, 1e-12);

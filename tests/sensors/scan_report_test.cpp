@@ -1,4 +1,4 @@
-// scan_json has exactly DESIGN.md's `scan --json` shape; scan_table lists every reading.
+// scan_json has exactly docs/formats.md's `scan --json` shape; scan_table lists every reading.
 #include "sensors/scan_report.h"
 
 #include <gtest/gtest.h>

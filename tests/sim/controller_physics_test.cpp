@@ -1,4 +1,4 @@
-// Issue 5's physics, run through Simulation with the learned controller (fusion + command mapping):
+// The corridor physics, run through Simulation with the learned controller (fusion + command mapping):
 // in worlds/scenario1.sdf with avoid at 1, the wander weight decides whether the Pioneer traverses a
 // corridor from 0.6 m inside it; the weight needed grows as the corridor narrows and more weight never
 // turns a traverse into a refusal. In worlds/scenario2.sdf with avoid + attract, the attract weight

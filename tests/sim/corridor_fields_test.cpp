@@ -3,7 +3,7 @@
 // over 180° (bearing θᵢ = −90° + i°), straight walls at ±W/2 from the laser's origin, which sits
 // 0.018 m ahead of base_link (models/pioneer3dx/pioneer3dx.urdf), so a reading at θ hits a wall at
 // d = (W/2)/|sin θ|; avoid adds (2/d − 1)·(cos(θ+π), sin(θ+π)) for d < 2 m and wander (cos θ, sin θ) for
-// d ≥ 2 m (the paper's fields, DESIGN.md). Noise and range quantisation are off (a copy of the robot
+// d ≥ 2 m (the paper's fields, docs/architecture.md). Noise and range quantisation are off (a copy of the robot
 // config with sensors.laser.noise_sigma_m: 0 and range_resolution_m: 0), so the only error left is
 // Bullet's float geometry. Then the continuous form of the same sums, w*(W) = 2(1/h − 1 + h/4)/h with
 // h = W/2 (config/scenario1.yaml), against the ratio of the discrete ones.

@@ -1,4 +1,4 @@
-// Issue 6 through Simulation: the scripted teacher drives every demonstration of config/scenario1.yaml
+// The scripted demonstrations through Simulation: the scripted teacher drives every demonstration of config/scenario1.yaml
 // and config/scenario2.yaml to its end without touching a wall; the learner inside the step loop gives
 // exactly what learn() gives on the recording read back from disk; the same seeds give the same bytes,
 // other seeds other bytes; and a golden state hash pins the whole model (physics, sensors, teacher).
