@@ -83,7 +83,7 @@ fuselab_module(world fuselab_core PkgConfig::BULLET)
 target_link_libraries(fuselab_world PRIVATE sdformat12::sdformat12 assimp::assimp)
 fuselab_module(robot fuselab_world)
 target_link_libraries(fuselab_robot PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2)
-fuselab_module(render fuselab_robot PNG::PNG)
+fuselab_module(render fuselab_world PNG::PNG)
 # OSMesa is not linked: renderer.cpp loads it with dlopen at the first Renderer (a run that never renders
 # never maps it, nor the libLLVM it pulls in). pkg-config gives its header and its file; the soname
 # (read from the file with objdump; else the resolved file's path) is what renderer.cpp opens.
@@ -101,12 +101,13 @@ endif()
 message(STATUS "FuseLab renders with OSMesa loaded at run time: ${FUSELAB_OSMESA_LIBRARY}")
 target_compile_definitions(fuselab_render PRIVATE FUSELAB_OSMESA_LIBRARY="${FUSELAB_OSMESA_LIBRARY}")
 target_link_libraries(fuselab_render PRIVATE assimp::assimp ${CMAKE_DL_LIBS})
-fuselab_module(sensors fuselab_robot fuselab_render)
+fuselab_module(sensors fuselab_render)
 fuselab_module(behaviors fuselab_sensors)
 fuselab_module(learning fuselab_core)
-fuselab_module(demo fuselab_behaviors)
-fuselab_module(sim fuselab_demo fuselab_learning fuselab_behaviors fuselab_sensors)
-fuselab_module(experiment fuselab_sim Threads::Threads)
+fuselab_module(demo fuselab_core)
+fuselab_module(sim fuselab_demo fuselab_learning fuselab_behaviors fuselab_sensors fuselab_robot)
+fuselab_module(parallel fuselab_core)
+fuselab_module(experiment fuselab_sim fuselab_parallel Threads::Threads)
 
 # The whole library as one target, for the executable and for users' find_package(fuselab).
 add_library(fuselab_all INTERFACE)

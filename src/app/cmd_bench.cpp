@@ -708,7 +708,7 @@ void register_bench(CLI::App& app, Action& action) {
                        {"recording", true},
                        {"hardware_threads", std::thread::hardware_concurrency()},
                        {"renderer", renderer.gl_info()}};
-      j["provenance"] = provenance(in.files, ro.seed, command_line());
+      j["provenance"] = provenance(in.files, ro.seed);
       if (json) std::cout << j.dump(2) << "\n";
       else print_table(j);
       // The figures first, then the verdict: timings of runs that disagree measured a broken build.

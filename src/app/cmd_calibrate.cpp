@@ -3,6 +3,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <memory>
+
 #include "app/commands.h"
 #include "app/common.h"
 #include "core/error.h"
@@ -49,15 +51,15 @@ int calibrate_command(const CalibrateOptions& o) {
 }  // namespace
 
 void register_calibrate(CLI::App& app, Action& action) {
-  static CalibrateOptions o;
+  auto o = std::make_shared<CalibrateOptions>();
   CLI::App* c = app.add_subcommand("calibrate", "measure the knee learner's margin on passages no experiment judges");
-  c->add_option("--corridors", o.corridors, "clear widths of the corridors (m), scenario 1's teacher and fields");
-  c->add_option("--gaps", o.gaps, "clear widths of the gaps (m), scenario 2's teacher and fields");
-  c->add_option("--seeds", o.seeds, "teacher seeds per passage (default 5)");
-  c->add_option("--headroom", o.headroom, "margin = largest ratio × this (default 1.1)");
-  c->add_flag("--json", o.json, "print JSON");
-  o.ro.add_to(*c);
-  c->callback([&action] { action = [] { return calibrate_command(o); }; });
+  c->add_option("--corridors", o->corridors, "clear widths of the corridors (m), scenario 1's teacher and fields");
+  c->add_option("--gaps", o->gaps, "clear widths of the gaps (m), scenario 2's teacher and fields");
+  c->add_option("--seeds", o->seeds, "teacher seeds per passage (default 5)");
+  c->add_option("--headroom", o->headroom, "margin = largest ratio × this (default 1.1)");
+  c->add_flag("--json", o->json, "print JSON");
+  o->ro.add_to(*c);
+  c->callback([&action, o] { action = [o] { return calibrate_command(*o); }; });
 }
 
 }  // namespace fuselab::app

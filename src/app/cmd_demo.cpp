@@ -1,4 +1,6 @@
 // fuselab demo EXPERIMENT.yaml --demo NAME [--rep K] [--out DIR] [--seed S] [--force]: record one demonstration.
+#include <memory>
+
 #include "app/commands.h"
 #include "app/common.h"
 #include "core/error.h"
@@ -9,64 +11,74 @@
 
 namespace fuselab::app {
 
+namespace {
+
+struct DemoOptions {
+  std::string experiment, demo, out;
+  int rep = 1;
+  bool force = false;
+  RobotOptions ro;
+  bool seed_given = false;
+};
+
+int demo(const DemoOptions& o) {
+  LoadedExperiment x = load_experiment_inputs(o.experiment, o.ro.robot_config, o.ro.robot);
+  if (o.seed_given) x.experiment.seed = o.ro.seed;
+  std::size_t index = x.experiment.demonstrations.size();
+  for (std::size_t i = 0; i < x.experiment.demonstrations.size(); ++i)
+    if (x.experiment.demonstrations[i].name == o.demo) index = i;
+  if (index == x.experiment.demonstrations.size()) {
+    std::string names;
+    for (const auto& d : x.experiment.demonstrations) names += (names.empty() ? "" : ", ") + d.name;
+    throw InputError("--demo", 0, "no demonstration '" + o.demo + "' in " + o.experiment + " (it has " + names + ")");
+  }
+  if (o.rep < 1 || o.rep > 1000000) throw InputError("--rep", 0, "must be >= 1");
+  const std::string dir = o.out.empty() ? default_out("demo") : o.out;
+  prepare_output_dir(dir, o.force);
+  set_stage("demonstrating");
+  const DemoResult r = run_demonstration(x, index, o.rep - 1, true, true);
+  set_stage("writing the outputs");
+  const auto prov = provenance(x.files, r.seed);
+  write_file_atomic(dir + "/recording.csv", r.recording_csv);
+  write_json(dir + "/recording.json", {{"provenance", prov}, {"behaviors", x.experiment.behaviors}});
+  write_file_atomic(dir + "/joystick.csv", r.joystick_csv);
+  write_file_atomic(dir + "/perception.csv", r.perception_csv);
+  write_file_atomic(dir + "/perception.json", r.perception_json);
+  write_json(dir + "/joystick.json", {{"provenance", prov}});
+  // trajectory from the recording's pose columns is the same data; write it in the drive format too
+  std::string traj = "t_s,x_m,y_m,yaw_rad,v_mps,omega_radps\n";
+  {
+    const CsvTable t = parse_csv(r.recording_csv, dir + "/recording.csv");
+    const int c0 = t.column("t_s"), cx = t.column("x_m"), cy = t.column("y_m"), cyaw = t.column("yaw_rad"),
+              cv = t.column("meas_v_mps"), cw = t.column("meas_omega_radps");
+    for (const auto& row : t.rows)
+      traj += row[c0] + "," + row[cx] + "," + row[cy] + "," + row[cyaw] + "," + row[cv] + "," + row[cw] + "\n";
+  }
+  write_file_atomic(dir + "/trajectory.csv", traj);
+  nlohmann::json outcome = outcome_json(r.outcome);
+  outcome["arrived"] = r.arrived;
+  outcome["provenance"] = prov;
+  for (const auto& l : r.learned) outcome["learned"][method_name(l.method)] = learn_json(l);
+  write_json(dir + "/outcome.json", outcome);
+  if (!r.snapshot.rgb.empty()) write_png(dir + "/snapshot.png", r.snapshot);
+  if (!r.arrived) throw RunError("the teacher did not reach the end of route '" + o.demo + "' (outputs written to " + dir + ")");
+  return 0;
+}
+
+}  // namespace
+
 void register_demo(CLI::App& app, Action& action) {
   CLI::App* c = app.add_subcommand("demo", "record one scripted joystick demonstration of an experiment");
-  static std::string experiment, demo, out;
-  static int rep = 1;
-  static bool force = false;
-  static RobotOptions ro;
-  static bool seed_given = false;
-  c->add_option("experiment", experiment, "experiment YAML")->required();
-  c->add_option("--demo", demo, "demonstration name")->required();
-  c->add_option("--rep", rep, "repetition (1-based): the teacher seed of that repetition");
-  c->add_option("--out", out, "output folder (default runs/demo)");
-  c->add_flag("--force", force, "replace the contents of a non-empty --out");
-  ro.add_to(*c);
-  c->callback([&action, c] {
-    seed_given = c->count("--seed") > 0;
-    action = [] {
-      LoadedExperiment x = load_experiment_inputs(experiment, ro.robot_config, ro.robot);
-      if (seed_given) x.experiment.seed = ro.seed;
-      std::size_t index = x.experiment.demonstrations.size();
-      for (std::size_t i = 0; i < x.experiment.demonstrations.size(); ++i)
-        if (x.experiment.demonstrations[i].name == demo) index = i;
-      if (index == x.experiment.demonstrations.size()) {
-        std::string names;
-        for (const auto& d : x.experiment.demonstrations) names += (names.empty() ? "" : ", ") + d.name;
-        throw InputError("--demo", 0, "no demonstration '" + demo + "' in " + experiment + " (it has " + names + ")");
-      }
-      if (rep < 1 || rep > 1000000) throw InputError("--rep", 0, "must be >= 1");
-      const std::string dir = out.empty() ? default_out("demo") : out;
-      prepare_output_dir(dir, force);
-      set_stage("demonstrating");
-      const DemoResult r = run_demonstration(x, index, rep - 1, true, true);
-      set_stage("writing the outputs");
-      const auto prov = provenance(x.files, r.seed, command_line());
-      write_file_atomic(dir + "/recording.csv", r.recording_csv);
-      write_json(dir + "/recording.json", {{"provenance", prov}, {"behaviors", x.experiment.behaviors}});
-      write_file_atomic(dir + "/joystick.csv", r.joystick_csv);
-      write_file_atomic(dir + "/perception.csv", r.perception_csv);
-      write_file_atomic(dir + "/perception.json", r.perception_json);
-      write_json(dir + "/joystick.json", {{"provenance", prov}});
-      // trajectory from the recording's pose columns is the same data; write it in the drive format too
-      std::string traj = "t_s,x_m,y_m,yaw_rad,v_mps,omega_radps\n";
-      {
-        const CsvTable t = parse_csv(r.recording_csv, dir + "/recording.csv");
-        const int c0 = t.column("t_s"), cx = t.column("x_m"), cy = t.column("y_m"), cyaw = t.column("yaw_rad"),
-                  cv = t.column("meas_v_mps"), cw = t.column("meas_omega_radps");
-        for (const auto& row : t.rows)
-          traj += row[c0] + "," + row[cx] + "," + row[cy] + "," + row[cyaw] + "," + row[cv] + "," + row[cw] + "\n";
-      }
-      write_file_atomic(dir + "/trajectory.csv", traj);
-      nlohmann::json o = outcome_json(r.outcome);
-      o["arrived"] = r.arrived;
-      o["provenance"] = prov;
-      for (const auto& l : r.learned) o["learned"][method_name(l.method)] = learn_json(l);
-      write_json(dir + "/outcome.json", o);
-      if (!r.snapshot.rgb.empty()) write_png(dir + "/snapshot.png", r.snapshot);
-      if (!r.arrived) throw RunError("the teacher did not reach the end of route '" + demo + "' (outputs written to " + dir + ")");
-      return 0;
-    };
+  auto o = std::make_shared<DemoOptions>();
+  c->add_option("experiment", o->experiment, "experiment YAML")->required();
+  c->add_option("--demo", o->demo, "demonstration name")->required();
+  c->add_option("--rep", o->rep, "repetition (1-based): the teacher seed of that repetition");
+  c->add_option("--out", o->out, "output folder (default runs/demo)");
+  c->add_flag("--force", o->force, "replace the contents of a non-empty --out");
+  o->ro.add_to(*c);
+  c->callback([&action, c, o] {
+    o->seed_given = c->count("--seed") > 0;
+    action = [o] { return demo(*o); };
   });
 }
 

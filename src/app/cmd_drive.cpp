@@ -2,6 +2,8 @@
 //               [--goal X,Y,R] [--duration S] [--out DIR] [--force]
 #include <filesystem>
 
+#include <memory>
+
 #include "app/commands.h"
 #include "app/common.h"
 #include "behaviors/behavior_factory.h"
@@ -18,131 +20,141 @@
 
 namespace fuselab::app {
 
+namespace {
+
+struct DriveOptions {
+  std::string world, start, weights, cmd, joystick, goal, out;
+  double duration = 60.0, snapshot_every = 0.0;
+  std::string video;
+  bool force = false;
+  RobotOptions ro;
+};
+
+int run_drive(const DriveOptions& o) {
+  if (o.weights.empty() && o.cmd.empty() && o.joystick.empty())
+    throw InputError("--weights", 0, "give one of --weights, --cmd or --joystick");
+  if (!(o.duration > 0) || o.duration > 1e7) throw InputError("--duration", 0, "must be > 0 s");
+  const Pose2 start_pose = parse_pose(o.start, "--start");
+  std::optional<Goal> g;
+  if (!o.goal.empty()) {
+    const auto v = parse_numbers(o.goal, 3, "--goal", "X,Y,R");
+    if (!(v[2] > 0)) throw InputError("--goal", 0, "the radius must be > 0");
+    g = Goal{{v[0], v[1]}, v[2]};
+  }
+  std::unique_ptr<JoystickSource> source;
+  std::vector<std::pair<std::string, double>> ws;
+  if (!o.weights.empty()) {
+    const WeightedBehaviors wb = parse_weights(o.weights, known_behavior_names(), "--weights");
+    for (std::size_t i = 0; i < wb.names.size(); ++i) ws.emplace_back(wb.names[i], wb.weights[i]);
+  }
+  std::vector<double> fixed;
+  if (!o.cmd.empty()) fixed = parse_numbers(o.cmd, 2, "--cmd", "V,OMEGA");
+  set_stage("loading the inputs");
+  Loaded in = load_inputs(o.world, o.ro);
+  const Aabb b = in.world.bounds();
+  if (!b.contains_xy(start_pose.x, start_pose.y)) throw InputError("--start", 0, "the start is outside the world's bounds");
+  if (g && !b.contains_xy(g->xy_W.x, g->xy_W.y)) throw InputError("--goal", 0, "the goal is outside the world's bounds");
+  if (!o.joystick.empty()) {
+    if (o.joystick.rfind("/dev/", 0) == 0) {
+      LiveJoystickConfig lc;
+      lc.device = o.joystick;
+      source = std::make_unique<LiveJoystickSource>(lc);
+    } else {
+      source = std::make_unique<TimelineSource>(TimelineSource::from_csv(o.joystick));
+      in.files.push_back(o.joystick);
+    }
+  }
+  if (o.snapshot_every < 0 || !std::isfinite(o.snapshot_every)) throw InputError("--snapshot-every", 0, "must be >= 0 s");
+  const double snapshot_every = !o.video.empty() && o.snapshot_every == 0 ? 0.5 : o.snapshot_every;
+  if (!o.video.empty() && !VideoWriter::ffmpeg_available())
+    throw InputError("--video", 0, "ffmpeg is not installed: install it (apt-get install ffmpeg) or drop --video");
+  const std::string dir = o.out.empty() ? default_out("drive") : o.out;
+  prepare_output_dir(dir, o.force);
+
+  Simulation sim(in.world, in.robot, in.config, start_pose, o.ro.seed);
+  for (const auto& [name, w] : ws) sim.add_behavior(make_behavior(name, YAML::Node(), "--weights"), w);
+  if (!ws.empty()) {
+    sim.command_controller();
+    sim.set_stop_when_stalled(true);
+  } else if (!fixed.empty()) {
+    sim.command_fixed(fixed[0], fixed[1]);
+  } else {
+    sim.command_joystick(std::move(source));
+  }
+  if (g) sim.set_goal(*g);
+  sim.set_duration(o.duration);
+  set_stage("driving");
+  if (snapshot_every > 0) {
+    std::filesystem::create_directories(dir + "/snapshots");
+    Renderer renderer;
+    SimulationScene scene(in.world);
+    std::unique_ptr<VideoWriter> vw;
+    double next = 0.0;
+    auto shoot = [&] {
+      const Image img = overhead_snapshot_of(sim, scene, renderer, "t = " + format_double(sim.time_s()) + " s");
+      char name[64];
+      std::snprintf(name, sizeof name, "/snapshots/t%08.2f.png", sim.time_s());
+      write_png(dir + name, img);
+      if (!o.video.empty()) {
+        if (!vw) vw = std::make_unique<VideoWriter>(o.video, img.width - img.width % 2, img.height - img.height % 2, 1.0 / snapshot_every);
+        Image even = img;
+        if (img.width % 2 || img.height % 2) {
+          even.width = img.width - img.width % 2;
+          even.height = img.height - img.height % 2;
+          even.rgb.resize(static_cast<std::size_t>(even.width) * even.height * 3);
+          for (int y = 0; y < even.height; ++y)
+            std::copy_n(img.rgb.begin() + static_cast<std::ptrdiff_t>(y) * img.width * 3, even.width * 3,
+                        even.rgb.begin() + static_cast<std::ptrdiff_t>(y) * even.width * 3);
+        }
+        vw->write(even);
+      }
+    };
+    while (sim.end_reason() == EndReason::kRunning) {
+      if (sim.time_s() + 1e-9 >= next) {
+        shoot();
+        next += snapshot_every;
+      }
+      sim.step();
+    }
+    shoot();
+    if (vw) vw->close();
+  } else {
+    sim.run();
+  }
+  set_stage("writing the outputs");
+  const auto prov = provenance(in.files, o.ro.seed);
+  write_file_atomic(dir + "/trajectory.csv", trajectory_csv(sim.trajectory()));
+  write_json(dir + "/trajectory.json", {{"provenance", prov}, {"rows", sim.trajectory().size()}});
+  nlohmann::json outcome = outcome_json(sim.outcome());
+  outcome["provenance"] = prov;
+  write_json(dir + "/outcome.json", outcome);
+  // leaving the world is an outcome like any other end; tipping over fails the run, its outputs kept
+  if (sim.end_reason() == EndReason::kTippedOver)
+    throw RunError(sim.end_message() + " (outputs written to " + dir + ")");
+  return 0;
+}
+
+}  // namespace
+
 void register_drive(CLI::App& app, Action& action) {
+  auto o = std::make_shared<DriveOptions>();
   CLI::App* c = app.add_subcommand("drive", "drive the robot headless: learned weights, a fixed command or a joystick");
-  static std::string world, start, weights, cmd, joystick, goal, out;
-  static double duration = 60.0, snapshot_every = 0.0;
-  static std::string video;
-  static bool force = false;
-  static RobotOptions ro;
-  c->add_option("world", world, "SDF world")->required();
-  c->add_option("--start", start, "start pose X,Y,YAW_DEG of the robot frame in the world")->required();
-  auto* ow = c->add_option("--weights", weights, "controller weights, e.g. avoid=1,wander=3.3");
-  auto* oc = c->add_option("--cmd", cmd, "fixed command V,OMEGA (m/s, rad/s)");
-  auto* oj = c->add_option("--joystick", joystick, "joystick CSV (t_s,axis_lin,axis_ang) or a /dev/input/js* device");
+  c->add_option("world", o->world, "SDF world")->required();
+  c->add_option("--start", o->start, "start pose X,Y,YAW_DEG of the robot frame in the world")->required();
+  auto* ow = c->add_option("--weights", o->weights, "controller weights, e.g. avoid=1,wander=3.3");
+  auto* oc = c->add_option("--cmd", o->cmd, "fixed command V,OMEGA (m/s, rad/s)");
+  auto* oj = c->add_option("--joystick", o->joystick, "joystick CSV (t_s,axis_lin,axis_ang) or a /dev/input/js* device");
   ow->excludes(oc)->excludes(oj);
   oc->excludes(oj);
-  c->add_option("--goal", goal, "goal disc X,Y,R (m): the run ends when the robot is inside it");
-  c->add_option("--duration", duration, "simulated seconds at most (default 60)");
-  c->add_option("--out", out, "output folder (default runs/drive)");
-  c->add_flag("--force", force, "replace the contents of a non-empty --out");
-  c->add_option("--snapshot-every", snapshot_every, "an overhead snapshot every S simulated seconds, and one at the end (DIR/snapshots/)");
-  c->add_option("--video", video, "also write the overhead frames (at the snapshot period, default 0.5 s) as an MP4 (needs ffmpeg)");
-  ro.add_to(*c);
-  c->callback([&action] {
-    action = [] {
-      if (weights.empty() && cmd.empty() && joystick.empty())
-        throw InputError("--weights", 0, "give one of --weights, --cmd or --joystick");
-      if (!(duration > 0) || duration > 1e7) throw InputError("--duration", 0, "must be > 0 s");
-      const Pose2 start_pose = parse_pose(start, "--start");
-      std::optional<Goal> g;
-      if (!goal.empty()) {
-        const auto v = parse_numbers(goal, 3, "--goal", "X,Y,R");
-        if (!(v[2] > 0)) throw InputError("--goal", 0, "the radius must be > 0");
-        g = Goal{{v[0], v[1]}, v[2]};
-      }
-      std::unique_ptr<JoystickSource> source;
-      std::vector<std::pair<std::string, double>> ws;
-      if (!weights.empty()) {
-        const WeightedBehaviors wb = parse_weights(weights, known_behavior_names(), "--weights");
-        for (std::size_t i = 0; i < wb.names.size(); ++i) ws.emplace_back(wb.names[i], wb.weights[i]);
-      }
-      std::vector<double> fixed;
-      if (!cmd.empty()) fixed = parse_numbers(cmd, 2, "--cmd", "V,OMEGA");
-      set_stage("loading the inputs");
-      Loaded in = load_inputs(world, ro);
-      const Aabb b = in.world.bounds();
-      if (!b.contains_xy(start_pose.x, start_pose.y)) throw InputError("--start", 0, "the start is outside the world's bounds");
-      if (g && !b.contains_xy(g->xy_W.x, g->xy_W.y)) throw InputError("--goal", 0, "the goal is outside the world's bounds");
-      if (!joystick.empty()) {
-        if (joystick.rfind("/dev/", 0) == 0) {
-          LiveJoystickConfig lc;
-          lc.device = joystick;
-          source = std::make_unique<LiveJoystickSource>(lc);
-        } else {
-          source = std::make_unique<TimelineSource>(TimelineSource::from_csv(joystick));
-          in.files.push_back(joystick);
-        }
-      }
-      if (snapshot_every < 0 || !std::isfinite(snapshot_every)) throw InputError("--snapshot-every", 0, "must be >= 0 s");
-      if (!video.empty() && snapshot_every == 0) snapshot_every = 0.5;
-      if (!video.empty() && !VideoWriter::ffmpeg_available())
-        throw InputError("--video", 0, "ffmpeg is not installed: install it (apt-get install ffmpeg) or drop --video");
-      const std::string dir = out.empty() ? default_out("drive") : out;
-      prepare_output_dir(dir, force);
-
-      Simulation sim(in.world, in.robot, in.config, start_pose, ro.seed);
-      for (const auto& [name, w] : ws) sim.add_behavior(make_behavior(name, YAML::Node(), "--weights"), w);
-      if (!ws.empty()) {
-        sim.command_controller();
-        sim.set_stop_when_stalled(true);
-      } else if (!fixed.empty()) {
-        sim.command_fixed(fixed[0], fixed[1]);
-      } else {
-        sim.command_joystick(std::move(source));
-      }
-      if (g) sim.set_goal(*g);
-      sim.set_duration(duration);
-      set_stage("driving");
-      if (snapshot_every > 0) {
-        std::filesystem::create_directories(dir + "/snapshots");
-        Renderer renderer;
-        SimulationScene scene(in.world);
-        std::unique_ptr<VideoWriter> vw;
-        double next = 0.0;
-        auto shoot = [&] {
-          const Image img = overhead_snapshot_of(sim, scene, renderer, "t = " + format_double(sim.time_s()) + " s");
-          char name[64];
-          std::snprintf(name, sizeof name, "/snapshots/t%08.2f.png", sim.time_s());
-          write_png(dir + name, img);
-          if (!video.empty()) {
-            if (!vw) vw = std::make_unique<VideoWriter>(video, img.width - img.width % 2, img.height - img.height % 2, 1.0 / snapshot_every);
-            Image even = img;
-            if (img.width % 2 || img.height % 2) {
-              even.width = img.width - img.width % 2;
-              even.height = img.height - img.height % 2;
-              even.rgb.resize(static_cast<std::size_t>(even.width) * even.height * 3);
-              for (int y = 0; y < even.height; ++y)
-                std::copy_n(img.rgb.begin() + static_cast<std::ptrdiff_t>(y) * img.width * 3, even.width * 3,
-                            even.rgb.begin() + static_cast<std::ptrdiff_t>(y) * even.width * 3);
-            }
-            vw->write(even);
-          }
-        };
-        while (sim.end_reason() == EndReason::kRunning) {
-          if (sim.time_s() + 1e-9 >= next) {
-            shoot();
-            next += snapshot_every;
-          }
-          sim.step();
-        }
-        shoot();
-        if (vw) vw->close();
-      } else {
-        sim.run();
-      }
-      set_stage("writing the outputs");
-      const auto prov = provenance(in.files, ro.seed, command_line());
-      write_file_atomic(dir + "/trajectory.csv", trajectory_csv(sim.trajectory()));
-      write_json(dir + "/trajectory.json", {{"provenance", prov}, {"rows", sim.trajectory().size()}});
-      nlohmann::json o = outcome_json(sim.outcome());
-      o["provenance"] = prov;
-      write_json(dir + "/outcome.json", o);
-      // leaving the world is an outcome like any other end; tipping over fails the run, its outputs kept
-      if (sim.end_reason() == EndReason::kTippedOver)
-        throw RunError(sim.end_message() + " (outputs written to " + dir + ")");
-      return 0;
-    };
+  c->add_option("--goal", o->goal, "goal disc X,Y,R (m): the run ends when the robot is inside it");
+  c->add_option("--duration", o->duration, "simulated seconds at most (default 60)");
+  c->add_option("--out", o->out, "output folder (default runs/drive)");
+  c->add_flag("--force", o->force, "replace the contents of a non-empty --out");
+  c->add_option("--snapshot-every", o->snapshot_every, "an overhead snapshot every S simulated seconds, and one at the end (DIR/snapshots/)");
+  c->add_option("--video", o->video, "also write the overhead frames (at the snapshot period, default 0.5 s) as an MP4 (needs ffmpeg)");
+  o->ro.add_to(*c);
+  c->callback([&action, o] {
+    action = [o] { return run_drive(*o); };
   });
 }
 

@@ -53,24 +53,6 @@ Pose2 parse_pose(const std::string& text, const std::string& flag) {
   return Pose2{v[0], v[1], wrap_angle(deg_to_rad(v[2]))};
 }
 
-std::string& command_line() {
-  static std::string s;
-  return s;
-}
-
-nlohmann::json provenance(const std::vector<std::string>& files, std::uint64_t seed, const std::string& cmd) {
-  Hasher h;
-  for (const auto& f : files) {
-    h.add(f);
-    h.add(read_file(f));
-  }
-  (void)cmd;  // how the outputs were asked for (--jobs, --out, --shard) does not change them
-  return {{"fuselab_version", fuselab_version()}, {"commit", fuselab_commit()}, {"seed", seed},
-          {"inputs_hash", h.hex()}, {"inputs", files}};
-}
-
-void write_json(const std::string& path, const nlohmann::json& j) { write_file_atomic(path, j.dump(2) + "\n"); }
-
 std::string trajectory_csv(const std::vector<TrajectorySample>& t) {
   std::string s = "t_s,x_m,y_m,yaw_rad,v_mps,omega_radps\n";
   s.reserve(t.size() * 80);

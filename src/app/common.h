@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "core/pose2.h"
+#include "core/process.h"
+#include "core/provenance.h"
 #include "robot/robot_model.h"
 #include "sim/robot_config.h"
 #include "sim/simulation.h"
@@ -42,14 +44,7 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t n, const 
 /// "X,Y,YAW_DEG" → a pose (yaw converted to radians).
 Pose2 parse_pose(const std::string& text, const std::string& flag);
 
-/// The provenance object of every JSON output: version, commit, seed, hash of the inputs' bytes
-/// and of the arguments.
-nlohmann::json provenance(const std::vector<std::string>& files, std::uint64_t seed, const std::string& command_line);
-/// The command line as typed (for provenance).
-std::string& command_line();
 
-/// Writes JSON (2-space indent, trailing newline) atomically.
-void write_json(const std::string& path, const nlohmann::json& j);
 /// trajectory.csv text.
 std::string trajectory_csv(const std::vector<TrajectorySample>& t);
 /// outcome.json for a run.
@@ -57,19 +52,5 @@ nlohmann::json outcome_json(const Outcome& o);
 
 /// The default output folder runs/<command> when --out is not given.
 std::string default_out(const std::string& command);
-
-/// A worker process failed; it has printed its own one-line message: exit with its code.
-struct WorkerFailed {
-  int code;
-};
-
-/// Worker processes that a signal to this process must also stop (SIGINT/SIGTERM are passed on).
-void add_worker(int pid);
-void clear_workers();
-/// This process is a worker: on a signal it removes its temporaries and exits silently.
-void set_worker_process();
-
-/// Marks where a run is, for the message printed on SIGINT/SIGTERM.
-void set_stage(const char* stage);
 
 }  // namespace fuselab::app

@@ -1,11 +1,5 @@
 // fuselab: the command line. Bad input exits 2 with one line `fuselab: FILE:LINE: message`; a run
 // that fails otherwise exits 1; SIGINT/SIGTERM remove half-written files and say where the run was.
-#include <signal.h>
-#include <unistd.h>
-
-#include <atomic>
-#include <csignal>
-#include <cstring>
 #include <functional>
 #include <iostream>
 #include <utility>
@@ -13,63 +7,13 @@
 #include "app/commands.h"
 #include "app/common.h"
 #include "core/error.h"
-#include "core/files.h"
+#include "core/process.h"
 #include "core/memory.h"
-
-namespace fuselab::app {
-namespace {
-std::atomic<const char*> g_stage{"starting"};
-constexpr int kMaxWorkers = 256;
-std::atomic<int> g_workers[kMaxWorkers];
-std::atomic<bool> g_quiet{false};  // a worker process: the parent reports the interruption
-char g_stage_text[2][256];
-std::atomic<int> g_stage_slot{0};
-
-void on_signal(int sig) {
-  for (auto& w : g_workers)
-    if (const int pid = w.load(); pid > 0) ::kill(pid, sig);
-  remove_registered_temp_files();
-  if (g_quiet.load()) _exit(128 + sig);
-  const char* stage = g_stage.load();
-  const char* head = sig == SIGINT ? "fuselab: interrupted (SIGINT) while " : "fuselab: terminated (SIGTERM) while ";
-  ssize_t r = ::write(2, head, std::strlen(head));
-  r = ::write(2, stage, std::strlen(stage));
-  r = ::write(2, "; no partial output file was left\n", 34);
-  (void)r;
-  _exit(128 + sig);
-}
-}  // namespace
-
-void set_stage(const char* stage) {
-  // copied into one of two fixed buffers, so the signal handler never reads freed memory
-  const int slot = 1 - g_stage_slot.load();
-  std::strncpy(g_stage_text[slot], stage, sizeof g_stage_text[slot] - 1);
-  g_stage_text[slot][sizeof g_stage_text[slot] - 1] = '\0';
-  g_stage.store(g_stage_text[slot]);
-  g_stage_slot.store(slot);
-}
-
-void set_worker_process() { g_quiet.store(true); }
-
-void add_worker(int pid) {
-  for (auto& w : g_workers) {
-    int expected = 0;
-    if (w.compare_exchange_strong(expected, pid)) return;
-  }
-}
-
-void clear_workers() {
-  for (auto& w : g_workers) w.store(0);
-}
-
-}  // namespace fuselab::app
 
 int main(int argc, char** argv) {
   using namespace fuselab;
   use_huge_pages_for_heap();
-  std::signal(SIGINT, app::on_signal);
-  std::signal(SIGTERM, app::on_signal);
-  for (int i = 0; i < argc; ++i) app::command_line() += (i ? " " : "") + std::string(argv[i]);
+  install_signal_handlers();
 
   CLI::App cli{"FuseLab: learn how much each behavior counts from one joystick demonstration (Pioneer 3-DX, Bullet)"};
   cli.require_subcommand(1);
@@ -107,16 +51,11 @@ int main(int argc, char** argv) {
   }
   try {
     return action ? action() : 2;
-  } catch (const app::WorkerFailed& w) {
-    return w.code;
-  } catch (const InputError& e) {
-    std::cerr << "fuselab: " << e.what() << "\n";
-    return 2;
-  } catch (const RunError& e) {
-    std::cerr << "fuselab: run failed: " << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "fuselab: run failed: " << e.what() << "\n";
-    return 1;
+  } catch (const ReportedFailure& f) {
+    return f.code;
+  } catch (...) {
+    const FailureReport r = report_failure(std::current_exception());
+    std::cerr << r.line << "\n";
+    return r.code;
   }
 }

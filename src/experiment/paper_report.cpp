@@ -1,4 +1,4 @@
-#include "app/paper_report.h"
+#include "experiment/paper_report.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,14 +7,14 @@
 #include <regex>
 #include <sstream>
 
-#include "app/common.h"
+#include "core/provenance.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/format.h"
 #include "experiment/report.h"
 #include "experiment/runner.h"
 
-namespace fuselab::app {
+namespace fuselab {
 namespace {
 
 // The paper's Table 1 (Avoid fixed at 1).
@@ -357,4 +357,4 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
   write_file_atomic(dir + "/report.md", r);
 }
 
-}  // namespace fuselab::app
+}  // namespace fuselab

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace fuselab::app {
+namespace fuselab {
 
 /// `path` as report.md names it, never as an absolute path of the machine that ran: relative to the
 /// data folder (the source tree, or share/fuselab when installed; core/files.h data_dir()) when it is
@@ -28,4 +28,4 @@ nlohmann::json world_layout(const std::string& world_path);
 void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& manifests,
                     const std::vector<std::vector<nlohmann::json>>& units);
 
-}  // namespace fuselab::app
+}  // namespace fuselab
