@@ -8,7 +8,8 @@
 # Submit from any folder (the script submits itself; paths are relative to that folder):
 #   tools/sweep-slurm.sbatch EXPERIMENT.yaml|paper N OUT [fuselab run/paper options...]
 # It submits `sbatch --array=0-(N-1)` of this file (each task runs
-#   fuselab run EXPERIMENT.yaml --shard $((SLURM_ARRAY_TASK_ID+1))/N --out OUT.shards/shard-I ...)
+#   fuselab run EXPERIMENT.yaml --shard $((SLURM_ARRAY_TASK_ID+1))/N --out OUT.shards/shard-I --resume ...;
+# --resume: a task that was preempted or requeued continues where it stopped, a finished one is a no-op)
 # and then `sbatch --dependency=afterok:ARRAY_ID` of a job running
 #   fuselab merge OUT.shards/shard-1 ... OUT.shards/shard-N --out OUT
 # `paper` instead of an experiment shards `fuselab paper`. Every task uses --jobs $SLURM_CPUS_PER_TASK.
@@ -31,7 +32,7 @@ if [ -n "${SLURM_ARRAY_TASK_ID:-}" ]; then
   i=$((SLURM_ARRAY_TASK_ID + 1))
   mkdir -p "$out.shards"
   exec "$fuselab" "${cmd[@]}" --shard "$i/$shards" --jobs "${SLURM_CPUS_PER_TASK:-1}" \
-    --out "$out.shards/shard-$i" --force "$@"
+    --out "$out.shards/shard-$i" --resume "$@"
 fi
 
 # on the login node: submit the array, then the merge that waits for every task to succeed

@@ -1,5 +1,5 @@
-// fuselab paper [--out DIR] [--jobs N] [--reps N] [--seed S] [--shard I/N] [--force] [--no-snapshots] [--timings FILE]
-// fuselab run EXPERIMENT.yaml [--out DIR] [--jobs N] [--seed S] [--shard I/N] [--force] [--no-snapshots]
+// fuselab paper [--out DIR] [--jobs N] [--reps N] [--seed S] [--shard I/N] [--force | --resume] [--no-snapshots] [--timings FILE]
+// fuselab run EXPERIMENT.yaml [--out DIR] [--jobs N] [--seed S] [--shard I/N] [--force | --resume] [--no-snapshots]
 // fuselab merge DIR... --out DIR [--force]
 #include <unistd.h>
 
@@ -26,13 +26,14 @@ namespace {
 struct SweepCommand {
   std::string out, shard = "1/1";
   int jobs = 0;
-  bool force = false, no_snapshots = false;
+  bool force = false, no_snapshots = false, resume = false;
   RobotOptions ro;
 
   void add_to(CLI::App& cmd) {
     cmd.add_option("--jobs", jobs, "parallel simulations (default: the number of cores)");
     cmd.add_option("--shard", shard, "run the I-th of N slices (I/N), to merge later");
     cmd.add_flag("--force", force, "replace the contents of a non-empty --out");
+    cmd.add_flag("--resume", resume, "continue the run in --out that was interrupted: keep its finished units, run the rest");
     cmd.add_flag("--no-snapshots", no_snapshots, "skip the overhead snapshots");
     ro.add_to(cmd);
   }
@@ -57,6 +58,7 @@ struct SweepCommand {
     o.jobs = resolved_jobs();
     o.snapshots = !no_snapshots;
     o.kind = kind;
+    o.resume = resume;
     if (::isatty(2) != 0) {
       const auto t0 = std::chrono::steady_clock::now();  // progress display only, never the simulation
       o.progress = [kind, t0](std::size_t n, std::size_t total, const char* what) {
@@ -102,7 +104,7 @@ int paper(const PaperOptions& o) {
   if (o.sweep.ro.seed != 1)
     for (auto& x : xs) x.experiment.seed = paper_seed(x.experiment.seed, o.sweep.ro.seed);
   const std::string dir = o.sweep.out.empty() ? default_out("paper") : o.sweep.out;
-  prepare_output_dir(dir, o.sweep.force);
+  prepare_sweep_dir(dir, o.sweep.force, o.sweep.resume);
   const auto t0 = std::chrono::steady_clock::now();  // the run's wall time, for --timings and the last line
   o.sweep.run(dir, xs, "paper");
   if (!o.sweep.sharded()) {
@@ -121,7 +123,7 @@ int run(const RunOptions& o) {
   std::vector<LoadedExperiment> xs = o.sweep.load({o.experiment});
   if (o.seed_given) xs.back().experiment.seed = o.sweep.ro.seed;
   const std::string dir = o.sweep.out.empty() ? default_out("run") : o.sweep.out;
-  prepare_output_dir(dir, o.sweep.force);
+  prepare_sweep_dir(dir, o.sweep.force, o.sweep.resume);
   o.sweep.run(dir, xs, "run");
   if (!o.sweep.sharded()) finish_outputs(dir, {read_manifest(dir)}, {read_units(dir)});
   return 0;

@@ -9,6 +9,7 @@
 
 #include "core/provenance.h"
 #include "core/error.h"
+#include "core/kill_point.h"
 #include "core/files.h"
 #include "core/format.h"
 #include "experiment/report.h"
@@ -148,6 +149,7 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
   std::vector<const ExperimentSummary*> ptrs;
   for (const auto& s : sums) ptrs.push_back(&s);
   write_file_atomic(dir + "/validation.csv", validation_csv(ptrs));
+  kill_point("tables");  // tests of --resume: killed while the tables are written
   const std::string gen_csv = generalization_csv(ptrs);
   if (!gen_csv.empty()) write_file_atomic(dir + "/generalization.csv", gen_csv);
   // the descriptor's generalization settings of each experiment that has them

@@ -8,6 +8,7 @@
 
 #include "behaviors/attract.h"
 #include "behaviors/behavior_factory.h"
+#include "core/kill_point.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/format.h"
@@ -156,6 +157,7 @@ DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, 
   sim.enable_learning(lc);
   sim.set_duration(d.max_duration_s);
   sim.run();
+  kill_point("demo");  // tests of --resume: killed with a demonstration simulated, nothing of it written
   // a teacher who drove the robot out of the world or over gave no demonstration to learn from
   if (sim.end_reason() == EndReason::kLeftWorld || sim.end_reason() == EndReason::kTippedOver)
     throw RunError(e.name + " demonstration '" + d.name + "' rep " + std::to_string(rep + 1) + ": " + sim.end_message() +

@@ -2,6 +2,7 @@
 
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include "core/files.h"
 #include "core/format.h"
 #include "core/hash.h"
+#include "core/kill_point.h"
 #include "core/process.h"
 #include "core/provenance.h"
 #include "experiment/generalization.h"
@@ -105,6 +107,7 @@ std::string unit_stem(const LoadedExperiment& x, const std::string& demo, int re
 void write_demo_files(const std::string& dir, const LoadedExperiment& x, const DemoResult& d, bool snapshots) {
   const std::string stem = unit_stem(x, d.demo, d.rep);
   write_file_atomic(dir + "/recordings/" + stem + ".csv", d.recording_csv);
+  kill_point("unit_files");
   write_json(dir + "/recordings/" + stem + ".json", {{"provenance", provenance(x.files, d.seed)}, {"behaviors", x.experiment.behaviors}});
   write_file_atomic(dir + "/recordings/" + stem + "_joystick.csv", d.joystick_csv);
   if (snapshots) write_png(dir + "/snapshots/" + stem + "_demo.png", d.snapshot);
@@ -126,6 +129,35 @@ void write_unit(const std::string& dir, const LoadedExperiment& x, const UnitRes
 
 // The tasks of a unit after its demonstration: its validations, then its generalisation runs.
 std::size_t tasks_after_demo(const Experiment& e) { return validations_per_unit(e) + generalizations_per_unit(e); }
+
+// The run record (run_record_path): the fingerprint, and the hash of every finished unit's file.
+class RunRecord {
+ public:
+  RunRecord(std::string dir, nlohmann::json record) : dir_(std::move(dir)), record_(std::move(record)) {}
+  // True when DIR/units/STEM.json is there with the bytes whose hash the record holds.
+  bool finished(const std::string& stem) const {
+    const auto& u = record_["units"];
+    const std::string f = dir_ + "/units/" + stem + ".json";
+    std::error_code ec;
+    if (!u.contains(stem) || !fs::exists(f, ec)) return false;
+    Hasher h;
+    h.add(read_file(f));
+    return h.hex() == u[stem].get<std::string>();
+  }
+  // Records the unit file DIR/units/STEM.json, just written, as finished.
+  void finish(const std::string& stem) {
+    Hasher h;
+    h.add(read_file(dir_ + "/units/" + stem + ".json"));
+    record_["units"][stem] = h.hex();
+    save();
+  }
+  void save() const { write_json(run_record_path(dir_), record_); }
+  bool none_finished() const { return record_["units"].empty(); }
+
+ private:
+  std::string dir_;
+  nlohmann::json record_;
+};
 
 // One unit of the whole run: which experiment, which demonstration, which repetition.
 struct UnitRef {
@@ -178,13 +210,8 @@ class SharedUnits {
 // experiment, demonstration, repetition and validation index, so the files are the same bytes whichever
 // worker runs it and in whatever order, and the same as with one job.
 void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment>& xs, const std::vector<UnitRef>& units,
-                      int jobs, const SweepOptions& o) {
+                      int jobs, const SweepOptions& o, RunRecord& record) {
   const bool snapshots = o.snapshots;
-  std::vector<Task> tasks;
-  for (std::size_t i = 0; i < units.size(); ++i) tasks.push_back({i, -1});
-  for (std::size_t i = 0; i < units.size(); ++i)
-    for (std::size_t k = 0; k < tasks_after_demo(xs[units[i].experiment].experiment); ++k)
-      tasks.push_back({i, static_cast<long>(k)});
   const std::string parts = dir + "/.parts";
   auto part_path = [&](const Task& t) {
     const UnitRef& u = units[t.unit];
@@ -192,11 +219,37 @@ void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment
     return parts + "/" + unit_stem(x, x.experiment.demonstrations[u.demo].name, u.rep) +
            (t.validation < 0 ? std::string(".demo") : ".v" + std::to_string(t.validation)) + ".json";
   };
+  // A part left by an interrupted run is whole (written atomically) and the same bytes this run would
+  // write: with --resume its task is not run again.
+  auto reused = [&](const Task& t) {
+    std::error_code ec;
+    return o.resume && fs::exists(part_path(t), ec);
+  };
+  std::vector<Task> tasks;
+  for (std::size_t i = 0; i < units.size(); ++i)
+    if (!reused({i, -1})) tasks.push_back({i, -1});
+  for (std::size_t i = 0; i < units.size(); ++i)
+    for (std::size_t k = 0; k < tasks_after_demo(xs[units[i].experiment].experiment); ++k)
+      if (!reused({i, static_cast<long>(k)})) tasks.push_back({i, static_cast<long>(k)});
   if (snapshots)
     for (const auto& x : xs) preload_snapshot_inputs(x);  // once here, inherited by every worker
 
   SharedUnits shared(xs, units);
   fs::create_directories(parts);
+  // The weights of a demonstration whose part is reused, read back from it (JSON numbers round-trip
+  // exactly; null is a method's "no estimate", NaN here as in the run that wrote it).
+  for (std::size_t i = 0; i < units.size(); ++i) {
+    if (!reused({i, -1})) continue;
+    const Experiment& e = xs[units[i].experiment].experiment;
+    const nlohmann::json part = nlohmann::json::parse(read_file(part_path({i, -1})));
+    double* w = shared.weights(i);
+    for (std::size_t m = 0; m < e.methods.size(); ++m)
+      for (std::size_t b = 0; b < e.behaviors.size(); ++b) {
+        const nlohmann::json& v = part["learned"][m]["weights"][e.behaviors[b]];
+        w[m * e.behaviors.size() + b] = v.is_number() ? v.get<double>() : std::nan("");
+      }
+    shared.state(i).store(kDemoDone, std::memory_order_release);
+  }
 
   // `stop` is asked while a validation waits for its demonstration: true ends the wait (the run is failing).
   auto run_task = [&](std::size_t index, const StopQuery& stop) {
@@ -274,43 +327,157 @@ void run_with_workers(const std::string& dir, const std::vector<LoadedExperiment
     for (std::size_t k = 0; k < tasks_after_demo(x.experiment); ++k)
       j[k < validations_per_unit(x.experiment) ? "validations" : "generalization"].push_back(
           nlohmann::json::parse(read_file(part_path({i, static_cast<long>(k)}))));
-    write_json(dir + "/units/" + unit_stem(x, j["demo"].get<std::string>(), units[i].rep) + ".json", j);
+    const std::string stem = unit_stem(x, j["demo"].get<std::string>(), units[i].rep);
+    write_json(dir + "/units/" + stem + ".json", j);
+    kill_point("join");
+    record.finish(stem);
   }
   fs::remove_all(parts, ec);
 }
 
 }  // namespace
 
+nlohmann::json run_fingerprint(const std::vector<LoadedExperiment>& xs, const SweepOptions& o) {
+  nlohmann::json f{{"kind", o.kind}, {"shard", o.shard}, {"snapshots", o.snapshots},
+                   {"fuselab_version", fuselab_version()}, {"commit", fuselab_commit()}, {"experiments", nlohmann::json::array()}};
+  for (const auto& x : xs) {
+    const Experiment& e = x.experiment;
+    const RobotConfig& c = x.robot_config;
+    const LearnerConfig& l = e.learning;
+    Hasher settings;  // the settings in effect, defaults of this binary included
+    for (double v : {c.physics.dt_s, c.physics.control_period_s, c.controller.v_fwd_mps, c.controller.v_rev_mps,
+                     c.controller.omega_turn_radps, c.controller.k_omega, c.controller.epsilon, c.controller.omega_max_radps,
+                     c.outcome.stall_window_s, c.outcome.stall_distance_m, c.outcome.tip_angle_rad, l.outlier_bound,
+                     l.parallel_tolerance, l.lsq_bound, l.knee_grid_min, l.knee_fraction, l.knee_min_drop, l.knee_tolerance,
+                     l.knee_margin, l.knee_kappa})
+      settings.add_double(v);
+    for (long long v : {static_cast<long long>(l.lsq_random_starts), static_cast<long long>(l.knee_grid_steps),
+                        static_cast<long long>(l.knee_max_sweeps), static_cast<long long>(l.bootstrap_resamples),
+                        static_cast<long long>(l.seed)})
+      settings.add_u64(static_cast<std::uint64_t>(v));
+    f["experiments"].push_back({{"name", e.name}, {"seed", e.seed}, {"repetitions", e.repetitions}, {"methods", e.methods},
+                                {"inputs_hash", provenance(x.files, e.seed)["inputs_hash"]}, {"settings_hash", settings.hex()}});
+  }
+  return f;
+}
+
+std::string run_record_path(const std::string& dir) { return dir + "/.fuselab-run.json"; }
+
+namespace {
+
+// The first place where two fingerprints differ, as "scenario1 seed: was 1, now 7".
+std::string first_difference(const nlohmann::json& was, const nlohmann::json& now, const std::string& where) {
+  const std::string at = where.empty() ? "" : where + " ";
+  if (was.type() == now.type() && was.is_object()) {
+    for (const auto& [k, v] : was.items()) {
+      if (!now.contains(k)) return at + k + ": was " + v.dump() + ", now none";
+      if (v != now[k]) return first_difference(v, now[k], at + k);
+    }
+    for (const auto& [k, v] : now.items())
+      if (!was.contains(k)) return at + k + ": was none, now " + v.dump();
+  }
+  if (was.type() == now.type() && was.is_array() && was.size() == now.size() && was != now) {
+    for (std::size_t i = 0; i < was.size(); ++i)
+      if (was[i] != now[i]) {
+        const bool named = was[i].is_object() && was[i].contains("name") && was[i]["name"].is_string();
+        return first_difference(was[i], now[i], named ? where + (where.empty() ? "" : " ") + was[i]["name"].get<std::string>()
+                                                      : where + "[" + std::to_string(i) + "]");
+      }
+  }
+  return (where.empty() ? std::string("the run") : where) + ": was " + was.dump() + ", now " + now.dump();
+}
+
+// Removes every temporary file (NAME.tmp.PID) under `dir` that an interrupted run left.
+void remove_stale_temporaries(const std::string& dir) {
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const auto at = name.rfind(".tmp.");
+    if (at != std::string::npos && at + 5 < name.size() &&
+        name.find_first_not_of("0123456789", at + 5) == std::string::npos)
+      stale.push_back(it->path());
+  }
+  for (const auto& f : stale) fs::remove(f, ec);
+}
+
+// The run record to continue: a fresh one, or with `resume` the folder's own when its fingerprint matches.
+nlohmann::json open_record(const std::string& dir, const nlohmann::json& fingerprint, bool resume) {
+  const std::string path = run_record_path(dir);
+  std::error_code ec;
+  nlohmann::json fresh{{"fingerprint", fingerprint}, {"units", nlohmann::json::object()}};
+  if (!resume || !fs::exists(path, ec)) return fresh;
+  nlohmann::json old;
+  try {
+    old = nlohmann::json::parse(read_file(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path, 0, std::string("not a FuseLab run record: ") + e.what());
+  }
+  if (!old.is_object() || !old.contains("fingerprint") || !old.contains("units") || !old["units"].is_object())
+    throw InputError(path, 0, "not a FuseLab run record (no fingerprint or units)");
+  if (old["fingerprint"] != fingerprint)
+    throw InputError(path, 0, "cannot resume a different run: " + first_difference(old["fingerprint"], fingerprint, ""));
+  fresh["units"] = old["units"];
+  return fresh;
+}
+
+}  // namespace
+
+void prepare_sweep_dir(const std::string& dir, bool force, bool resume) {
+  if (!resume) return prepare_output_dir(dir, force);
+  if (force) throw InputError("--resume", 0, "goes without --force (--force starts the run afresh)");
+  std::error_code ec;
+  if (!fs::exists(dir, ec) || (fs::is_directory(dir, ec) && fs::is_empty(dir, ec))) return prepare_output_dir(dir, false);
+  if (!fs::is_directory(dir, ec)) throw InputError("--out", 0, dir + " exists and is not a folder");
+  if (!fs::exists(run_record_path(dir), ec))
+    throw InputError("--out", 0, dir + " holds no FuseLab run to resume (no " + fs::path(run_record_path(dir)).filename().string() + ")");
+}
+
 void run_sweep(const std::string& dir, const std::vector<LoadedExperiment>& xs, const SweepOptions& o) {
   int si = 0, sn = 1;
   parse_shard(o.shard, si, sn);
+  RunRecord record(dir, open_record(dir, run_fingerprint(xs, o), o.resume));
+  if (o.resume) remove_stale_temporaries(dir);
   fs::create_directories(dir + "/units");
   fs::create_directories(dir + "/recordings");
   if (o.snapshots) fs::create_directories(dir + "/snapshots");
+  record.save();
   nlohmann::json manifest{{"kind", o.kind}, {"shard", o.shard}, {"experiments", nlohmann::json::array()}};
   std::vector<std::string> files;
   std::uint64_t seed = 0;
-  std::vector<UnitRef> units;
+  std::vector<UnitRef> units;  // those not finished yet
   for (std::size_t k = 0; k < xs.size(); ++k) {
     const LoadedExperiment& x = xs[k];
     manifest["experiments"].push_back(descriptor(x));
     files.insert(files.end(), x.files.begin(), x.files.end());
     seed = seed * 31 + x.experiment.seed;
-    for (const auto& [d, r] : shard_units(x.experiment, si, sn)) units.push_back({k, d, r});
+    for (const auto& [d, r] : shard_units(x.experiment, si, sn))
+      if (!record.finished(unit_stem(x, x.experiment.demonstrations[d].name, r))) units.push_back({k, d, r});
   }
   // No more workers than units: a worker beyond them could only start once a demonstration is done,
   // and would then pay for its own renderer (~0.1 s) to share validations of ~30 ms (one unit of
   // scenario 2: 0.55 s in one process, 0.60-0.66 s with two).
   const int jobs = std::min<int>(std::max(1, o.jobs), static_cast<int>(std::max<std::size_t>(1, units.size())));
-  if (jobs <= 1) {
-    for (std::size_t i = 0; i < units.size(); ++i) {
-      const LoadedExperiment& x = xs[units[i].experiment];
-      set_stage(("running " + x.experiment.name).c_str());
-      write_unit(dir, x, run_unit(x, units[i].demo, units[i].rep, o.snapshots), o.snapshots);
-      if (o.progress) o.progress(i + 1, units.size(), "units");
+  try {
+    if (jobs <= 1) {
+      for (std::size_t i = 0; i < units.size(); ++i) {
+        const LoadedExperiment& x = xs[units[i].experiment];
+        set_stage(("running " + x.experiment.name).c_str());
+        write_unit(dir, x, run_unit(x, units[i].demo, units[i].rep, o.snapshots), o.snapshots);
+        record.finish(unit_stem(x, x.experiment.demonstrations[units[i].demo].name, units[i].rep));
+        if (o.progress) o.progress(i + 1, units.size(), "units");
+      }
+    } else {
+      run_with_workers(dir, xs, units, jobs, o, record);
     }
-  } else {
-    run_with_workers(dir, xs, units, jobs, o);
+  } catch (...) {
+    // A run that failed (rather than being killed) before any unit was finished leaves no file: there
+    // is nothing to resume, and the folder is as the failure found it.
+    if (record.none_finished()) {
+      std::error_code ec;
+      fs::remove(run_record_path(dir), ec);
+    }
+    throw;
   }
   manifest["provenance"] = provenance(files, seed);
   write_json(dir + "/manifest.json", manifest);

@@ -19,6 +19,9 @@ struct SweepOptions {
   int jobs = 1;                          ///< processes (≥ 1)
   bool snapshots = true;                 ///< overhead snapshots of every demonstration and validation
   std::string kind = "run";              ///< manifest.json's "kind": "paper" or "run"
+  /// Keep the finished work in `dir` (whole units, and with several jobs the finished parts of the
+  /// others) and run only the rest; the folder's run record must match this run's fingerprint.
+  bool resume = false;
   /// Progress, in this process, after each finished unit or run: (done, total, "units" or "runs").
   std::function<void(std::size_t, std::size_t, const char*)> progress;
 };
@@ -37,9 +40,27 @@ int default_jobs();
 std::vector<LoadedExperiment> load_experiments(const std::vector<std::string>& paths, const std::string& robot_config,
                                                const std::string& robot, int jobs, bool snapshots);
 
+/// What decides whether a folder may be resumed: the command (paper or run), the shard, snapshots on
+/// or off, per experiment its name, seed, repetitions, methods and the hash of its input files' names
+/// and bytes, and the binary's model (FuseLab's version and commit, and a hash of the physics, command
+/// mapping, outcome and learner settings in effect). --jobs is not in it: it changes no byte.
+nlohmann::json run_fingerprint(const std::vector<LoadedExperiment>& xs, const SweepOptions& options);
+
+/// The run record in every sweep folder (DIR/.fuselab-run.json): {"fingerprint", "units": {stem: hash
+/// of the unit file's bytes}}, rewritten after each finished unit.
+std::string run_record_path(const std::string& dir);
+
+/// Makes `dir` ready for a sweep: without `resume` as prepare_output_dir (core/files.h) does; with it,
+/// a missing or empty folder is a fresh run, a folder with a run record is continued, anything else is
+/// InputError, and so is `force` with `resume`.
+void prepare_sweep_dir(const std::string& dir, bool force, bool resume);
+
 /// Runs the experiments' units (those of the options' shard) into `dir` and writes its manifest.json.
 /// A unit's result DIR/units/<exp>_<demo>_rep<N>.json is written last, after its recordings and
-/// snapshots: a unit file in DIR/units/ means that unit's files are whole.
+/// snapshots, and then its hash goes into the run record: a unit is finished when its file is there
+/// and its bytes have the recorded hash. With `resume`, an existing run record whose fingerprint differs
+/// from this run's is refused (InputError naming the first field that differs); stale temporary files
+/// (*.tmp.PID) are removed; finished units are kept and only the rest run.
 void run_sweep(const std::string& dir, const std::vector<LoadedExperiment>& xs, const SweepOptions& options);
 
 /// DIR/manifest.json; InputError when it is not one.

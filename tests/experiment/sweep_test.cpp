@@ -3,6 +3,7 @@
 #include "experiment/sweep.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -124,6 +125,91 @@ TEST(Sweep, MergeRefusesAFolderThatIsNoShard) {
     EXPECT_EQ(e.message().rfind("not a FuseLab manifest: ", 0), 0u) << e.message();
   }
   EXPECT_FALSE(fs::exists(d.p / "out"));
+}
+
+ino_t inode(const fs::path& p) {
+  struct stat st {};
+  EXPECT_EQ(::stat(p.c_str(), &st), 0) << p;
+  return st.st_ino;
+}
+
+SweepOptions resuming(int jobs) {
+  SweepOptions o = options(jobs);
+  o.resume = true;
+  return o;
+}
+
+TEST(SweepResume, KeepsTheFinishedUnitRunsTheOtherAndRemovesStaleTemporaries) {
+  TempDir whole("rw"), cut("rc");
+  run_sweep(whole.str(), scenario2(1), options(1));
+  run_sweep(cut.str(), scenario2(1), options(1));
+  // as if killed after the first unit: the second's unit file gone, a temporary left behind
+  fs::remove(cut.p / "units/scenario2_avoid_rep1.json");
+  fs::remove(cut.p / "manifest.json");
+  write_file_atomic(cut.str() + "/recordings/scenario2_avoid_rep1.csv.tmp.4242", "half a row");
+  const ino_t kept = inode(cut.p / "units/scenario2_traverse_rep1.json");
+  run_sweep(cut.str(), scenario2(1), resuming(1));
+  EXPECT_EQ(inode(cut.p / "units/scenario2_traverse_rep1.json"), kept) << "the finished unit was written again";
+  EXPECT_FALSE(fs::exists(cut.p / "recordings/scenario2_avoid_rep1.csv.tmp.4242"));
+  const auto a = files_of(whole.p), b = files_of(cut.p);
+  ASSERT_EQ(a.size(), b.size());
+  for (const auto& [name, bytes] : a) EXPECT_TRUE(b.count(name) && b.at(name) == bytes) << name;
+}
+
+TEST(SweepResume, AUnitWhoseBytesDoNotMatchItsRecordedHashRunsAgain) {
+  TempDir whole("hw"), cut("hc");
+  run_sweep(whole.str(), scenario2(1), options(1));
+  run_sweep(cut.str(), scenario2(1), options(1));
+  const fs::path unit = cut.p / "units/scenario2_traverse_rep1.json";
+  const std::string bytes = read_file(unit);
+  write_file_atomic(unit, bytes.substr(0, bytes.size() / 2));  // a unit cut short
+  run_sweep(cut.str(), scenario2(2), resuming(2));
+  EXPECT_TRUE(read_file(unit) == read_file(whole.p / "units/scenario2_traverse_rep1.json"));
+  EXPECT_TRUE(read_file(cut.p / ".fuselab-run.json") == read_file(whole.p / ".fuselab-run.json"));
+}
+
+TEST(SweepResume, RefusesAFolderOfAnotherRunNamingWhatDiffers) {
+  TempDir d("rf");
+  run_sweep(d.str(), scenario2(1), options(1));
+  auto xs = scenario2(1);
+  xs[0].experiment.seed = 9;
+  try {
+    run_sweep(d.str(), xs, resuming(1));
+    ADD_FAILURE() << "resumed another run";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), d.str() + "/.fuselab-run.json");
+    EXPECT_EQ(e.message(), "cannot resume a different run: experiments scenario2 seed: was 2, now 9");
+  }
+  SweepOptions other = resuming(1);
+  other.shard = "1/2";
+  try {
+    run_sweep(d.str(), scenario2(1), other);
+    ADD_FAILURE() << "resumed another shard";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message(), "cannot resume a different run: shard: was \"1/1\", now \"1/2\"");
+  }
+}
+
+TEST(SweepResume, TheFolderRules) {
+  TempDir d("fr");
+  try {
+    prepare_sweep_dir(d.str(), true, true);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "--resume");
+  }
+  prepare_sweep_dir(d.str() + "/new", false, true);  // missing: a fresh run
+  EXPECT_TRUE(fs::is_directory(d.p / "new"));
+  fs::create_directories(d.p / "other");
+  write_file_atomic(d.str() + "/other/notes.txt", "mine");
+  try {
+    prepare_sweep_dir(d.str() + "/other", false, true);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "--out");
+    EXPECT_EQ(e.message(), d.str() + "/other holds no FuseLab run to resume (no .fuselab-run.json)");
+  }
+  EXPECT_TRUE(fs::exists(d.p / "other/notes.txt"));
 }
 
 }  // namespace
