@@ -9,6 +9,7 @@
 #include "core/format.h"
 #include "core/hash.h"
 #include "demo/teleop.h"
+#include "sim/sim_time.h"
 
 namespace fuselab {
 namespace {
@@ -55,9 +56,11 @@ void Simulation::enable_phase_timer(bool on) {
 
 Simulation::Simulation(const WorldDesc& world, const RobotModel& robot, const RobotConfig& config, const Pose2& start,
                        std::uint64_t seed)
-    : config_(config), mapping_(config.controller) {
+    : config_(config),
+      world_(std::make_unique<World>(world, config_.physics.world)),
+      mapping_(config.controller),
+      outcome_(config_.outcome, robot.footprint(), world_->bounds()) {
   Rng seeds(seed);
-  world_ = std::make_unique<World>(world, config_.physics.world);
   RobotBuildOptions build = config_.build;
   build.X_W_root = isometry(start);
   robot_ = std::make_unique<Robot>(*world_, robot, build);
@@ -82,25 +85,8 @@ Simulation::Simulation(const WorldDesc& world, const RobotModel& robot, const Ro
   const Eigen::Isometry3d X_WR0 = robot_->root_pose();
   for (int l : sonar_links_) perception_.sonar.mount_R.push_back(planar(X_WR0.inverse() * robot_->link_pose(l)));
 
-  footprint_R_ = robot.footprint();
   trajectory_.reserve(1024);
-
-  if (config_.identification.camera) {
-    pan_joint_ = robot.joint_index(config_.mounts.ptz_pan_joint);
-    tilt_joint_ = robot.joint_index(config_.mounts.ptz_tilt_joint);
-    if (pan_joint_ < 0 || tilt_joint_ < 0)
-      throw InputError(config_.file, 0, "identification: camera mode needs the PTZ joints '" + config_.mounts.ptz_pan_joint +
-                                            "' and '" + config_.mounts.ptz_tilt_joint + "' in the robot");
-    const RobotJoint& pj = robot.joints[static_cast<std::size_t>(pan_joint_)];
-    const RobotJoint& tj = robot.joints[static_cast<std::size_t>(tilt_joint_)];
-    PtzMount mount;
-    mount.X_RP = robot.X_root_link(pj.parent) * pj.X_PJ;
-    mount.X_PT = tj.X_PJ;
-    ptz_ = std::make_unique<PtzCamera>(config_.camera);
-    renderer_ = std::make_unique<Renderer>();
-    camera_id_ = std::make_unique<CameraIdentifier>(*ptz_, *renderer_, mount, config_.identification.camera_id);
-    camera_scene_ = scene_from_world(world);  // the camera sees the world; its own robot is behind it
-  }
+  if (config_.identification.camera) camera_ = std::make_unique<CameraIdentification>(world, robot, config_);
 }
 
 Simulation::~Simulation() = default;
@@ -132,6 +118,15 @@ void Simulation::enable_recording() {
 
 void Simulation::enable_learning(const LearnerConfig& config) { learner_ = std::make_unique<OnlineLearner>(names_, config); }
 
+void Simulation::enable_perception_log() { perception_log_.emplace(); }
+
+const std::string& Simulation::perception_csv() const {
+  static const std::string none;
+  return perception_log_ ? perception_log_->csv() : none;
+}
+
+nlohmann::json Simulation::perception_json() const { return PerceptionLog::geometry(perception_); }
+
 Pose2 Simulation::planar(const Eigen::Isometry3d& X) const {
   const Eigen::Matrix3d R = X.linear();
   return Pose2{X.translation().x(), X.translation().y(), std::atan2(R(1, 0), R(0, 0))};
@@ -147,28 +142,16 @@ double Simulation::forward_speed_mps() const {
 
 double Simulation::turn_rate_radps() const { return robot_->root_angular_velocity().z(); }
 
-void Simulation::sense() {
-  const double eps = 1e-9;
+bool Simulation::sense() {
   perception_.time_s = time_s_;
-  if (time_s_ + eps >= next_laser_s_) {
+  const bool scanned = time_s_ + kTimeTolerance_s >= next_laser_s_;
+  if (scanned) {
     const Eigen::Isometry3d X_WL = robot_->link_pose(laser_link_);
     laser_->scan(X_WL, time_s_, perception_.laser);
     finder_->find(perception_.laser, X_WL, perception_.fiducials);
-    if (camera_id_) identify();
     next_laser_s_ += 1.0 / config_.sensors.laser.rate_hz;
-    // clearance: laser hits against the footprint, in R
-    const Pose2 X_WR = pose();
-    const LaserScan& s = perception_.laser;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      if (s.range_m[i] >= s.max_range_m) continue;
-      const Vec2 hit_W = s.origin_W.transform_point(Vec2::polar(s.bearing_rad[i], s.range_m[i]));
-      const Vec2 p = X_WR.inverse_transform_point(hit_W);
-      const double dx = std::max({footprint_R_.min().x() - p.x, 0.0, p.x - footprint_R_.max().x()});
-      const double dy = std::max({footprint_R_.min().y() - p.y, 0.0, p.y - footprint_R_.max().y()});
-      min_clearance_m_ = std::min(min_clearance_m_, std::hypot(dx, dy));
-    }
   }
-  if (time_s_ + eps >= next_sonar_s_) {
+  if (time_s_ + kTimeTolerance_s >= next_sonar_s_) {
     for (std::size_t k = 0; k < sonar_links_.size(); ++k) X_W_sonar_[k] = robot_->link_pose(sonar_links_[k]);
     sonar_->scan(X_W_sonar_, time_s_, perception_.sonar);
     next_sonar_s_ += 1.0 / config_.sensors.sonar.rate_hz;
@@ -177,9 +160,20 @@ void Simulation::sense() {
   perception_.odometry = odo.pose;
   perception_.odom_v_mps = odo.v_mps;
   perception_.odom_omega_radps = odo.omega_radps;
+  return scanned;
 }
 
-void Simulation::command() {
+void Simulation::identify(bool scanned) {
+  if (!camera_) return;
+  if (scanned) camera_->identify(perception_.fiducials, perception_.laser.origin_W, pose());
+  camera_->update(*robot_);
+}
+
+void Simulation::behave() {
+  for (std::size_t i = 0; i < behaviors_.size(); ++i) vectors_[i] = behaviors_[i]->compute(perception_);
+}
+
+Simulation::ControlTick Simulation::command() {
   switch (source_) {
     case Source::kFixed:
       command_ = fixed_;
@@ -198,107 +192,56 @@ void Simulation::command() {
       break;
     }
   }
+  return ControlTick{mapping_.inverse(command_), pose(), forward_speed_mps(), turn_rate_radps()};
+}
+
+void Simulation::learn(const ControlTick& tick) {
+  if (learner_) learner_->add(Record{time_s_, command_.v_mps, command_.omega_radps, tick.cmd_angle_rad, vectors_});
+}
+
+void Simulation::record(const ControlTick& tick) {
+  trajectory_.push_back(TrajectorySample{time_s_, tick.X_WR, tick.v_mps, tick.omega_radps});
+  if (recorder_) {
+    const Pose2& odo = drive_->odometry().pose;
+    extras_[0] = odo.x;
+    extras_[1] = odo.y;
+    extras_[2] = odo.yaw;
+    recorder_->append(RecordingRow{time_s_, tick.X_WR, command_.v_mps, command_.omega_radps, tick.cmd_angle_rad, tick.v_mps,
+                                   tick.omega_radps},
+                      vectors_, extras_);
+    joystick_log_->add(time_s_, axes_);
+  }
+  if (perception_log_) perception_log_->append(perception_);
+}
+
+void Simulation::physics() {
+  const int n = config_.physics.substeps();
+  for (int i = 0; i < n; ++i) world_->step(config_.physics.dt_s);
+  time_s_ = world_->time_s();
 }
 
 void Simulation::set_start_velocity(double v_mps, double omega_radps) { drive_->start_moving(v_mps, omega_radps); }
 
 void Simulation::step() {
   PhaseClock clock(time_phases_, phase_times_);
-  // 1. sense
-  sense();
+  const bool scanned = sense();  // 1. sense
+  identify(scanned);             // 2. identify (camera mode)
   clock.lap(StepPhaseTimes::kSense);
-  if (camera_id_) update_camera();
-  // 2. behave
-  for (std::size_t i = 0; i < behaviors_.size(); ++i) vectors_[i] = behaviors_[i]->compute(perception_);
+  behave();  // 3. behave
   clock.lap(StepPhaseTimes::kBehave);
-  // 3. command
-  command();
-  const std::optional<double> angle = mapping_.inverse(command_);
-  const Pose2 X_WR = pose();
-  const double v_meas = forward_speed_mps(), w_meas = turn_rate_radps();
+  const ControlTick tick = command();  // 4. command
   clock.lap(StepPhaseTimes::kCommand);
-  // 4. learn
-  if (learner_) learner_->add(Record{time_s_, command_.v_mps, command_.omega_radps, angle, vectors_});
+  learn(tick);  // 5. learn
   clock.lap(StepPhaseTimes::kLearn);
-  // 5. record
-  trajectory_.push_back(TrajectorySample{time_s_, X_WR, v_meas, w_meas});
-  if (recorder_) {
-    const Pose2& odo = drive_->odometry().pose;
-    extras_[0] = odo.x;
-    extras_[1] = odo.y;
-    extras_[2] = odo.yaw;
-    recorder_->append(RecordingRow{time_s_, X_WR, command_.v_mps, command_.omega_radps, angle, v_meas, w_meas}, vectors_,
-                      extras_);
-    joystick_log_->add(time_s_, axes_);
-  }
-  if (perception_log_) {
-    const LaserScan& l = perception_.laser;
-    if (perception_csv_.empty()) {
-      perception_csv_ = "t_s";
-      for (std::size_t i = 0; i < l.size(); ++i) perception_csv_ += ",r" + std::to_string(i);
-      for (std::size_t i = 0; i < l.size(); ++i) perception_csv_ += ",i" + std::to_string(i);
-      for (std::size_t i = 0; i < perception_.sonar.range_m.size(); ++i) perception_csv_ += ",s" + std::to_string(i);
-      perception_csv_ += ",fiducials\n";
-    }
-    append_double(perception_csv_, time_s_);
-    for (double r : l.range_m) perception_csv_ += ',', append_double(perception_csv_, r);
-    for (double r : l.intensity) perception_csv_ += ',', append_double(perception_csv_, r);
-    for (double r : perception_.sonar.range_m) perception_csv_ += ',', append_double(perception_csv_, r);
-    perception_csv_ += ',';
-    for (std::size_t k = 0; k < perception_.fiducials.size(); ++k) {
-      const FiducialDetection& f = perception_.fiducials[k];
-      if (k) perception_csv_ += ';';
-      perception_csv_ += std::to_string(f.id) + ':';
-      append_double(perception_csv_, f.range_m);
-      perception_csv_ += ':';
-      append_double(perception_csv_, f.bearing_rad);
-    }
-    perception_csv_ += '\n';
-  }
+  record(tick);  // 6. record
   clock.lap(StepPhaseTimes::kRecord);
-  // 6. actuate
-  drive_->set_command(command_.v_mps, command_.omega_radps);
+  drive_->set_command(command_.v_mps, command_.omega_radps);  // 7. actuate
   clock.lap(StepPhaseTimes::kActuate);
-  // 7. physics
-  const int n = config_.physics.substeps();
-  for (int i = 0; i < n; ++i) world_->step(config_.physics.dt_s);
-  time_s_ = world_->time_s();
+  physics();  // 8. physics
   clock.lap(StepPhaseTimes::kPhysics);
-  bookkeeping();
+  bookkeeping(scanned, tick);  // 9. bookkeeping
   clock.lap(StepPhaseTimes::kBookkeeping);
   if (time_phases_) ++phase_times_.steps;
-}
-
-void Simulation::identify() {
-  const Pose2 X_WR = pose();
-  for (FiducialDetection& det : perception_.fiducials) {
-    const Vec2 p_W = perception_.laser.origin_W.transform_point(Vec2::polar(det.bearing_rad, det.range_m));
-    int id = -1;
-    for (const Beacon& b : identified_)
-      if ((b.p_W - p_W).norm() <= config_.identification.match_radius_m) id = b.id;
-    det.id = id;
-    det.id_from_camera = id >= 0;
-    if (id < 0 && !pending_ && !camera_id_->busy()) {
-      // the identifier wants the patch in R
-      const Vec2 p_R = X_WR.inverse_transform_point(p_W);
-      FiducialDetection req = det;
-      req.bearing_rad = p_R.angle();
-      req.range_m = p_R.norm();
-      camera_id_->request(req);
-      pending_p_W_ = p_W;
-      pending_ = true;
-    }
-  }
-}
-
-void Simulation::update_camera() {
-  camera_id_->update(config_.physics.control_period_s, camera_scene_, robot_->root_pose());
-  for (const CameraIdResult& r : camera_id_->take_results()) {
-    if (r.confident && r.detection.id >= 0) identified_.push_back(Beacon{pending_p_W_, r.detection.id});
-    pending_ = false;
-  }
-  robot_->set_kinematic_position(pan_joint_, ptz_->pan_rad());
-  robot_->set_kinematic_position(tilt_joint_, ptz_->tilt_rad());
 }
 
 bool Simulation::in_contact() const {
@@ -319,97 +262,40 @@ bool Simulation::in_contact() const {
   return false;
 }
 
-void Simulation::bookkeeping() {
-  const Pose2 p = pose();
+void Simulation::bookkeeping(bool scanned, const ControlTick& tick) {
+  if (scanned) outcome_.observe_scan(perception_.laser, tick.X_WR);  // the robot has not moved since phase 1
   const Eigen::Isometry3d X = robot_->root_pose();
-  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw) || !std::isfinite(X.translation().z()))
-    throw RunError("the simulation state is not finite at t = " + format_double(time_s_) + " s (physics blew up)");
-  if (!trajectory_.empty()) {
-    const Pose2& q = trajectory_.back().X_WR;
-    distance_m_ += std::hypot(p.x - q.x, p.y - q.y);
-  }
-  const bool touching = in_contact();
-  if (touching && !touching_) ++collisions_;
-  touching_ = touching;
-  if (touching) min_clearance_m_ = 0.0;
-
-  // stall: moved less than stall_distance in the last stall_window (ticks recorded at the start of each step)
-  stalled_ = false;
-  if (time_s_ >= config_.outcome.stall_window_s - 1e-9) {
-    double far = 0.0;
-    for (auto it = trajectory_.rbegin(); it != trajectory_.rend(); ++it) {
-      if (time_s_ - it->t_s > config_.outcome.stall_window_s + 1e-9) break;
-      far = std::max(far, std::hypot(p.x - it->X_WR.x, p.y - it->X_WR.y));
-    }
-    stalled_ = far < config_.outcome.stall_distance_m;
-  }
-  if (goal_ && std::hypot(p.x - goal_->xy_W.x, p.y - goal_->xy_W.y) <= goal_->radius_m) reached_goal_ = true;
-
+  const Pose2 p = planar(X);
+  const bool source_finished = source_ == Source::kJoystick && joystick_->finished();
+  const OutcomeTick now{time_s_, p, X.translation().z(), X.linear()(2, 2), in_contact(), source_finished};
+  const EndReason verdict = outcome_.observe_tick(now, trajectory_);
   // the guards end the run where they find the robot, which the trajectory's last sample then shows
-  const bool tipped = X.linear()(2, 2) < std::cos(config_.outcome.tip_angle_rad);
-  const bool outside = !world_->bounds().contains_xy(p.x, p.y);
-  if (tipped || outside) trajectory_.push_back(TrajectorySample{time_s_, p, forward_speed_mps(), turn_rate_radps()});
-
-  if (tipped) end_ = EndReason::kTippedOver;
-  else if (outside) end_ = EndReason::kLeftWorld;
-  else if (reached_goal_) end_ = EndReason::kGoal;
-  else if (stop_when_stalled_ && stalled_) end_ = EndReason::kStalled;
-  else if (source_ == Source::kJoystick && joystick_->finished()) end_ = EndReason::kSourceFinished;
-  else if (time_s_ >= duration_s_ - 1e-9) end_ = EndReason::kDuration;
+  if (verdict == EndReason::kTippedOver || verdict == EndReason::kLeftWorld)
+    trajectory_.push_back(TrajectorySample{time_s_, p, forward_speed_mps(), turn_rate_radps()});
 }
 
 void Simulation::sense_now() {
   next_laser_s_ = next_sonar_s_ = time_s_;
   sense();
-  for (std::size_t i = 0; i < behaviors_.size(); ++i) vectors_[i] = behaviors_[i]->compute(perception_);
-}
-
-nlohmann::json Simulation::perception_json() const {
-  nlohmann::json j;
-  j["laser"] = {{"bearing_rad", perception_.laser.bearing_rad}, {"max_range_m", perception_.laser.max_range_m}};
-  nlohmann::json mounts = nlohmann::json::array();
-  for (const Pose2& m : perception_.sonar.mount_R) mounts.push_back({m.x, m.y, m.yaw});
-  j["sonar"] = {{"mount_R", mounts}, {"max_range_m", perception_.sonar.max_range_m}};
-  return j;
-}
-
-const char* end_reason_name(EndReason r) {
-  switch (r) {
-    case EndReason::kRunning: return "running";
-    case EndReason::kGoal: return "goal";
-    case EndReason::kDuration: return "duration";
-    case EndReason::kStalled: return "stalled";
-    case EndReason::kSourceFinished: return "source_finished";
-    case EndReason::kLeftWorld: return "left_world";
-    case EndReason::kTippedOver: return "tipped_over";
-  }
-  return "running";
+  if (camera_) camera_->identify(perception_.fiducials, perception_.laser.origin_W, pose());  // no look: no time passes
+  outcome_.observe_scan(perception_.laser, pose());
+  behave();
 }
 
 std::string Simulation::end_message() const {
-  if (end_ != EndReason::kLeftWorld && end_ != EndReason::kTippedOver) return "";
+  const EndReason end = outcome_.end();
+  if (end != EndReason::kLeftWorld && end != EndReason::kTippedOver) return "";
   const Pose2 p = pose();
-  return std::string(end_ == EndReason::kLeftWorld ? "the robot left the world" : "the robot tipped over") + " at t = " +
+  return std::string(end == EndReason::kLeftWorld ? "the robot left the world" : "the robot tipped over") + " at t = " +
          format_double(time_s_) + " s (x " + format_double(p.x) + ", y " + format_double(p.y) + ")";
 }
 
 EndReason Simulation::run() {
-  while (end_ == EndReason::kRunning) step();
-  return end_;
+  while (outcome_.end() == EndReason::kRunning) step();
+  return outcome_.end();
 }
 
-Outcome Simulation::outcome() const {
-  Outcome o;
-  o.reached_goal = reached_goal_;
-  o.stalled = stalled_;
-  o.final_pose = pose();
-  o.distance_m = distance_m_;
-  o.duration_s = time_s_;
-  o.collisions = collisions_;
-  o.min_clearance_m = min_clearance_m_ > 1e299 ? config_.sensors.laser.max_range_m : min_clearance_m_;
-  o.end = end_;
-  return o;
-}
+Outcome Simulation::outcome() const { return outcome_.outcome(pose(), time_s_, config_.sensors.laser.max_range_m); }
 
 std::uint64_t Simulation::state_hash() const {
   Hasher h;

@@ -4,17 +4,27 @@
 ///
 /// Simulation::step() runs one control period, always in this order (docs/architecture.md):
 ///
-///     1. sense     laser (+ intensity), fiducial finder, sonar ring — each when its period is due
-///     2. behave    every active behavior maps the latest perception to a vector in R
-///     3. command   joystick source: stick → (v, ω) by the teleop mapping;
-///                  controller: Σ wᵢ·vᵢ → (v, ω) by the command mapping; or a fixed (v, ω)
-///     4. learn     the online learner takes (behavior vectors, command)
-///     5. record    one row per control tick (recording, joystick log, trajectory)
-///     6. actuate   (v, ω) → the drive's target, ramped and turned into wheel motors at every physics tick
-///     7. physics   N fixed steps of dt (World::step: stepSimulation(dt, 0)); no wall clock anywhere
-///
-/// Then the outcome bookkeeping (path length, contacts, clearance, stall, goal) and the guards: a
-/// non-finite state throws; a robot tipped over or outside the world's bounds ends the run.
+///     1. sense        laser (+ intensity) and fiducial finder, sonar ring — each when its period is due
+///                     (kTimeTolerance_s, sim/sim_time.h) — and the odometry
+///     2. identify     camera mode only (CameraIdentification): after a laser scan, each fiducial takes
+///                     the id of a beacon the camera has read, or −1, and an unidentified one is queued
+///                     for a look; then the look advances by one control period and the PTZ joints follow
+///     3. behave       every active behavior maps the latest perception to a vector in R
+///     4. command      joystick source: stick → (v, ω) by the teleop mapping;
+///                     controller: Σ wᵢ·vᵢ → (v, ω) by the command mapping; or a fixed (v, ω);
+///                     then the mapping's inverse of (v, ω), and the measured pose and speeds
+///     5. learn        the online learner takes (behavior vectors, command, its inverse)
+///     6. record       one trajectory sample per control tick; when asked, the recording row and the
+///                     joystick log's, and the perception row (PerceptionLog)
+///     7. actuate      (v, ω) → the drive's target, ramped and turned into wheel motors at every physics tick
+///     8. physics      control_period_s / dt_s fixed steps of dt (0.1 s / 0.02 s = 5 by default; World::step:
+///                     stepSimulation(dt, 0)); no wall clock anywhere
+///     9. bookkeeping  OutcomeTracker: phase 1's laser scan, if one was taken, against the footprint
+///                     (clearance); a non-finite state throws RunError; path length, contacts begun,
+///                     the stall and goal tests; then the guards: a robot tipped over or outside the
+///                     world's bounds ends the run there, and the trajectory gets one more sample, the
+///                     pose where the guard found it; else the goal, a stall (when asked to stop), the
+///                     joystick source finished or the duration ends it.
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -29,51 +39,20 @@
 #include "learning/recording.h"
 #include "robot/diff_drive.h"
 #include "robot/robot.h"
-#include "render/renderer.h"
-#include "render/scene.h"
-#include "sensors/camera_id.h"
 #include "sensors/fiducial_finder.h"
 #include "sensors/laser.h"
 #include "sensors/sonar.h"
+#include "sim/camera_identification.h"
+#include "sim/outcome_tracker.h"
+#include "sim/perception_log.h"
 #include "sim/robot_config.h"
 #include "world/world.h"
 
 namespace fuselab {
 
-/// One row of trajectory.csv.
-struct TrajectorySample {
-  double t_s = 0.0;
-  Pose2 X_WR;
-  double v_mps = 0.0;        ///< ground-truth forward speed
-  double omega_radps = 0.0;  ///< ground-truth turn rate
-};
-
-/// Why a run ended. kLeftWorld and kTippedOver end it where the guard found the robot: outside the
-/// world's bounds (World::bounds()), or tilted beyond outcome.tip_angle_rad.
-enum class EndReason { kRunning, kGoal, kDuration, kStalled, kSourceFinished, kLeftWorld, kTippedOver };
-/// outcome.json's `end`: "running", "goal", "duration", "stalled", "source_finished", "left_world", "tipped_over".
-const char* end_reason_name(EndReason r);
-
-/// outcome.json.
-struct Outcome {
-  bool reached_goal = false;
-  bool stalled = false;
-  Pose2 final_pose;
-  double distance_m = 0.0;   ///< path length
-  double duration_s = 0.0;
-  int collisions = 0;        ///< contacts begun between the robot and anything but the floor
-  double min_clearance_m = 0.0;  ///< smallest gap between the robot's footprint and a laser hit
-  EndReason end = EndReason::kRunning;  ///< why the run ended (kRunning while it runs)
-};
-
-/// A goal disc in the world (unit: m).
-struct Goal {
-  Vec2 xy_W;
-  double radius_m = 0.3;
-};
-
 /// Wall-clock seconds spent in each phase of Simulation::step(): a benchmark instrument, off by default.
 /// It is the only clock the simulation reads, and nothing the simulation decides depends on it.
+/// Phase 2 (identify) is counted in kSense, the camera being a sensor.
 struct StepPhaseTimes {
   enum Phase { kSense, kBehave, kCommand, kLearn, kRecord, kActuate, kPhysics, kBookkeeping, kCount };
   /// Lower-case name of a phase ("sense", …, "bookkeeping").
@@ -105,17 +84,20 @@ class Simulation {
   void enable_recording();
   /// Also keeps the raw perception of every tick (laser ranges and intensities, sonar, fiducials) for
   /// `fuselab learn --recompute` (perception_csv(), perception_json()).
-  void enable_perception_log() { perception_log_ = true; }
-  /// perception.csv: t_s, r0..r{N-1} (m), i0..i{N-1}, s0..s{M-1} (m), fiducials ("id:range_m:bearing_rad;…").
-  const std::string& perception_csv() const { return perception_csv_; }
-  /// The scan geometry the CSV needs: laser bearings and max range, sonar mounts and max range.
+  void enable_perception_log();
+  /// perception.csv (PerceptionLog::csv()): t_s, r0..r{N-1} (m), i0..i{N-1}, s0..s{M-1} (m), fiducials
+  /// ("id:range_m:bearing_rad;…"); empty without enable_perception_log().
+  const std::string& perception_csv() const;
+  /// The scan geometry the CSV needs (PerceptionLog::geometry()): laser bearings and max range, sonar
+  /// mounts and max range.
   nlohmann::json perception_json() const;
   /// Runs the online learner over the behaviors in their order (reference first).
   void enable_learning(const LearnerConfig& config);
-  void set_goal(const Goal& goal) { goal_ = goal; }
+  void set_goal(const Goal& goal) { outcome_.set_goal(goal); }
   /// Ends the run when the robot has stalled (outcome config), as the controller's runs do.
-  void set_stop_when_stalled(bool on) { stop_when_stalled_ = on; }
-  void set_duration(double seconds) { duration_s_ = seconds; }
+  void set_stop_when_stalled(bool on) { outcome_.set_stop_when_stalled(on); }
+  /// Ends the run after this many simulated seconds; without, the run has no duration (unit: s).
+  void set_duration(double seconds) { outcome_.set_duration(seconds); }
   /// Starts the robot already driving at (v, omega) (DiffDrive::start_moving): call before the first
   /// step (unit: m/s, rad/s).
   void set_start_velocity(double v_mps, double omega_radps);
@@ -125,11 +107,12 @@ class Simulation {
   /// physics blew up); a robot that tipped over or left the world ends the run instead (end_reason()),
   /// and the trajectory then ends with one more sample: the pose where the guard found it.
   void step();
-  /// Takes every sensor reading and behavior vector now, without stepping (fuselab scan).
+  /// Takes every sensor reading and behavior vector now, without stepping (fuselab scan): phases 1 and
+  /// 3, phase 2's ids without advancing a look, and the scan's clearance for outcome().
   void sense_now();
   /// Steps until the run ends (goal, duration, stall when asked, or the joystick source finished).
   EndReason run();
-  EndReason end_reason() const { return end_; }
+  EndReason end_reason() const { return outcome_.end(); }
   /// For a run that ended kLeftWorld or kTippedOver: "the robot left the world at t = T s (x X, y Y)"
   /// or "the robot tipped over at …"; "" for any other end.
   std::string end_message() const;
@@ -154,9 +137,9 @@ class Simulation {
   const JoystickLog* joystick_log() const { return joystick_log_.get(); }
   const OnlineLearner* learner() const { return learner_.get(); }
   /// Camera mode: the PTZ state, the beacons identified so far, the last frame (null in laser mode).
-  const PtzCamera* ptz() const { return ptz_.get(); }
-  const CameraIdentifier* camera_identifier() const { return camera_id_.get(); }
-  std::size_t identified_beacons() const { return identified_.size(); }
+  const PtzCamera* ptz() const { return camera_ ? &camera_->ptz() : nullptr; }
+  const CameraIdentifier* camera_identifier() const { return camera_ ? &camera_->identifier() : nullptr; }
+  std::size_t identified_beacons() const { return camera_ ? camera_->beacons().size() : 0; }
   World& world() { return *world_; }
   Robot& robot() { return *robot_; }
   const RobotConfig& config() const { return config_; }
@@ -164,13 +147,24 @@ class Simulation {
   std::uint64_t state_hash() const;
 
  private:
-  void sense();
-  void command();
-  void bookkeeping();
+  /// What phase 4 measured for phases 5, 6 and 9: the command mapping's inverse of the command, and the
+  /// ground-truth pose and speeds before the physics.
+  struct ControlTick {
+    std::optional<double> cmd_angle_rad;
+    Pose2 X_WR;
+    double v_mps = 0.0, omega_radps = 0.0;
+  };
+  // the phases of step(), in its order
+  bool sense();                                // true when the laser scanned
+  void identify(bool scanned);                 // camera mode only
+  void behave();
+  ControlTick command();
+  void learn(const ControlTick& tick);
+  void record(const ControlTick& tick);
+  void physics();
+  void bookkeeping(bool scanned, const ControlTick& tick);
   Pose2 planar(const Eigen::Isometry3d& X) const;
   bool in_contact() const;
-  void identify();         // camera mode: ids from the PTZ camera
-  void update_camera();    // camera mode: advance the look, remember what it read
 
   RobotConfig config_;
   std::unique_ptr<World> world_;
@@ -184,19 +178,7 @@ class Simulation {
   std::vector<Eigen::Isometry3d> X_W_sonar_;
   double next_laser_s_ = 0.0, next_sonar_s_ = 0.0;
   Perception perception_;
-  // camera identification mode
-  struct Beacon {
-    Vec2 p_W;
-    int id;
-  };
-  std::unique_ptr<PtzCamera> ptz_;
-  std::unique_ptr<Renderer> renderer_;
-  std::unique_ptr<CameraIdentifier> camera_id_;
-  std::vector<SceneItem> camera_scene_;
-  std::vector<Beacon> identified_;
-  Vec2 pending_p_W_;
-  bool pending_ = false;
-  int pan_joint_ = -1, tilt_joint_ = -1;
+  std::unique_ptr<CameraIdentification> camera_;  // camera identification mode only
 
   std::vector<std::unique_ptr<Behavior>> behaviors_;
   std::vector<std::string> names_;
@@ -214,21 +196,11 @@ class Simulation {
   std::unique_ptr<RecordingWriter> recorder_;
   std::unique_ptr<JoystickLog> joystick_log_;
   std::vector<TrajectorySample> trajectory_;
-  bool perception_log_ = false;
-  std::string perception_csv_;
+  std::optional<PerceptionLog> perception_log_;
   std::vector<double> extras_;
 
-  std::optional<Goal> goal_;
-  bool stop_when_stalled_ = false;
-  double duration_s_ = 1e300;
+  OutcomeTracker outcome_;
   double time_s_ = 0.0;
-  EndReason end_ = EndReason::kRunning;
-  bool stalled_ = false, reached_goal_ = false;
-  double distance_m_ = 0.0;
-  int collisions_ = 0;
-  bool touching_ = false;
-  double min_clearance_m_ = 1e300;
-  Eigen::AlignedBox2d footprint_R_;  // the robot's collision shapes' xy box in R
   bool time_phases_ = false;
   StepPhaseTimes phase_times_;
 };
