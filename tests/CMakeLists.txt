@@ -10,6 +10,8 @@ function(fuselab_tests module)
   endif()
   add_executable(test_${module} ${srcs})
   target_link_libraries(test_${module} PRIVATE ${ARGN} GTest::gtest_main)
+  # tests/support/*.h, shared by the tests: "support/expect_input_error.h", "support/test_worlds.h"
+  target_include_directories(test_${module} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(test_${module} PRIVATE
     FUSELAB_TEST_DATA_DIR="${FUSELAB_TEST_DATA_DIR}"
     FUSELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
