@@ -8,16 +8,12 @@
 
 #include "core/error.h"
 #include "sensors/laser.h"
+#include "support/test_worlds.h"
 
 namespace fuselab {
 namespace {
 
-Eigen::Isometry3d pose(double x, double y, double z, double yaw = 0.0) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return X;
-}
+using test::pose;
 
 ModelDesc model(const std::string& name, const Eigen::Isometry3d& X, const Geometry& g, double retro,
                 std::optional<int> fid = std::nullopt) {

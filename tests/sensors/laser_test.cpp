@@ -9,18 +9,15 @@
 
 #include "core/error.h"
 #include "core/yaml.h"
+#include "support/expect_input_error.h"
+#include "support/test_worlds.h"
 
 namespace fuselab {
 namespace {
 
 constexpr double kExact = 1e-5;  // 0.01 mm: the positions pass through Bullet's float transforms
 
-Eigen::Isometry3d pose(double x, double y, double z, double yaw) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return X;
-}
+using test::pose;
 
 CollisionDesc box_collision(double sx, double sy, double sz, double retro = 0.0,
                             const Eigen::Isometry3d& X_LC = Eigen::Isometry3d::Identity()) {
@@ -439,13 +436,9 @@ TEST(LaserConfig, FromYamlIsStrictAndNamesTheLine) {
   EXPECT_NEAR(c.fov_rad, kPi, 1e-15);
   EXPECT_EQ(c.max_range_m, 8.191);
   EXPECT_EQ(c.noise_sigma_m, 0.0);
-  try {
-    LaserConfig::from_yaml(load_yaml_string("samples: 181\nfov_degs: 180\n", "l.yaml"), "l.yaml");
-    FAIL() << "unknown key accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 2);
-    EXPECT_NE(std::string(e.what()).find("fov_degs"), std::string::npos);
-  }
+  EXPECT_INPUT_ERROR(LaserConfig::from_yaml(load_yaml_string("samples: 181\nfov_degs: 180\n", "l.yaml"), "l.yaml"), "l.yaml", 2,
+                     "fov_degs")
+      << "unknown key accepted";
   for (const char* text : {"samples: 0\n", "fov_deg: 400\n", "fov_deg: 0\n", "max_range_m: 0\n", "noise_sigma_m: -1\n"}) {
     EXPECT_THROW(LaserConfig::from_yaml(load_yaml_string(text, "l.yaml"), "l.yaml"), InputError) << text;
   }

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "render/renderer.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -95,13 +96,7 @@ TEST(PtzCamera, ConfigFromYamlIsStrictAndValidated) {
   }
   auto fails_at = [&](const std::string& text, int line) {
     YamlMap m(load_yaml_string(text, file), file);
-    try {
-      PtzConfig::from_yaml(m);
-      ADD_FAILURE() << "accepted: " << text;
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.file(), file);
-      EXPECT_EQ(e.line(), line) << e.what();
-    }
+    EXPECT_INPUT_ERROR(PtzConfig::from_yaml(m), file, line, "") << text;
   };
   fails_at("width: 0\n", 1);
   fails_at("height: 120\nwidth: 5000\n", 2);

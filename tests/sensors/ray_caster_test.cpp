@@ -12,105 +12,19 @@
 
 #include "core/angles.h"
 #include "core/rng.h"
+#include "support/test_worlds.h"
 
 namespace fuselab {
 namespace {
 
-Eigen::Isometry3d pose(double x, double y, double z, double yaw) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return X;
-}
-
-ModelDesc one(const std::string& name, const Eigen::Isometry3d& X_WM, const Geometry& g, bool is_static = true) {
-  ModelDesc m;
-  m.name = name;
-  m.is_static = is_static;
-  m.X_WM = X_WM;
-  LinkDesc l;
-  l.name = "link";
-  l.mass_kg = is_static ? 0.0 : 1.0;
-  CollisionDesc c;
-  c.geometry = g;
-  l.collisions.push_back(c);
-  m.links.push_back(l);
-  return m;
-}
-
-Geometry box_geom(double sx, double sy, double sz) {
-  Geometry g;
-  g.type = GeometryType::kBox;
-  g.box_size = Eigen::Vector3d(sx, sy, sz);
-  return g;
-}
-Geometry cyl_geom(double r, double len) {
-  Geometry g;
-  g.type = GeometryType::kCylinder;
-  g.radius = r;
-  g.length = len;
-  return g;
-}
-Geometry sphere_geom(double r) {
-  Geometry g;
-  g.type = GeometryType::kSphere;
-  g.radius = r;
-  return g;
-}
-
-ModelDesc wall(const std::string& name, double x0, double y0, double x1, double y1, double t = 0.1) {
-  const double len = std::hypot(x1 - x0, y1 - y0);
-  return one(name, pose((x0 + x1) / 2, (y0 + y1) / 2, 0.5, std::atan2(y1 - y0, x1 - x0)), box_geom(len, t, 1.0));
-}
-
-// Three parallel corridors (clear widths 0.8, 1.2, 1.8 m, 6 m long) between a start and a goal area,
-// inside a 16 × 12 m room: the kind of world scenario 1 uses.
-WorldDesc corridor_world() {
-  WorldDesc d;
-  d.models.push_back(wall("north", -8, 6, 8, 6));
-  d.models.push_back(wall("south", -8, -6, 8, -6));
-  d.models.push_back(wall("west", -8, -6, -8, 6));
-  d.models.push_back(wall("east", 8, -6, 8, 6));
-  double y = -4.0;
-  int k = 0;
-  for (double w : {0.8, 1.2, 1.8}) {
-    d.models.push_back(wall("c" + std::to_string(k++), -3, y, 3, y, 0.2));
-    y += w + 0.2;
-    d.models.push_back(wall("c" + std::to_string(k++), -3, y, 3, y, 0.2));
-    y += 1.5;
-  }
-  return d;
-}
-
-// n random obstacles (boxes at any yaw, upright cylinders) in a square room, none overlapping
-// another or the room's walls, leaving room for the laser.
-WorldDesc arena(int n, std::uint64_t seed, double half = 0.0) {
-  if (half == 0.0) half = std::max(5.0, std::sqrt(n * 2.0));
-  Rng rng(seed);
-  WorldDesc d;
-  d.models.push_back(wall("north", -half, half, half, half));
-  d.models.push_back(wall("south", -half, -half, half, -half));
-  d.models.push_back(wall("west", -half, -half, -half, half));
-  d.models.push_back(wall("east", half, -half, half, half));
-  std::vector<Eigen::Vector3d> placed;  // x, y, bounding radius
-  int tries = 0;
-  while (static_cast<int>(placed.size()) < n && tries++ < 100000) {
-    const double r = rng.uniform(0.1, 0.4);
-    const double x = rng.uniform(-half + 0.6, half - 0.6), y = rng.uniform(-half + 0.6, half - 0.6);
-    bool free = std::hypot(x, y) > 1.0;
-    for (const auto& p : placed) free = free && std::hypot(p.x() - x, p.y() - y) > p.z() + r + 0.05;
-    if (!free) continue;
-    placed.emplace_back(x, y, r);
-    const std::string name = "o" + std::to_string(placed.size());
-    if (rng.uniform() < 0.5) {
-      const double s = r * std::sqrt(2.0) * rng.uniform(0.6, 1.0);
-      d.models.push_back(one(name, pose(x, y, 0.5, rng.uniform(-kPi, kPi)), box_geom(s, r * std::sqrt(2.0), 1.0)));
-    } else {
-      d.models.push_back(one(name, pose(x, y, 0.5, 0.0), cyl_geom(r, 1.0)));
-    }
-  }
-  return d;
-}
+using test::box_geometry;
+using test::corridor_room;
+using test::cylinder_geometry;
+using test::one_body;
+using test::pose;
+using test::random_arena;
+using test::sphere_geometry;
+using test::wall_between;
 
 struct Comparison {
   int rays = 0, hits = 0, same_object = 0, grazing = 0;
@@ -193,7 +107,7 @@ void report(const char* what, const Comparison& c) {
 }
 
 TEST(PlanarRayCaster, SameObjectAsRayTestInTheCorridorWorld) {
-  World w(corridor_world());
+  World w(corridor_room());
   const Comparison c = compare(w, 60, 11, 7.5);
   report("corridor", c);
   EXPECT_GT(c.rays, 5000);
@@ -204,7 +118,7 @@ TEST(PlanarRayCaster, SameObjectAsRayTestInTheCorridorWorld) {
 
 TEST(PlanarRayCaster, SameObjectAsRayTestInRandomArenas) {
   for (int n : {10, 100, 1000}) {
-    const WorldDesc d = arena(n, 100 + n);
+    const WorldDesc d = random_arena(n, 100 + n);
     World w(d);
     const double half = std::max(5.0, std::sqrt(n * 2.0));
     const Comparison c = compare(w, n == 1000 ? 20 : 40, 7 + n, half);
@@ -218,10 +132,10 @@ TEST(PlanarRayCaster, SameObjectAsRayTestInRandomArenas) {
 TEST(PlanarRayCaster, PlainRayTestErrorAgainstAnalyticWallAndPost) {
   // a wall 2 m ahead (range 2/cos b) and a 0.3 m post at 3 m: Bullet's convex cast stops short
   WorldDesc d;
-  d.models.push_back(wall("wall", 2.0 + 0.05, -20, 2.0 + 0.05, 20));
+  d.models.push_back(wall_between("wall", 2.0 + 0.05, -20, 2.0 + 0.05, 20));
   World w(d);
   WorldDesc d2;
-  d2.models.push_back(one("post", pose(3.0, 0.0, 0.5, 0.0), cyl_geom(0.3, 1.0)));
+  d2.models.push_back(one_body("post", pose(3.0, 0.0, 0.5, 0.0), cylinder_geometry(0.3, 1.0)));
   World w2(d2);
   double worst_wall = 0, worst_post = 0, worst_fast = 0;
   PlanarRayCaster caster(w);
@@ -279,13 +193,13 @@ TEST(PlanarRayCaster, TiltedBoxSphereAndTiltedCylinderAgreeWithRayTest) {
   Eigen::Isometry3d X_tilt = pose(3.0, 0.0, 0.4, 0.3);
   X_tilt.linear() = X_tilt.linear() * Eigen::AngleAxisd(deg_to_rad(30), Eigen::Vector3d::UnitX()).toRotationMatrix() *
                     Eigen::AngleAxisd(deg_to_rad(20), Eigen::Vector3d::UnitY()).toRotationMatrix();
-  d.models.push_back(one("tilted", X_tilt, box_geom(0.8, 0.6, 0.5)));
-  d.models.push_back(one("ball", pose(0.0, 3.0, 0.5, 0.0), sphere_geom(0.5)));
+  d.models.push_back(one_body("tilted", X_tilt, box_geometry(0.8, 0.6, 0.5)));
+  d.models.push_back(one_body("ball", pose(0.0, 3.0, 0.5, 0.0), sphere_geometry(0.5)));
   Eigen::Isometry3d X_log = pose(-3.0, 0.0, 0.25, 0.4);
   X_log.linear() = X_log.linear() * Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  d.models.push_back(one("log", X_log, cyl_geom(0.25, 2.0)));
-  d.models.push_back(one("crate", pose(0.0, -3.0, 0.3, 0.7), box_geom(0.6, 0.6, 0.6), false));
-  ModelDesc two = one("pair", pose(2.5, 2.5, 0.5, 0.0), box_geom(0.4, 0.4, 1.0));
+  d.models.push_back(one_body("log", X_log, cylinder_geometry(0.25, 2.0)));
+  d.models.push_back(one_body("crate", pose(0.0, -3.0, 0.3, 0.7), box_geometry(0.6, 0.6, 0.6), false));
+  ModelDesc two = one_body("pair", pose(2.5, 2.5, 0.5, 0.0), box_geometry(0.4, 0.4, 1.0));
   CollisionDesc second = two.links[0].collisions[0];
   second.X_LC.translation() = Eigen::Vector3d(0.5, 0.0, 0.0);
   second.laser_retro = 1.0;
@@ -341,7 +255,7 @@ TEST(PlanarRayCaster, TiltedBoxSphereAndTiltedCylinderAgreeWithRayTest) {
 }
 
 TEST(PlanarRayCaster, StaticSliceIsCachedAndRebuiltWhenThePlaneLeavesItsBand) {
-  World w(corridor_world());
+  World w(corridor_room());
   PlanarRayCaster caster(w);
   std::vector<Eigen::Vector2d> dirs{{1, 0}, {0, 1}};
   std::vector<RayHit> out;
@@ -380,7 +294,7 @@ TEST(PlanarRayCaster, StaticTriangleMeshIsSlicedExactly) {
   g.type = GeometryType::kMesh;
   g.mesh_path = path;
   WorldDesc d;
-  d.models.push_back(one("cube", pose(3.0, 0.0, 0.5, 0.0), g));
+  d.models.push_back(one_body("cube", pose(3.0, 0.0, 0.5, 0.0), g));
   World w(d);
   PlanarRayCaster caster(w);
   std::vector<Eigen::Vector2d> dirs;

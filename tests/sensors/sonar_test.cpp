@@ -6,32 +6,14 @@
 #include <cmath>
 
 #include "core/yaml.h"
+#include "support/test_worlds.h"
 
 namespace fuselab {
 namespace {
 
-Eigen::Isometry3d pose(double x, double y, double z, double yaw = 0.0) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return X;
-}
+using test::pose;
 
-// A long wall whose face is the line x = d.
-WorldDesc wall_at(double d) {
-  WorldDesc w;
-  ModelDesc m;
-  m.name = "wall";
-  m.X_WM = pose(d + 0.05, 0.0, 0.5);
-  LinkDesc l;
-  CollisionDesc c;
-  c.geometry.type = GeometryType::kBox;
-  c.geometry.box_size = Eigen::Vector3d(0.1, 40.0, 1.0);
-  l.collisions.push_back(c);
-  m.links.push_back(l);
-  w.models.push_back(m);
-  return w;
-}
+using test::wall_facing_at;
 
 SonarConfig exact(int transducers = 1) {
   SonarConfig c;
@@ -41,7 +23,7 @@ SonarConfig exact(int transducers = 1) {
 }
 
 TEST(SonarRing, FacingAWallReadsItsDistance) {
-  World w(wall_at(2.0));
+  World w(wall_facing_at(2.0));
   SonarRing ring(w, exact(), 1);
   SonarScan s;
   ring.scan({pose(0, 0, 0.2)}, 1.0, s);
@@ -54,7 +36,7 @@ TEST(SonarRing, FacingAWallReadsItsDistance) {
 TEST(SonarRing, TurnedTransducerReadsTheNearestRayOfItsCone) {
   // turned 40° from the wall's normal: rays at 25°…55° meet the wall at 2/cos(angle); the nearest is
   // the cone's edge at 25°, an incidence under the 60° critical angle
-  World w(wall_at(2.0));
+  World w(wall_facing_at(2.0));
   SonarRing ring(w, exact(), 1);
   SonarScan s;
   ring.scan({pose(0, 0, 0.2, deg_to_rad(40))}, 0.0, s);
@@ -63,7 +45,7 @@ TEST(SonarRing, TurnedTransducerReadsTheNearestRayOfItsCone) {
 
 TEST(SonarRing, ObliqueWallBeyondTheCriticalAngleGivesNoEcho) {
   // turned 80°: the rays meet the wall at 65°…95°, all beyond 60°: no echo, max range
-  World w(wall_at(1.0));
+  World w(wall_facing_at(1.0));
   SonarRing ring(w, exact(), 1);
   SonarScan s;
   ring.scan({pose(0, 0, 0.2, deg_to_rad(80))}, 0.0, s);
@@ -77,20 +59,20 @@ TEST(SonarRing, ObliqueWallBeyondTheCriticalAngleGivesNoEcho) {
 }
 
 TEST(SonarRing, ClampsToMinAndMaxAndReadsMaxWithoutEcho) {
-  World near(wall_at(0.05));
+  World near(wall_facing_at(0.05));
   SonarRing ring(near, exact(2), 1);
   SonarScan s;
   ring.scan({pose(0, 0, 0.2), pose(0, 0, 0.2, kPi)}, 0.0, s);
   EXPECT_EQ(s.range_m[0], 0.1);  // 5 cm, clamped to the 10 cm minimum
   EXPECT_EQ(s.range_m[1], 5.0);  // facing away: nothing
-  World far(wall_at(6.0));
+  World far(wall_facing_at(6.0));
   SonarRing ring2(far, exact(), 1);
   ring2.scan({pose(0, 0, 0.2)}, 0.0, s);
   EXPECT_EQ(s.range_m[0], 5.0);
 }
 
 TEST(SonarRing, NoiseIsSeededWithTheConfiguredSigma) {
-  World w(wall_at(2.0));
+  World w(wall_facing_at(2.0));
   SonarConfig c = exact(16);
   c.noise_sigma_m = 0.02;
   SonarRing a(w, c, 5), b(w, c, 5);
@@ -110,7 +92,7 @@ TEST(SonarRing, NoiseIsSeededWithTheConfiguredSigma) {
 }
 
 TEST(SonarRing, WrongNumberOfPosesAndBadConfigAreRejected) {
-  World w(wall_at(2.0));
+  World w(wall_facing_at(2.0));
   SonarRing ring(w, SonarConfig{}, 1);
   SonarScan s;
   EXPECT_THROW(ring.scan({pose(0, 0, 0.2)}, 0.0, s), InputError);
