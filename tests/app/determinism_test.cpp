@@ -51,7 +51,16 @@ TEST(Determinism, FixedCommandRunsAreByteIdentical) {
   const DriveRun a = drive(args), b = drive(args);
   ASSERT_EQ(a.r.exit_code, 0) << a.r.err;
   ASSERT_EQ(b.r.exit_code, 0) << b.r.err;
+  // slurp gives "" for a missing file: both runs must have written every file before they are compared
+  for (const DriveRun* run : {&a, &b}) {
+    ASSERT_FALSE(run->trajectory_csv.empty()) << "trajectory.csv missing or empty";
+    ASSERT_FALSE(run->trajectory_json.empty()) << "trajectory.json missing or empty";
+    ASSERT_FALSE(run->outcome_json.empty()) << "outcome.json missing or empty";
+  }
+  // 20 s at the 0.1 s control period: a header and 200 rows or so
+  EXPECT_GT(std::count(a.trajectory_csv.begin(), a.trajectory_csv.end(), '\n'), 100);
   EXPECT_EQ(a.trajectory_csv, b.trajectory_csv);
+  EXPECT_EQ(a.trajectory_json, b.trajectory_json);
   EXPECT_EQ(a.outcome_json, b.outcome_json);
 }
 
