@@ -9,6 +9,7 @@
 #include "core/angles.h"
 #include "core/error.h"
 #include "core/yaml.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -130,13 +131,8 @@ TEST(Avoid, YamlIsStrict) {
   EXPECT_EQ(c.horizon_m, 3.0);
   EXPECT_EQ(c.gain, 2.0);
   EXPECT_TRUE(c.normalize);
-  try {
-    AvoidConfig::from_yaml(load_yaml_string("horizon_m: 3\nhorizn: 2\n", "x.yaml"), "x.yaml");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 2);
-    EXPECT_NE(std::string(e.what()).find("horizn"), std::string::npos);
-  }
+  EXPECT_INPUT_ERROR(AvoidConfig::from_yaml(load_yaml_string("horizon_m: 3\nhorizn: 2\n", "x.yaml"), "x.yaml"), "x.yaml", 2,
+                     "horizn");
   EXPECT_THROW(AvoidConfig::from_yaml(load_yaml_string("horizon_m: 0\n", "x.yaml"), "x.yaml"), InputError);
   EXPECT_THROW(AvoidConfig::from_yaml(load_yaml_string("min_range_m: 5\n", "x.yaml"), "x.yaml"), InputError);
 }

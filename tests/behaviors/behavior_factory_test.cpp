@@ -5,6 +5,7 @@
 #include "core/angles.h"
 #include "core/error.h"
 #include "core/yaml.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -30,26 +31,14 @@ TEST(BehaviorFactory, SettingsReachTheBehavior) {
 
 TEST(BehaviorFactory, UnknownNameListsTheKnownOnes) {
   const YAML::Node cfg = load_yaml_string("\n\nhorizon_m: 3\n", "e.yaml");
-  try {
-    make_behavior("avoid_walls", cfg, "e.yaml");
-    FAIL();
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("avoid_walls"), std::string::npos);
-    EXPECT_NE(m.find("avoid, wander, attract, sonar_avoid, random"), std::string::npos);
-    EXPECT_EQ(e.file(), "e.yaml");
-  }
+  // the settings' map starts on line 3
+  EXPECT_INPUT_ERROR(make_behavior("avoid_walls", cfg, "e.yaml"), "e.yaml", 3,
+                     "'avoid_walls' (known: avoid, wander, attract, sonar_avoid, random");
 }
 
 TEST(BehaviorFactory, BadSettingNamesTheField) {
   const YAML::Node cfg = load_yaml_string("horizon_m: 2\nmagnitude: -1\n", "e.yaml");
-  try {
-    make_behavior("wander", cfg, "e.yaml");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 2);
-    EXPECT_NE(std::string(e.what()).find("wander.magnitude"), std::string::npos);
-  }
+  EXPECT_INPUT_ERROR(make_behavior("wander", cfg, "e.yaml"), "e.yaml", 2, "wander.magnitude");
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "behaviors/behavior_factory.h"
 #include "core/error.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -31,14 +32,7 @@ TEST(Fusion, ParsesWeightsInOrder) {
 }
 
 void expect_bad(const std::string& text, const std::string& fragment) {
-  try {
-    parse_weights(text, known_behavior_names());
-    ADD_FAILURE() << "accepted " << text;
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "--weights");
-    EXPECT_EQ(e.line(), 0);
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
+  EXPECT_INPUT_ERROR(parse_weights(text, known_behavior_names()), "--weights", 0, fragment) << "weights: " << text;
 }
 
 TEST(Fusion, RejectsBadWeights) {

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "demo/scripted_teacher.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -85,21 +86,9 @@ TEST(JoystickLog, ReplayReproducesARecordedDemonstrationExactly) {
 TEST(JoystickLog, ReplayRejectsAnotherControlPeriod) {
   const std::string text = "t_s,axis_lin,axis_ang\n0,0,0\n0.05,0.1,0\n0.1,0.2,0\n";
   EXPECT_NO_THROW(ReplaySource(text, "joystick.csv", 0.05));
-  try {
-    ReplaySource(text, "joystick.csv", 0.1);
-    FAIL() << "replayed at the wrong period";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "joystick.csv");
-    EXPECT_EQ(e.line(), 3);
-    EXPECT_NE(std::string(e.what()).find("control period is 0.1 s"), std::string::npos) << e.what();
-  }
+  EXPECT_INPUT_ERROR(ReplaySource(text, "joystick.csv", 0.1), "joystick.csv", 3, "control period is 0.1 s");
   // a gap in the log (a dropped tick) is caught at its line
-  try {
-    ReplaySource("t_s,axis_lin,axis_ang\n0,0,0\n0.05,0,0\n0.15,0,0\n", "joystick.csv", 0.05);
-    FAIL() << "gap accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 4);
-  }
+  EXPECT_INPUT_ERROR(ReplaySource("t_s,axis_lin,axis_ang\n0,0,0\n0.05,0,0\n0.15,0,0\n", "joystick.csv", 0.05), "joystick.csv", 4, "");
   // and the timeline checks still apply
   EXPECT_THROW(ReplaySource("t_s,axis_lin,axis_ang\n0,0,0\n0.05,3,0\n", "joystick.csv", 0.05), InputError);
 }

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/yaml.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -40,12 +41,7 @@ TEST(LiveJoystick, AFileThatIsNotAJoystickIsRefused) {
   EXPECT_FALSE(joystick_available(path.string()));
   LiveJoystickConfig cfg;
   cfg.device = path.string();
-  try {
-    LiveJoystickSource src(cfg);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("not a joystick"), std::string::npos) << e.what();
-  }
+  EXPECT_INPUT_ERROR(LiveJoystickSource src(cfg), "--joystick", 0, "not a joystick");
   std::filesystem::remove(path);
 }
 
@@ -109,13 +105,8 @@ TEST(LiveJoystickConfig, ReadsYamlStrictly) {
   EXPECT_FALSE(c.invert_ang);
   EXPECT_TRUE(c.invert_lin);
   EXPECT_EQ(c.deadzone, 0.05);
-  try {
-    LiveJoystickConfig::from_yaml(load_yaml_string("axis_ang: 3\ndead_zone: 0.1\n", "r.yaml"), "r.yaml");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 2);
-    EXPECT_NE(std::string(e.what()).find("joystick.dead_zone"), std::string::npos) << e.what();
-  }
+  EXPECT_INPUT_ERROR(LiveJoystickConfig::from_yaml(load_yaml_string("axis_ang: 3\ndead_zone: 0.1\n", "r.yaml"), "r.yaml"), "r.yaml",
+                     2, "joystick.dead_zone");
   EXPECT_THROW(LiveJoystickConfig::from_yaml(load_yaml_string("axis_ang: 1\n", "r.yaml"), "r.yaml"), InputError);
 }
 

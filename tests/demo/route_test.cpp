@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/yaml.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -23,14 +24,8 @@ TEST(Route, ReadsWaypointsFromYaml) {
 }
 
 void expect_error(const std::string& yaml, int line, const std::string& fragment) {
-  try {
-    Route::from_yaml(load_yaml_string(yaml, "e.yaml"), "e.yaml", "demos[0].route");
-    ADD_FAILURE() << "accepted: " << yaml;
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "e.yaml");
-    EXPECT_EQ(e.line(), line) << e.what();
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
+  EXPECT_INPUT_ERROR(Route::from_yaml(load_yaml_string(yaml, "e.yaml"), "e.yaml", "demos[0].route"), "e.yaml", line, fragment)
+      << yaml;
 }
 
 TEST(Route, RejectsBadRoutesWithTheLine) {

@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "core/yaml.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -306,21 +307,12 @@ TEST(ScriptedTeacherConfig, ReadsYamlStrictly) {
   EXPECT_NEAR(c.style.turn_in_place_rad, kPi / 6.0, 1e-15);
   EXPECT_EQ(c.style.lookahead_m, TeacherStyle{}.lookahead_m);  // untouched default
 
-  try {
-    TeacherConfig::from_yaml(load_yaml_string("delay_s: 0.3\nstyle:\n  cruise_speed: 0.5\n", "exp.yaml"), "exp.yaml");
-    FAIL() << "unknown key accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "exp.yaml");
-    EXPECT_EQ(e.line(), 3);
-    EXPECT_NE(std::string(e.what()).find("teacher.style.cruise_speed"), std::string::npos) << e.what();
-  }
-  try {
-    TeacherConfig::from_yaml(load_yaml_string("\n\nnoise_ang_sigma: 2\n", "exp.yaml"), "exp.yaml");
-    FAIL() << "sigma 2 accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 3);
-    EXPECT_NE(std::string(e.what()).find("noise_ang_sigma"), std::string::npos) << e.what();
-  }
+  EXPECT_INPUT_ERROR(TeacherConfig::from_yaml(load_yaml_string("delay_s: 0.3\nstyle:\n  cruise_speed: 0.5\n", "exp.yaml"), "exp.yaml"),
+                     "exp.yaml", 3, "teacher.style.cruise_speed")
+      << "unknown key accepted";
+  EXPECT_INPUT_ERROR(TeacherConfig::from_yaml(load_yaml_string("\n\nnoise_ang_sigma: 2\n", "exp.yaml"), "exp.yaml"), "exp.yaml", 3,
+                     "noise_ang_sigma")
+      << "sigma 2 accepted";
 }
 
 TEST(ScriptedTeacherConfig, RejectsAStyleFasterThanTheStick) {

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/yaml.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -60,19 +61,9 @@ TEST(Teleop, ReadsYamlInDegrees) {
   EXPECT_DOUBLE_EQ(c.omega_max_radps, kPi / 2.0);
   const TeleopConfig d = TeleopConfig::from_yaml(YAML::Node(), "t.yaml");  // absent: defaults
   EXPECT_EQ(d.v_max_mps, 1.2);
-  try {
-    TeleopConfig::from_yaml(load_yaml_string("v_max_mps: 0.75\nomega_max_rad: 1\n", "t.yaml"), "t.yaml");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 2);
-    EXPECT_NE(std::string(e.what()).find("unknown key 'teleop.omega_max_rad'"), std::string::npos) << e.what();
-  }
-  try {
-    TeleopConfig::from_yaml(load_yaml_string("v_max_mps: 0\n", "t.yaml"), "t.yaml");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 1);
-  }
+  EXPECT_INPUT_ERROR(TeleopConfig::from_yaml(load_yaml_string("v_max_mps: 0.75\nomega_max_rad: 1\n", "t.yaml"), "t.yaml"), "t.yaml", 2,
+                     "unknown key 'teleop.omega_max_rad'");
+  EXPECT_INPUT_ERROR(TeleopConfig::from_yaml(load_yaml_string("v_max_mps: 0\n", "t.yaml"), "t.yaml"), "t.yaml", 1, "v_max_mps");
   TeleopConfig bad;
   bad.omega_max_radps = -1.0;
   EXPECT_THROW(bad.validate(), InputError);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -62,14 +63,7 @@ TEST(TimelineSource, IgnoresExtraColumnsAndCrLf) {
 
 // Expects InputError at file:line with `fragment` in the message.
 void expect_error(const std::string& text, int line, const std::string& fragment) {
-  try {
-    TimelineSource::from_csv_text(text, "bad.csv");
-    ADD_FAILURE() << "accepted: " << text;
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "bad.csv");
-    EXPECT_EQ(e.line(), line) << e.what();
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
+  EXPECT_INPUT_ERROR(TimelineSource::from_csv_text(text, "bad.csv"), "bad.csv", line, fragment) << text;
 }
 
 TEST(TimelineSource, RejectsBadFilesWithTheLine) {
@@ -96,12 +90,8 @@ TEST(TimelineSource, RejectsBadRowsGivenInCode) {
 }
 
 TEST(TimelineSource, MissingFileIsAnInputError) {
-  try {
-    TimelineSource::from_csv("/nonexistent/fuselab/script.csv");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "/nonexistent/fuselab/script.csv");
-  }
+  EXPECT_INPUT_ERROR(TimelineSource::from_csv("/nonexistent/fuselab/script.csv"), "/nonexistent/fuselab/script.csv", 0,
+                     "cannot read file");
 }
 
 }  // namespace

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <array>
 #include <filesystem>
-#include <functional>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -16,6 +15,7 @@
 #include "core/error.h"
 #include "experiment/experiment.h"
 #include "experiment/runner.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -23,18 +23,6 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kSource = FUSELAB_SOURCE_DIR;
 
-// `f` throws InputError naming `file`, `line` and a message containing `message`.
-void expect_input_error(const std::function<void()>& f, const std::string& file, int line, const std::string& message,
-                        const std::string& what) {
-  try {
-    f();
-    ADD_FAILURE() << what << ": no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), file) << what;
-    EXPECT_EQ(e.line(), line) << what << ": " << e.what();
-    EXPECT_NE(e.message().find(message), std::string::npos) << what << ": " << e.what();
-  }
-}
 constexpr double kPi = 3.14159265358979323846;
 
 struct TempDir {
@@ -207,11 +195,11 @@ TEST_P(BadExperiment, ThrowsInputErrorWithFileAndLine) {
   TempDir tmp;
   const std::string f = write_experiment(tmp.path, c.name, lines);
   if (!c.via_inputs) {
-    expect_input_error([&] { load_experiment(f); }, f, c.expected_line, c.message, c.name);
+    EXPECT_INPUT_ERROR(load_experiment(f), f, c.expected_line, c.message) << c.name;
   } else {
     EXPECT_NO_THROW(load_experiment(f));  // the file alone is well formed
   }
-  expect_input_error([&] { load_experiment_inputs(f); }, f, c.expected_line, c.message, c.name);
+  EXPECT_INPUT_ERROR(load_experiment_inputs(f), f, c.expected_line, c.message) << c.name;
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -359,7 +347,7 @@ TEST_P(BadViaStart, ThrowsInputErrorWithFileAndLine) {
   }
   TempDir tmp;
   const std::string f = write_experiment(tmp.path, c.name, lines);
-  expect_input_error([&] { load_experiment(f); }, f, c.expected_line, c.message, c.name);
+  EXPECT_INPUT_ERROR(load_experiment(f), f, c.expected_line, c.message) << c.name;
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "experiment/report.h"
 #include "experiment/runner.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -89,13 +90,10 @@ TEST(LeftWorld, AValidationThatLeavesTheWorldIsObservedLeftWorldAndFails) {
 
 TEST(LeftWorld, NoStartMayExpectLeavingTheWorld) {
   TempDir dir;
-  try {
-    load(dir, "left_world");
-    FAIL() << "an expectation of left_world was accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("expect.out: 'left_world' is not an outcome of a corridor start"), std::string::npos)
-        << e.what();
-  }
+  // line 17 of experiment_yaml: "      expect: {out: left_world}"
+  EXPECT_INPUT_ERROR(load(dir, "left_world"), (dir.path / "open.yaml").string(), 17,
+                     "expect.out: 'left_world' is not an outcome of a corridor start")
+      << "an expectation of left_world was accepted";
 }
 
 TEST(LeftWorld, ATeacherWhoDrivesTheRobotOutOfTheWorldFailsTheDemonstration) {

@@ -11,6 +11,7 @@
 
 #include "core/csv.h"
 #include "core/error.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -67,13 +68,9 @@ TEST(ParseWeightsGrid, BadGridsNameTheFlag) {
            {"", false, "one or two axes"},
        }) {
     SCOPED_TRACE(text);
-    try {
-      parse_weights_grid(text, log, kBehaviors);
-      ADD_FAILURE() << "no error";
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.file(), "--weights-grid");
-      EXPECT_NE(e.message().find(word), std::string::npos) << e.what();
-    }
+    const std::string grid = text;  // a lambda cannot capture a structured binding in C++17
+    const bool log_spaced = log;
+    EXPECT_INPUT_ERROR(parse_weights_grid(grid, log_spaced, kBehaviors), "--weights-grid", 0, word);
   }
 }
 

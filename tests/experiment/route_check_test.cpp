@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "experiment/runner.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -36,16 +37,10 @@ TEST(RouteCheck, ALegThroughABlockIsRejectedWithItsDemonstrationsLine) {
     ++n;
     if (line.find("- name: narrow") != std::string::npos && demo_line == 0) demo_line = n;
   }
-  try {
-    load_experiment_inputs(path);
-    FAIL() << "accepted a route through a wall";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), path);
-    EXPECT_EQ(e.line(), demo_line);
-    EXPECT_NE(e.message().find("demonstration 'narrow': the route from (-1.5, -1.5) to (5.5, -1.5) goes through"),
-              std::string::npos)
-        << e.what();
-  }
+  ASSERT_GT(demo_line, 0);
+  EXPECT_INPUT_ERROR(load_experiment_inputs(path), path, demo_line,
+                     "demonstration 'narrow': the route from (-1.5, -1.5) to (5.5, -1.5) goes through")
+      << "accepted a route through a wall";
   // the committed experiments' routes are clear
   EXPECT_NO_THROW(load_experiment_inputs(src + "/config/scenario1.yaml"));
   EXPECT_NO_THROW(load_experiment_inputs(src + "/config/scenario2.yaml"));

@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "learning/online_learner.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -268,26 +269,14 @@ TEST(KneeConfig, KeysAreReadAndBadValuesNameTheirLine) {
   EXPECT_EQ(c.knee_grid_steps, 600);
   for (const char* bad : {"knee_fraction: 0\n", "knee_fraction: 1\n", "knee_fraction: 1.5\n", "knee_margin: 0.9\n",
                           "knee_kappa: -1\n", "knee_grid_steps: 5\n", "knee_tolerance: 0\n", "knee_grid_min: 0\n"}) {
-    try {
-      config_of(std::string("outlier_bound: 1000\n") + bad);
-      ADD_FAILURE() << bad << " was accepted";
-    } catch (const InputError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find("exp.yaml:2:"), std::string::npos) << bad << " → " << what;
-      const std::string key(bad, std::string(bad).find(':'));
-      EXPECT_NE(what.find(key), std::string::npos) << what;
-    }
+    const std::string key(bad, std::string(bad).find(':'));
+    EXPECT_INPUT_ERROR(config_of(std::string("outlier_bound: 1000\n") + bad), "exp.yaml", 2, key) << bad;
   }
 }
 
 TEST(KneeConfig, UnknownMethodNamesTheKnownOnes) {
   EXPECT_EQ(parse_method("knee"), Method::kKnee);
-  try {
-    parse_method("kneee");
-    ADD_FAILURE();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("known: paper, median, lsq, knee"), std::string::npos) << e.what();
-  }
+  EXPECT_INPUT_ERROR(parse_method("kneee"), "--method", 0, "known: paper, median, lsq, knee");
 }
 
 }  // namespace

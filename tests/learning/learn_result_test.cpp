@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -59,12 +60,7 @@ TEST(LearnJson, PairMethodsNeedTwoBehaviors) {
   std::vector<Record> r(1);
   r[0].vectors_R = {{1.0, 0.0}, {0.0, 1.0}, {1.0, 1.0}};
   r[0].cmd_angle_rad = 0.3;
-  try {
-    learn(Method::kMedian, {"avoid", "wander", "attract"}, r);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "--behaviors");
-  }
+  EXPECT_INPUT_ERROR(learn(Method::kMedian, {"avoid", "wander", "attract"}, r), "--behaviors", 0, "");
   EXPECT_THROW(learn(Method::kLsq, {"avoid", "wander"}, r), RunError);  // a record with 3 vectors
 }
 

@@ -13,6 +13,7 @@
 #include "core/files.h"
 #include "core/rng.h"
 #include "learning/learner_config.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -89,14 +90,7 @@ TEST(Recording, WriteReadRoundTripGivesTheSameDoubles) {
 
 void expect_bad(const std::string& text, int line, const std::string& fragment,
                 const std::vector<std::string>& behaviors = {"avoid", "wander"}) {
-  try {
-    parse_recording(text, "rec.csv", behaviors);
-    ADD_FAILURE() << "accepted:\n" << text;
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "rec.csv");
-    EXPECT_EQ(e.line(), line) << e.what();
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
+  EXPECT_INPUT_ERROR(parse_recording(text, "rec.csv", behaviors), "rec.csv", line, fragment) << text;
 }
 
 TEST(Recording, BadRecordingsNameLineAndColumn) {
@@ -114,13 +108,7 @@ TEST(Recording, BadRecordingsNameLineAndColumn) {
              {"avoid", "attract"});
   expect_bad(kHeader + "\n" + good, 1, "asked for twice", {"avoid", "avoid"});
   EXPECT_THROW(read_recording("/nonexistent/fuselab/recording.csv"), InputError);
-  EXPECT_THROW(parse_method("mean"), InputError);
-  try {
-    parse_method("mean");
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "--method");
-    EXPECT_NE(std::string(e.what()).find("paper, median, lsq"), std::string::npos);
-  }
+  EXPECT_INPUT_ERROR(parse_method("mean"), "--method", 0, "paper, median, lsq");
 }
 
 TEST(Recording, EmptyAngleReadsAsUnknownAndWindowsLineEndsAreFine) {

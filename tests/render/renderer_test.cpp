@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "core/error.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -181,12 +182,7 @@ TEST(Renderer, MissingOrCorruptMeshIsAnInputErrorNamingTheFile) {
   SceneItem it = box_at({3, 0, 1}, {1, 1, 1}, kRed);
   it.geometry.type = GeometryType::kMesh;
   it.geometry.mesh_path = "/nonexistent/robot_part.stl";
-  try {
-    r.render({it}, camera());
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "/nonexistent/robot_part.stl");
-  }
+  EXPECT_INPUT_ERROR(r.render({it}, camera()), "/nonexistent/robot_part.stl", 0, "");
   const auto bad = std::filesystem::temp_directory_path() / "fuselab_render_corrupt.stl";
   {
     std::ofstream f(bad);

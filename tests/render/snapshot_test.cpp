@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "render/draw.h"
 #include "render/video_writer.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -120,13 +121,8 @@ TEST(Snapshot, TextIsDrawn) {
 
 TEST(VideoWriter, WithoutFfmpegIsAnInputErrorNamingTheFlag) {
   if (VideoWriter::ffmpeg_available()) GTEST_SKIP() << "ffmpeg is installed here";
-  try {
-    VideoWriter w(std::filesystem::temp_directory_path() / "x.mp4", 64, 48, 10);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "--video");
-    EXPECT_NE(e.message().find("ffmpeg is not installed"), std::string::npos);
-  }
+  EXPECT_INPUT_ERROR(VideoWriter w(std::filesystem::temp_directory_path() / "x.mp4", 64, 48, 10), "--video", 0,
+                     "ffmpeg is not installed");
 }
 
 }  // namespace

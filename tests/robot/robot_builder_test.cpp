@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "robot/robot.h"
 #include "world/world.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -110,14 +111,7 @@ TEST(UrdfBuilder, AKinematicJointAboveASimulatedOneIsAnError) {
   const RobotModel m = load_urdf(kArm);
   RobotBuildOptions o;
   o.kinematic_joints = {"shoulder"};  // slide and wrist below it are simulated
-  try {
-    Robot r(w, m, o);
-    FAIL() << "accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("kinematic joint 'shoulder' has the simulated joint 'slide' below it"), std::string::npos)
-        << e.what();
-    EXPECT_EQ(e.line(), m.joints[1].line);
-  }
+  EXPECT_INPUT_ERROR(Robot r(w, m, o), m.file, m.joints[1].line, "kinematic joint 'shoulder' has the simulated joint 'slide' below it");
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "world/sdf_loader.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -377,13 +378,7 @@ TEST(Fork, BadOptionsNameTheFlag) {
     SCOPED_TRACE(c.flag);
     ForkOptions o;
     c.set(o);
-    try {
-      fork_layout(o);
-      ADD_FAILURE() << "no error";
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.file(), c.flag) << e.what();
-      EXPECT_EQ(e.line(), 0);
-    }
+    EXPECT_INPUT_ERROR(fork_layout(o), c.flag, 0, "");
   }
   // The limits themselves are allowed.
   ForkOptions o;
@@ -456,13 +451,7 @@ TEST(Arena, ThousandObstaclesFitAndTooManyIsAnError) {
   o.obstacles = 1000;
   EXPECT_EQ(arena_layout(o).obstacles.size(), 1000u);
   o.obstacles = 5000;
-  try {
-    arena_layout(o);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "--obstacles");
-    EXPECT_NE(e.message().find("placed only"), std::string::npos) << e.what();
-  }
+  EXPECT_INPUT_ERROR(arena_layout(o), "--obstacles", 0, "placed only");
 }
 
 TEST(Generators, BadOptionsNameTheFlag) {
@@ -492,13 +481,7 @@ TEST(Generators, BadOptionsNameTheFlag) {
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.flag);
-    try {
-      c.run();
-      ADD_FAILURE() << "no error";
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.file(), c.flag) << e.what();
-      EXPECT_EQ(e.line(), 0);
-    }
+    EXPECT_INPUT_ERROR(c.run(), c.flag, 0, "");
   }
 }
 

@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "support/expect_input_error.h"
 
 namespace fuselab {
 namespace {
@@ -112,26 +113,13 @@ TEST(SdfLoader, BoundsAreTheModelsBoxGrownByFiveMetres) {
 }
 
 TEST(SdfLoader, MissingFileIsAnInputError) {
-  try {
-    load_sdf_world(kData + "/no_such_world.sdf");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), kData + "/no_such_world.sdf");
-    EXPECT_NE(e.message().find("cannot read"), std::string::npos) << e.what();
-  }
+  EXPECT_INPUT_ERROR(load_sdf_world(kData + "/no_such_world.sdf"), kData + "/no_such_world.sdf", 0, "cannot read");
 }
 
 TEST(SdfLoader, TruncatedFileIsAnInputErrorWithALine) {
   const std::string path = kData + "/truncated.sdf";
-  try {
-    load_sdf_world(path);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), path);
-    // The file stops inside line 20 (`<laser_retro>0.5</l`).
-    EXPECT_EQ(e.line(), 20) << e.what();
-    EXPECT_NE(e.message().find("malformed XML"), std::string::npos) << e.what();
-  }
+  // The file stops inside line 20 (`<laser_retro>0.5</l`).
+  EXPECT_INPUT_ERROR(load_sdf_world(path), path, 20, "malformed XML");
 }
 
 struct BadCase {
