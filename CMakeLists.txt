@@ -46,23 +46,29 @@ function(fuselab_warnings target)
   endif()
 endfunction()
 
-# fuselab_module(NAME DEPS...): a static library from src/NAME/*.cpp.
+# fuselab_module(NAME [TARGET LIB] DEPS...): a static library from src/NAME/*.cpp, target fuselab_NAME
+# (or LIB), alias and exported name fuselab::NAME.
 set(FUSELAB_MODULES "")
 function(fuselab_module name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "TARGET" "")
+  set(lib fuselab_${name})
+  if(arg_TARGET)
+    set(lib ${arg_TARGET})
+  endif()
   file(GLOB srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp")
   if(NOT srcs)  # a module whose sources have not landed yet still links
     file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/empty_${name}.cpp" "namespace fuselab {}\n")
     set(srcs "${CMAKE_CURRENT_BINARY_DIR}/empty_${name}.cpp")
   endif()
-  add_library(fuselab_${name} STATIC ${srcs})
-  add_library(fuselab::${name} ALIAS fuselab_${name})
-  target_include_directories(fuselab_${name} PUBLIC
+  add_library(${lib} STATIC ${srcs})
+  add_library(fuselab::${name} ALIAS ${lib})
+  target_include_directories(${lib} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fuselab>)
-  target_link_libraries(fuselab_${name} PUBLIC ${ARGN})
-  set_target_properties(fuselab_${name} PROPERTIES EXPORT_NAME ${name})
-  fuselab_warnings(fuselab_${name})
-  set(FUSELAB_MODULES ${FUSELAB_MODULES} fuselab_${name} PARENT_SCOPE)
+  target_link_libraries(${lib} PUBLIC ${arg_UNPARSED_ARGUMENTS})
+  set_target_properties(${lib} PROPERTIES EXPORT_NAME ${name})
+  fuselab_warnings(${lib})
+  set(FUSELAB_MODULES ${FUSELAB_MODULES} ${lib} PARENT_SCOPE)
 endfunction()
 
 # The commit in every output's provenance: refreshed at every build, not only at configure time.
@@ -107,6 +113,9 @@ fuselab_module(learning fuselab_core)
 fuselab_module(demo fuselab_behaviors)
 fuselab_module(sim fuselab_demo fuselab_learning fuselab_behaviors fuselab_sensors)
 fuselab_module(experiment fuselab_sim Threads::Threads)
+# The measurements of `fuselab bench` and the rigs bench/*.cpp share (docs/performance.md). Its target is
+# fuselab_bench_module: fuselab_bench is the Google Benchmark program (bench/CMakeLists.txt).
+fuselab_module(bench TARGET fuselab_bench_module fuselab_sim)
 
 # The whole library as one target, for the executable and for users' find_package(fuselab).
 add_library(fuselab_all INTERFACE)

@@ -1,0 +1,48 @@
+// The parallel figure: worker processes that each run the demonstration-like run give a finite
+// positive throughput, a worker whose run fails makes the figure fail, and the section's keys.
+#include "bench/parallel.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace fuselab::bench {
+namespace {
+
+struct Inputs {
+  DefaultRobot robot = load_default_robot();
+  WorldDesc world = load_data_world("scenario1.sdf");
+  BenchInputs in() const { return BenchInputs{world, robot.model, robot.config, 1}; }
+};
+
+const Inputs& inputs() {
+  static const Inputs i;
+  return i;
+}
+
+TEST(ForkThroughput, TwoWorkersGiveAFinitePositiveThroughput) {
+  const double t = fork_throughput(run_spec(inputs().in(), Pose2{0.5, -3.0, 0.0}, 0.5), 2);
+  EXPECT_TRUE(std::isfinite(t));
+  EXPECT_GT(t, 0.0);
+}
+
+TEST(ForkThroughput, AWorkerWhoseRunFailsFailsTheFigure) {
+  // far outside the world: the run cannot measure its whole duration
+  const RunSpec bad = run_spec(inputs().in(), Pose2{500.0, 500.0, 0.0}, 0.5);
+  EXPECT_THROW(fork_throughput(bad, 1), RunError);
+}
+
+TEST(MeasureParallel, IsTheMedianOfItsRepetitionsWithItsKey) {
+  const ParallelFigures f = measure_parallel(run_spec(inputs().in(), Pose2{0.5, -3.0, 0.0}, 0.5), 1, 2);
+  EXPECT_EQ(f.jobs, 1);
+  EXPECT_TRUE(std::isfinite(f.sim_s_per_wall_s));
+  EXPECT_GT(f.sim_s_per_wall_s, 0.0);
+  const nlohmann::json j = to_json(f);
+  EXPECT_EQ(j.size(), 1u);
+  EXPECT_EQ(j.at("sim_s_per_wall_s").get<double>(), f.sim_s_per_wall_s);
+}
+
+}  // namespace
+}  // namespace fuselab::bench
