@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/angles.h"
+#include "core/pose2_isometry.h"
 #include "core/rng.h"
 #include "sensors/laser.h"
 #include "sensors/sonar.h"
@@ -17,12 +18,7 @@
 namespace fuselab {
 namespace {
 
-Eigen::Isometry3d pose(double x, double y, double z, double yaw) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return X;
-}
+Eigen::Isometry3d pose(double x, double y, double z, double yaw) { return isometry(Pose2{x, y, yaw}, z); }
 
 ModelDesc one(const std::string& name, const Eigen::Isometry3d& X, const Geometry& g) {
   ModelDesc m;
