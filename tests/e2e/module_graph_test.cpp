@@ -80,7 +80,7 @@ TEST(ModuleGraph, TheLinkGraphReachesWhatEachModuleIncludesAndNothingAbove) {
   std::map<std::string, std::set<std::string>> links;
   const std::regex mod(R"(fuselab_module\((\w+)([^)]*)\))"), dep(R"(fuselab_(\w+))");
   for (std::sregex_iterator it(cmake.begin(), cmake.end(), mod), end; it != end; ++it) {
-    const std::string name = (*it)[1], deps = (*it)[2];
+    const std::string name = (*it)[1], deps = std::regex_replace(std::string((*it)[2]), std::regex(R"(TARGET\s+\w+)"), "");
     if (name == "name" || name == "NAME") continue;  // the function's own definition and its comment
     links[name];
     for (std::sregex_iterator d(deps.begin(), deps.end(), dep); d != end; ++d) links[name].insert((*d)[1]);
