@@ -1,5 +1,6 @@
 #include "core/csv.h"
 
+#include <cassert>
 #include <cmath>
 
 #include "core/error.h"
@@ -85,5 +86,54 @@ CsvTable parse_csv(const std::string& text, const std::string& file) {
 }
 
 CsvTable read_csv(const std::string& path) { return parse_csv(read_file(path), path); }
+
+CsvWriter::CsvWriter(const std::vector<std::string>& header) : columns_(header.size()) {
+  for (const std::string& h : header) text(h);
+  end_row();
+  rows_ = 0;
+}
+
+CsvWriter::CsvWriter(std::initializer_list<const char*> header) : columns_(header.size()) {
+  for (const char* h : header) text(h);
+  end_row();
+  rows_ = 0;
+}
+
+void CsvWriter::separate() {
+  if (cells_++ > 0) text_ += ',';
+}
+
+CsvWriter& CsvWriter::cell(double v) {
+  separate();
+  append_double(text_, v);
+  return *this;
+}
+
+CsvWriter& CsvWriter::cell(long long v) {
+  separate();
+  text_ += std::to_string(v);
+  return *this;
+}
+
+CsvWriter& CsvWriter::cell(std::uint64_t v) {
+  separate();
+  text_ += std::to_string(v);
+  return *this;
+}
+
+CsvWriter& CsvWriter::text(std::string_view v) {
+  separate();
+  text_ += v;
+  return *this;
+}
+
+void CsvWriter::end_row() {
+  assert(cells_ == columns_);
+  text_ += '\n';
+  cells_ = 0;
+  ++rows_;
+}
+
+void CsvWriter::write(const std::filesystem::path& path) const { write_file_atomic(path, text_); }
 
 }  // namespace fuselab

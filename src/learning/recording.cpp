@@ -16,56 +16,47 @@ const std::string& recording_fixed_header() {
   return h;
 }
 
-RecordingWriter::RecordingWriter(std::vector<std::string> behaviors, std::vector<std::string> extra_columns)
-    : behaviors_(std::move(behaviors)), extras_(extra_columns.size()) {
-  buffer_ = recording_fixed_header();
-  for (const std::string& b : behaviors_) buffer_ += "," + b + "_x," + b + "_y";
-  for (const std::string& e : extra_columns) buffer_ += "," + e;
-  buffer_ += '\n';
-  header_size_ = buffer_.size();
+namespace {
+
+std::vector<std::string> recording_header(const std::vector<std::string>& behaviors, const std::vector<std::string>& extras) {
+  std::vector<std::string> h;
+  const std::string& fixed = recording_fixed_header();
+  for (std::size_t at = 0; at <= fixed.size();) {
+    const std::size_t comma = std::min(fixed.find(',', at), fixed.size());
+    h.push_back(fixed.substr(at, comma - at));
+    at = comma + 1;
+  }
+  for (const std::string& b : behaviors) {
+    h.push_back(b + "_x");
+    h.push_back(b + "_y");
+  }
+  h.insert(h.end(), extras.begin(), extras.end());
+  return h;
 }
+
+}  // namespace
+
+RecordingWriter::RecordingWriter(std::vector<std::string> behaviors, std::vector<std::string> extra_columns)
+    : behaviors_(std::move(behaviors)), extras_(extra_columns.size()), csv_(recording_header(behaviors_, extra_columns)) {}
 
 void RecordingWriter::reserve(std::size_t rows) {
   // ~20 characters a number
-  buffer_.reserve(header_size_ + rows * 20 * (9 + 2 * behaviors_.size() + extras_));
+  csv_.reserve(rows * 20 * (9 + 2 * behaviors_.size() + extras_));
 }
 
 void RecordingWriter::append(const RecordingRow& row, const std::vector<Vec2>& vectors_R, const std::vector<double>& extras) {
   assert(vectors_R.size() == behaviors_.size());
   assert(extras.size() == extras_);
-  std::string& out = buffer_;
-  append_double(out, row.t_s);
-  out += ',';
-  append_double(out, row.X_WR.x);
-  out += ',';
-  append_double(out, row.X_WR.y);
-  out += ',';
-  append_double(out, row.X_WR.yaw);
-  out += ',';
-  append_double(out, row.cmd_v_mps);
-  out += ',';
-  append_double(out, row.cmd_omega_radps);
-  out += ',';
-  if (row.cmd_angle_rad) append_double(out, *row.cmd_angle_rad);
-  out += ',';
-  append_double(out, row.meas_v_mps);
-  out += ',';
-  append_double(out, row.meas_omega_radps);
-  for (const Vec2& v : vectors_R) {
-    out += ',';
-    append_double(out, v.x);
-    out += ',';
-    append_double(out, v.y);
-  }
-  for (double e : extras) {
-    out += ',';
-    append_double(out, e);
-  }
-  out += '\n';
-  ++rows_;
+  csv_.cell(row.t_s).cell(row.X_WR.x).cell(row.X_WR.y).cell(row.X_WR.yaw).cell(row.cmd_v_mps).cell(row.cmd_omega_radps);
+  if (row.cmd_angle_rad) csv_.cell(*row.cmd_angle_rad);
+  else csv_.empty();
+  csv_.cell(row.meas_v_mps).cell(row.meas_omega_radps);
+  for (const Vec2& v : vectors_R) csv_.cell(v.x).cell(v.y);
+  for (double e : extras) csv_.cell(e);
+  csv_.end_row();
 }
 
-void RecordingWriter::write(const std::string& path) const { write_file_atomic(path, buffer_); }
+void RecordingWriter::write(const std::string& path) const { csv_.write(path); }
 
 namespace {
 

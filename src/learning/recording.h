@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/csv.h"
 #include "core/pose2.h"
 #include "learning/record.h"
 
@@ -27,7 +28,7 @@ struct RecordingRow {
 /// The fixed header, without behavior columns: "t_s,x_m,...,meas_omega_radps".
 const std::string& recording_fixed_header();
 
-/// Writes a recording: buffered appends, one atomic write.
+/// Writes a recording: buffered appends (core/csv.h CsvWriter), one atomic write.
 class RecordingWriter {
  public:
   /// \param behaviors names in the experiment's order; \param extra_columns names after the behaviors
@@ -37,9 +38,9 @@ class RecordingWriter {
   void append(const RecordingRow& row, const std::vector<Vec2>& vectors_R, const std::vector<double>& extras = {});
   /// Reserves room for about `rows` rows.
   void reserve(std::size_t rows);
-  std::size_t rows() const { return rows_; }
+  std::size_t rows() const { return csv_.rows(); }
   /// The whole file so far (header and rows).
-  const std::string& text() const { return buffer_; }
+  const std::string& text() const { return csv_.str(); }
   /// Writes text() to `path` atomically (core/files.h); throws RunError on I/O failure.
   void write(const std::string& path) const;
   const std::vector<std::string>& behaviors() const { return behaviors_; }
@@ -47,9 +48,7 @@ class RecordingWriter {
  private:
   std::vector<std::string> behaviors_;
   std::size_t extras_ = 0;
-  std::string buffer_;
-  std::size_t header_size_ = 0;
-  std::size_t rows_ = 0;
+  CsvWriter csv_;
 };
 
 /// A recording read back.
