@@ -6,6 +6,7 @@
 #include "core/files.h"
 #include "experiment/runner.h"
 #include "render/image.h"
+#include "sim/outcome_json.h"
 
 namespace fuselab::app {
 
@@ -58,7 +59,7 @@ void register_demo(CLI::App& app, Action& action) {
           traj += row[c0] + "," + row[cx] + "," + row[cy] + "," + row[cyaw] + "," + row[cv] + "," + row[cw] + "\n";
       }
       write_file_atomic(dir + "/trajectory.csv", traj);
-      nlohmann::json o = outcome_json(r.outcome);
+      nlohmann::json o = to_json(r.outcome);
       o["arrived"] = r.arrived;
       o["provenance"] = prov;
       for (const auto& l : r.learned) o["learned"][method_name(l.method)] = learn_json(l);

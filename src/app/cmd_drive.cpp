@@ -11,6 +11,7 @@
 #include "demo/live_joystick.h"
 #include "demo/timeline_source.h"
 #include "render/video_writer.h"
+#include "sim/outcome_json.h"
 #include "sim/scene_builder.h"
 #include "core/format.h"
 #include <cmath>
@@ -135,7 +136,7 @@ void register_drive(CLI::App& app, Action& action) {
       const auto prov = provenance(in.files, ro.seed, command_line());
       write_file_atomic(dir + "/trajectory.csv", trajectory_csv(sim.trajectory()));
       write_json(dir + "/trajectory.json", {{"provenance", prov}, {"rows", sim.trajectory().size()}});
-      nlohmann::json o = outcome_json(sim.outcome());
+      nlohmann::json o = to_json(sim.outcome());
       o["provenance"] = prov;
       write_json(dir + "/outcome.json", o);
       // leaving the world is an outcome like any other end; tipping over fails the run, its outputs kept

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "core/angles.h"
+#include "core/csv.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/format.h"
@@ -72,34 +73,13 @@ nlohmann::json provenance(const std::vector<std::string>& files, std::uint64_t s
 void write_json(const std::string& path, const nlohmann::json& j) { write_file_atomic(path, j.dump(2) + "\n"); }
 
 std::string trajectory_csv(const std::vector<TrajectorySample>& t) {
-  std::string s = "t_s,x_m,y_m,yaw_rad,v_mps,omega_radps\n";
-  s.reserve(t.size() * 80);
+  CsvWriter csv{"t_s", "x_m", "y_m", "yaw_rad", "v_mps", "omega_radps"};
+  csv.reserve(t.size() * 80);
   for (const auto& r : t) {
-    append_double(s, r.t_s);
-    s += ',';
-    append_double(s, r.X_WR.x);
-    s += ',';
-    append_double(s, r.X_WR.y);
-    s += ',';
-    append_double(s, r.X_WR.yaw);
-    s += ',';
-    append_double(s, r.v_mps);
-    s += ',';
-    append_double(s, r.omega_radps);
-    s += '\n';
+    csv.cell(r.t_s).cell(r.X_WR.x).cell(r.X_WR.y).cell(r.X_WR.yaw).cell(r.v_mps).cell(r.omega_radps);
+    csv.end_row();
   }
-  return s;
-}
-
-nlohmann::json outcome_json(const Outcome& o) {
-  return {{"reached_goal", o.reached_goal},
-          {"stalled", o.stalled},
-          {"final", {{"x_m", o.final_pose.x}, {"y_m", o.final_pose.y}, {"yaw_rad", o.final_pose.yaw}}},
-          {"distance_m", o.distance_m},
-          {"duration_s", o.duration_s},
-          {"collisions", o.collisions},
-          {"min_clearance_m", o.min_clearance_m},
-          {"end", end_reason_name(o.end)}};
+  return csv.str();
 }
 
 std::string default_out(const std::string& command) { return "runs/" + command; }

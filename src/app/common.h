@@ -52,8 +52,6 @@ std::string& command_line();
 void write_json(const std::string& path, const nlohmann::json& j);
 /// trajectory.csv text.
 std::string trajectory_csv(const std::vector<TrajectorySample>& t);
-/// outcome.json for a run.
-nlohmann::json outcome_json(const Outcome& o);
 
 /// The default output folder runs/<command> when --out is not given.
 std::string default_out(const std::string& command);
