@@ -107,7 +107,7 @@ std::vector<LoadedExperiment> load_experiments(const std::vector<std::string>& p
 // The descriptor of one experiment in a run, saved beside the units so that merge can finish the job.
 nlohmann::json descriptor(const LoadedExperiment& x) {
   const Experiment& e = x.experiment;
-  nlohmann::json d{{"name", e.name}, {"behaviors", e.behaviors}, {"methods", e.methods}, {"default_method", e.default_method},
+  nlohmann::json d{{"name", e.name}, {"behaviors", e.behaviors}, {"methods", method_names(e.methods)}, {"default_method", method_name(e.default_method)},
                    {"repetitions", e.repetitions}, {"world", e.world}, {"validation_world", e.validation_world}};
   d["demos"] = nlohmann::json::array();
   for (const auto& dm : e.demonstrations) d["demos"].push_back(dm.name);
@@ -117,7 +117,7 @@ nlohmann::json descriptor(const LoadedExperiment& x) {
   if (e.generalization.enabled) {
     nlohmann::json dw = nlohmann::json::object();
     for (const auto& [demo, w] : e.generalization.demonstrated_width_m) dw[demo] = w;
-    d["generalization"] = {{"method", e.default_method}, {"widths_m", e.generalization.widths_m},
+    d["generalization"] = {{"method", method_name(e.default_method)}, {"widths_m", e.generalization.widths_m},
                            {"band_m", e.generalization.band_m}, {"demonstrated_width_m", dw}};
   }
   return d;
@@ -139,7 +139,7 @@ void write_demo_files(const std::string& dir, const LoadedExperiment& x, const D
 
 void write_validation_snapshot(const std::string& dir, const LoadedExperiment& x, const ValidationResult& v) {
   if (v.snapshot.empty()) return;  // not run: its method gave no estimate
-  write_png(dir + "/snapshots/" + unit_stem(x, v.demo, v.rep) + "_" + v.method + "_from_" + v.start + ".png", v.snapshot);
+  write_png(dir + "/snapshots/" + unit_stem(x, v.demo, v.rep) + "_" + method_name(v.method) + "_from_" + v.start + ".png", v.snapshot);
 }
 
 // One unit's files: its recording, joystick log and snapshots, then its result, last: a unit in

@@ -33,8 +33,8 @@ LoadedExperiment passage_experiment(const LoadedExperiment& base, const Passage&
     d.route.arrival_radius_m = 0.35;
     v.judge = Judge::kCorridor;
     v.start = Pose2{c.x_begin_m + 0.6, c.y_m, 0.0};
-    v.exit = {c.x_end_m + 0.3, l.interior.x_max_m, l.interior.y_min_m, l.interior.y_max_m};
-    v.back_out = {l.interior.x_min_m, c.x_begin_m - 0.2, l.interior.y_min_m, l.interior.y_max_m};
+    v.exit = Region{c.x_end_m + 0.3, l.interior.x_max_m, l.interior.y_min_m, l.interior.y_max_m};
+    v.back_out = Region{l.interior.x_min_m, c.x_begin_m - 0.2, l.interior.y_min_m, l.interior.y_max_m};
   } else {
     GapOptions go;
     go.gap_width_m = p.width_m;
@@ -45,13 +45,13 @@ LoadedExperiment passage_experiment(const LoadedExperiment& base, const Passage&
     d.route.arrival_radius_m = 0.3;
     v.judge = Judge::kGoal;
     v.start = Pose2{l.mouth_xy.x - 1.2, l.mouth_xy.y, 0.0};
-    v.goal = {l.goal_xy.x, l.goal_xy.y, 1.0};
+    v.goal = Goal{{l.goal_xy.x, l.goal_xy.y}, 1.0};
   }
   x.validation_world = x.world;
   e.demonstrations = {d};
   e.validation = {v};
-  e.methods = {"knee"};
-  e.default_method = "knee";
+  e.methods = {Method::kKnee};
+  e.default_method = Method::kKnee;
   e.learning.knee_margin = 1.0;
   return x;
 }
@@ -59,7 +59,7 @@ LoadedExperiment passage_experiment(const LoadedExperiment& base, const Passage&
 Threshold closed_loop_threshold(const LoadedExperiment& x, const ValidationStart& start, double lo, double hi,
                                 double rel_tolerance, std::uint64_t seed) {
   Threshold t;
-  const std::string success = start.judge == Judge::kCorridor ? "traversed" : "reached_goal";
+  const ValidationOutcome success = start.judge == Judge::kCorridor ? OutcomeKind::kTraversed : OutcomeKind::kReachedGoal;
   auto passes = [&](double w) {
     ++t.drives;
     return run_validation(x, start, {1.0, w}, seed, false).observed == success;

@@ -3,7 +3,8 @@
 /// order (the first is the reference, weight 1), demonstrations (a scripted teacher on a route) repeated
 /// with different teacher seeds, the learners, and validation starts with the outcome each
 /// demonstration's weights are expected to give there.
-#include <array>
+#include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,22 +12,28 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/pose2.h"
+#include "core/yaml.h"
 #include "demo/route.h"
 #include "demo/scripted_teacher.h"
+#include "experiment/region.h"
+#include "experiment/validation_outcome.h"
 #include "learning/learner_config.h"
+#include "sim/simulation.h"
 
 namespace fuselab {
 
-/// Outcomes (docs/experiments.md): traversed / refused for corridor starts, reached_goal / stopped for goal starts;
-/// via starts: via_<region> (the first named region the robot was in, then the goal), reached_goal
-/// (the goal without any named region), stopped (no goal).
+/// How a validation start is judged (docs/experiments.md): corridor starts give traversed / refused, goal
+/// starts reached_goal / stopped; via starts via_<region> (the first named region the robot was in,
+/// then the goal), reached_goal (the goal without any named region), stopped (no goal).
 enum class Judge { kCorridor, kGoal, kVia };
 
 /// A named region of a via start: the robot went "via" it when it was inside (closed box).
 struct ViaRegion {
-  std::string name;                        ///< [a-z0-9_]+, unique within the start
-  std::array<double, 4> box{0, 0, 0, 0};   ///< [x_min, x_max, y_min, y_max] (unit: m), min < max
-  bool contains(double x, double y) const { return x >= box[0] && x <= box[1] && y >= box[2] && y <= box[3]; }
+  std::string name;  ///< [a-z0-9_]+, unique within the start
+  Region box;        ///< min < max
+  /// validation.starts[i].via (`s`'s key; `where` names the start): a map of region name →
+  /// [x_min, x_max, y_min, y_max], no two overlapping.
+  static std::vector<ViaRegion> list_from_yaml(YamlMap& s, const std::string& path, const std::string& where);
 };
 
 struct Demonstration {
@@ -36,27 +43,34 @@ struct Demonstration {
   TeacherConfig teacher;          ///< the experiment's teacher with this demonstration's overrides
   double max_duration_s = 180.0;  ///< the demonstration fails when the teacher has not arrived by then
   int line = 0;
+  /// demonstrations[index]: `teacher_node` is the experiment's `teacher` (this demonstration's keys go
+  /// on top of it), `base_teacher` what it gives; a name among `earlier` is an error.
+  static Demonstration from_yaml(const YAML::Node& n, const std::string& path, std::size_t index, const YAML::Node& teacher_node,
+                                 const TeacherConfig& base_teacher, const std::vector<Demonstration>& earlier);
 };
 
 struct ValidationStart {
   std::string name;
   Pose2 start;
   Judge judge = Judge::kCorridor;
-  std::array<double, 4> exit{0, 0, 0, 0};  ///< corridor: traversed once the robot is in [x_min, x_max] × [y_min, y_max]
+  Region exit;                    ///< corridor: traversed once the robot is in it
   /// corridor: refused as soon as the robot is back in this region (it backed or turned out of the
-  /// corridor's entrance); optional (x_min > x_max when absent)
-  std::array<double, 4> back_out{1, 0, 1, 0};
-  std::array<double, 3> goal{0, 0, 0};     ///< goal and via: reached once within r of (x, y)
+  /// corridor's entrance); optional
+  std::optional<Region> back_out;
+  Goal goal{{0.0, 0.0}, 0.0};     ///< goal and via: reached once within the radius
   /// via: the named regions in the file's order; no two overlap (boxes that only touch may: a pose on
   /// the shared edge counts for the earlier one)
   std::vector<ViaRegion> via;
-  std::vector<std::pair<std::string, std::string>> expect;  ///< demonstration name → expected outcome
+  std::vector<std::pair<std::string, ValidationOutcome>> expect;  ///< demonstration name → expected outcome
   int line = 0;
-  /// The expected outcome for demonstration `demo` ("" when none is given).
-  std::string expected(const std::string& demo) const;
+  /// The expected outcome for demonstration `demo` (nullopt when none is given).
+  std::optional<ValidationOutcome> expected(const std::string& demo) const;
   /// Every outcome this start can give, in a fixed order: traversed, refused (corridor);
   /// reached_goal, stopped (goal); via_<region> for each region in order, reached_goal, stopped (via).
-  std::vector<std::string> outcome_names() const;
+  std::vector<ValidationOutcome> outcomes() const;
+  /// validation.starts[index]; expectations must name one of `demos`.
+  static ValidationStart from_yaml(const YAML::Node& n, const std::string& path, std::size_t index,
+                                   const std::vector<Demonstration>& demos);
 };
 
 /// Generalisation (beyond the paper): the default method's learned controllers driven in generated
@@ -72,6 +86,8 @@ struct Generalization {
   int line = 0;
   /// The width the demonstration `demo` drove through (NaN when it is not listed).
   double demonstrated(const std::string& demo) const;
+  /// The `generalization` section (enabled); every one of `demos` needs a width.
+  static Generalization from_yaml(const YAML::Node& n, const std::string& path, const std::vector<Demonstration>& demos);
 };
 
 struct Experiment {
@@ -87,8 +103,8 @@ struct Experiment {
   int behaviors_line = 0;  ///< the line of `behaviors` in the file
   YAML::Node behavior_config;  ///< map name → settings (may be null)
   LearnerConfig learning;
-  std::vector<std::string> methods{"paper", "median", "lsq"};
-  std::string default_method = "lsq";
+  std::vector<Method> methods{Method::kPaper, Method::kMedian, Method::kLsq};
+  Method default_method = Method::kLsq;
   std::vector<Demonstration> demonstrations;
   double validation_duration_s = 60.0;
   std::vector<ValidationStart> validation;
@@ -97,13 +113,12 @@ struct Experiment {
   const Demonstration* find_demo(const std::string& name) const;
 };
 
+/// method_name of each.
+std::vector<std::string> method_names(const std::vector<Method>& methods);
+
 /// Reads and checks an experiment (strict schema: unknown keys, wrong types, out-of-range values,
 /// missing files, unknown behaviors or methods, zero repetitions, expectations naming unknown
 /// demonstrations or outcomes are errors with file, line and field).
 Experiment load_experiment(const std::string& path);
-
-/// The outcome names: "traversed", "refused", "reached_goal", "stopped" (for kVia only the last two:
-/// the via_<region> names depend on the start, see ValidationStart::outcome_names()).
-bool is_outcome_name(const std::string& s, Judge judge);
 
 }  // namespace fuselab

@@ -20,12 +20,12 @@ std::size_t default_method_index(const Experiment& e) {
   return static_cast<std::size_t>(std::find(e.methods.begin(), e.methods.end(), e.default_method) - e.methods.begin());
 }
 
-std::string generalization_expected(const Generalization& g, const std::string& demo, double width_m) {
+std::optional<ValidationOutcome> generalization_expected(const Generalization& g, const std::string& demo, double width_m) {
   const double d = g.demonstrated(demo);
   constexpr double kEps = 1e-9;  // widths are written to 0.1 m: 1.2 − 0.1 is 1.0999…
-  if (width_m >= d - kEps) return "traversed";
-  if (width_m < d - g.band_m - kEps) return "refused";
-  return "";
+  if (width_m >= d - kEps) return ValidationOutcome(OutcomeKind::kTraversed);
+  if (width_m < d - g.band_m - kEps) return ValidationOutcome(OutcomeKind::kRefused);
+  return std::nullopt;
 }
 
 void check_generalization_widths(const LoadedExperiment& x) {
@@ -65,14 +65,14 @@ GeneralizationResult run_unit_generalization(const LoadedExperiment& x, const st
   r.expected = generalization_expected(e.generalization, demo, r.width_m);
   r.weights = weights;
   if (!std::all_of(weights.begin(), weights.end(), [](double w) { return std::isfinite(w); })) {
-    r.observed = kNoEstimate;
+    r.observed = OutcomeKind::kNoEstimate;
     return r;
   }
   const LoadedExperiment& c = corridor_of(x, r.width_m);
   const ValidationResult v = run_validation(c, c.experiment.validation.front(), weights, demo_seed + 5000 + i, false);
   r.observed = v.observed;
   r.outcome = v.outcome;
-  r.success = !r.expected.empty() && r.expected == r.observed;
+  r.success = r.expected && *r.expected == r.observed;
   return r;
 }
 

@@ -2,6 +2,7 @@
 /// \file Generalisation runs (experiment.h Generalization): a unit's default-method controller in a
 /// generated single corridor of each width, judged against the width it was demonstrated in.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,8 +16,8 @@ namespace fuselab {
 std::size_t generalizations_per_unit(const Experiment& e);
 /// The index in e.methods of the default method, whose weights the generalisation runs use.
 std::size_t default_method_index(const Experiment& e);
-/// "traversed" when width ≥ the demonstrated one, "refused" below demonstrated − band, "" between.
-std::string generalization_expected(const Generalization& g, const std::string& demo, double width_m);
+/// traversed when width ≥ the demonstrated one, refused below demonstrated − band, nullopt between.
+std::optional<ValidationOutcome> generalization_expected(const Generalization& g, const std::string& demo, double width_m);
 /// Throws InputError(experiment file, section line, …) for a width the robot cannot fit: not wider
 /// than its footprint's width plus twice the clearance.
 void check_generalization_widths(const LoadedExperiment& x);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/csv.h"
 #include "core/error.h"
 #include "core/format.h"
 
@@ -72,7 +73,7 @@ OutcomeMap outcome_map(const LoadedExperiment& x, const ValidationStart& start, 
   if (fixed.size() != bs.size()) throw InputError("--weights", 0, "expected one weight per behavior of the experiment");
   OutcomeMap map;
   map.start = start.name;
-  map.outcomes = start.outcome_names();
+  map.outcomes = start.outcomes();
   map.behaviors = bs;
   map.axes = axes;
   map.seed = seed;
@@ -98,28 +99,36 @@ OutcomeMap outcome_map(const LoadedExperiment& x, const ValidationStart& start, 
 }
 
 std::string outcome_map_csv(const OutcomeMap& m) {
-  std::string s = "start,seed";
-  for (const auto& b : m.behaviors) s += "," + b;
-  s += ",observed,reached_goal,stalled,duration_s,distance_m,collisions,final_x_m,final_y_m\n";
+  std::vector<std::string> header = {"start", "seed"};
+  header.insert(header.end(), m.behaviors.begin(), m.behaviors.end());
+  for (const char* c : {"observed", "reached_goal", "stalled", "duration_s", "distance_m", "collisions", "final_x_m", "final_y_m"})
+    header.push_back(c);
+  CsvWriter csv(header);
   for (const auto& c : m.cells) {
-    s += m.start + "," + std::to_string(m.seed);
-    for (double w : c.weights) s += "," + format_double(w);
+    csv.text(m.start).cell(m.seed);
+    for (double w : c.weights) csv.cell(w);
     const Outcome& o = c.outcome;
-    s += "," + c.observed + "," + (o.reached_goal ? "1" : "0") + "," + (o.stalled ? "1" : "0") + "," +
-         format_double(o.duration_s) + "," + format_double(o.distance_m) + "," + std::to_string(o.collisions) + "," +
-         format_double(o.final_pose.x) + "," + format_double(o.final_pose.y) + "\n";
+    csv.text(c.observed.name()).cell(o.reached_goal).cell(o.stalled).cell(o.duration_s).cell(o.distance_m).cell(o.collisions);
+    csv.cell(o.final_pose.x).cell(o.final_pose.y);
+    csv.end_row();
   }
-  return s;
+  return csv.str();
 }
 
-std::vector<char> outcome_chars(const std::vector<std::string>& outcomes) {
+std::vector<char> outcome_chars(const std::vector<ValidationOutcome>& outcomes) {
   std::vector<char> chars(outcomes.size(), '?');
   std::string used;
-  auto fixed = [](const std::string& o) -> char {
-    if (o == "traversed") return 'T';
-    if (o == "refused") return 'R';
-    if (o == "reached_goal") return '*';
-    if (o == "stopped") return '.';
+  auto fixed = [](const ValidationOutcome& o) -> char {
+    switch (o.kind) {
+      case OutcomeKind::kTraversed: return 'T';
+      case OutcomeKind::kRefused: return 'R';
+      case OutcomeKind::kReachedGoal: return '*';
+      case OutcomeKind::kStopped: return '.';
+      case OutcomeKind::kVia:
+      case OutcomeKind::kLeftWorld:
+      case OutcomeKind::kNoEstimate:
+        break;
+    }
     return 0;
   };
   for (std::size_t k = 0; k < outcomes.size(); ++k)
@@ -129,7 +138,7 @@ std::vector<char> outcome_chars(const std::vector<std::string>& outcomes) {
     }
   for (std::size_t k = 0; k < outcomes.size(); ++k) {
     if (fixed(outcomes[k])) continue;
-    const std::string name = outcomes[k].rfind("via_", 0) == 0 ? outcomes[k].substr(4) : outcomes[k];
+    const std::string name = outcomes[k].kind == OutcomeKind::kVia ? outcomes[k].region : outcomes[k].name();
     char pick = 0;
     for (char ch : name) {
       const char u = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
@@ -156,12 +165,13 @@ std::string short_number(double v) {
 
 std::string outcome_map_text(const OutcomeMap& m) {
   const std::vector<char> chars = outcome_chars(m.outcomes);
-  auto char_of = [&](const std::string& o) {
+  const ValidationOutcome left_world(OutcomeKind::kLeftWorld);
+  auto char_of = [&](const ValidationOutcome& o) {
     for (std::size_t k = 0; k < m.outcomes.size(); ++k)
       if (m.outcomes[k] == o) return chars[k];
-    return o == kLeftWorld ? 'x' : '?';  // no start's outcome, so no letter of its own
+    return o == left_world ? 'x' : '?';  // no start's outcome, so no letter of its own
   };
-  const bool left = std::any_of(m.cells.begin(), m.cells.end(), [](const OutcomeMapCell& c) { return c.observed == kLeftWorld; });
+  const bool left = std::any_of(m.cells.begin(), m.cells.end(), [&](const OutcomeMapCell& c) { return c.observed == left_world; });
   const std::vector<double> v0 = m.axes.at(0).values();
   const std::vector<double> v1 = m.axes.size() > 1 ? m.axes[1].values() : std::vector<double>{};
   const std::size_t n0 = v0.size(), n1 = std::max<std::size_t>(v1.size(), 1);
@@ -183,8 +193,8 @@ std::string outcome_map_text(const OutcomeMap& m) {
   s += m.axes[0].behavior + ":";
   for (double w : v0) s += " " + short_number(w);
   s += "\nlegend:";
-  for (std::size_t k = 0; k < m.outcomes.size(); ++k) s += std::string(" ") + chars[k] + " " + m.outcomes[k];
-  if (left) s += std::string(" x ") + kLeftWorld;
+  for (std::size_t k = 0; k < m.outcomes.size(); ++k) s += std::string(" ") + chars[k] + " " + m.outcomes[k].name();
+  if (left) s += " x " + left_world.name();
   s += "\n";
   return s;
 }

@@ -32,13 +32,13 @@ std::vector<MapAxis> parse_weights_grid(const std::string& text, bool log, const
 
 struct OutcomeMapCell {
   std::vector<double> weights;  ///< one per experiment behavior, in its order
-  std::string observed;         ///< the validation outcome (ValidationResult::observed)
+  ValidationOutcome observed;   ///< the validation outcome (ValidationResult::observed)
   Outcome outcome;
 };
 
 struct OutcomeMap {
   std::string start;                 ///< the validation start's name
-  std::vector<std::string> outcomes; ///< every outcome the start can give (ValidationStart::outcome_names)
+  std::vector<ValidationOutcome> outcomes; ///< every outcome the start can give (ValidationStart::outcomes)
   std::vector<std::string> behaviors;
   std::vector<MapAxis> axes;         ///< axes[0] varies fastest in `cells`
   std::uint64_t seed = 0;
@@ -57,7 +57,7 @@ std::string outcome_map_csv(const OutcomeMap& map);
 
 /// One character per outcome: the first letter of a via region's name (upper case; the next unused
 /// letter of the name when taken, else a digit), T traversed, R refused, * reached_goal, . stopped.
-std::vector<char> outcome_chars(const std::vector<std::string>& outcomes);
+std::vector<char> outcome_chars(const std::vector<ValidationOutcome>& outcomes);
 
 /// The map as a text grid: one character per cell, rows the second axis from its highest value
 /// down (a single row with one axis), columns the first axis from its lowest value; each row starts

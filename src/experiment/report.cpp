@@ -5,20 +5,13 @@
 #include <map>
 #include <set>
 
+#include "core/csv.h"
 #include "core/error.h"
 #include "core/format.h"
 #include "core/stats.h"
+#include "sim/outcome_json.h"
 
 namespace fuselab {
-
-namespace {
-nlohmann::json outcome_j(const Outcome& o) {
-  return {{"reached_goal", o.reached_goal}, {"stalled", o.stalled},
-          {"final", {{"x_m", o.final_pose.x}, {"y_m", o.final_pose.y}, {"yaw_rad", o.final_pose.yaw}}},
-          {"distance_m", o.distance_m}, {"duration_s", o.duration_s}, {"collisions", o.collisions},
-          {"min_clearance_m", o.min_clearance_m}};
-}
-}  // namespace
 
 nlohmann::json unit_json(const std::string& experiment, const UnitResult& u) {
   nlohmann::json j;
@@ -27,13 +20,13 @@ nlohmann::json unit_json(const std::string& experiment, const UnitResult& u) {
   j["rep"] = u.demo.rep;
   j["seed"] = u.demo.seed;
   j["arrived"] = u.demo.arrived;
-  j["outcome"] = outcome_j(u.demo.outcome);
-  if (!u.demo.reproduction.method.empty()) {
+  j["outcome"] = to_json(u.demo.outcome, OutcomeEnd::kWithout);
+  if (u.demo.reproduction.method) {
     nlohmann::json starts = nlohmann::json::array();
     for (const auto& s : u.demo.reproduction.starts)
       starts.push_back({{"t_s", s.t_s}, {"teacher_progress_m", s.teacher_progress_m}, {"progress_m", s.progress_m},
                         {"collisions", s.collisions}, {"success", s.success}});
-    j["reproduction"] = {{"method", u.demo.reproduction.method}, {"starts", starts},
+    j["reproduction"] = {{"method", method_name(*u.demo.reproduction.method)}, {"starts", starts},
                          {"successes", u.demo.reproduction.successes()}, {"every_s", kReproductionEvery_s},
                          {"horizon_s", kReproductionHorizon_s}, {"share", kReproductionShare}};
   }
@@ -49,14 +42,19 @@ nlohmann::json unit_json(const std::string& experiment, const UnitResult& u) {
 }
 
 nlohmann::json generalization_json(const GeneralizationResult& g) {
-  return {{"width_m", g.width_m},     {"method", g.method},   {"expected", g.expected}, {"observed", g.observed},
-          {"success", g.success},     {"judged", !g.expected.empty()}, {"weights", g.weights},
-          {"outcome", outcome_j(g.outcome)}};
+  return {{"width_m", g.width_m},
+          {"method", method_name(g.method)},
+          {"expected", outcome_name(g.expected)},
+          {"observed", g.observed.name()},
+          {"success", g.success},
+          {"judged", g.expected.has_value()},
+          {"weights", g.weights},
+          {"outcome", to_json(g.outcome, OutcomeEnd::kWithout)}};
 }
 
 nlohmann::json validation_json(const ValidationResult& v) {
-  return {{"method", v.method}, {"start", v.start},       {"expected", v.expected},          {"observed", v.observed},
-          {"success", v.success}, {"weights", v.weights}, {"outcome", outcome_j(v.outcome)}};
+  return {{"method", method_name(v.method)}, {"start", v.start}, {"expected", outcome_name(v.expected)},
+          {"observed", v.observed.name()},   {"success", v.success}, {"weights", v.weights}, {"outcome", to_json(v.outcome, OutcomeEnd::kWithout)}};
 }
 
 ExperimentSummary summarize(const std::string& name, const std::vector<std::string>& behaviors,
@@ -135,14 +133,16 @@ int ExperimentSummary::validation_rows(const std::string& method) const { return
 double ExperimentSummary::success_rate(const std::string& method) const { return success_count(method).rate(); }
 
 std::string validation_csv(const std::vector<const ExperimentSummary*>& ss) {
-  std::string out = "scenario,demo,rep,method,start,expected,observed,success\n";
+  CsvWriter csv{"scenario", "demo", "rep", "method", "start", "expected", "observed", "success"};
   for (const auto* s : ss)
     for (const auto& u : s->units)
-      for (const auto& v : u["validations"])
-        out += s->name + "," + u["demo"].get<std::string>() + "," + std::to_string(u["rep"].get<int>() + 1) + "," +
-               v["method"].get<std::string>() + "," + v["start"].get<std::string>() + "," + v["expected"].get<std::string>() +
-               "," + v["observed"].get<std::string>() + "," + (v["success"].get<bool>() ? "1" : "0") + "\n";
-  return out;
+      for (const auto& v : u["validations"]) {
+        csv.text(s->name).text(u["demo"].get<std::string>()).cell(u["rep"].get<int>() + 1);
+        csv.text(v["method"].get<std::string>()).text(v["start"].get<std::string>());
+        csv.text(v["expected"].get<std::string>()).text(v["observed"].get<std::string>()).cell(v["success"].get<bool>());
+        csv.end_row();
+      }
+  return csv.str();
 }
 
 SuccessCount generalization_count(const ExperimentSummary& s) {
@@ -158,16 +158,18 @@ SuccessCount generalization_count(const ExperimentSummary& s) {
 }
 
 std::string generalization_csv(const std::vector<const ExperimentSummary*>& ss) {
-  std::string out;
+  CsvWriter csv{"scenario", "demo", "rep", "method", "width_m", "expected", "observed", "success", "judged"};
   for (const auto* s : ss)
     for (const auto& u : s->units)
       if (u.contains("generalization"))
-        for (const auto& g : u["generalization"])
-          out += s->name + "," + u["demo"].get<std::string>() + "," + std::to_string(u["rep"].get<int>() + 1) + "," +
-                 g["method"].get<std::string>() + "," + format_double(g["width_m"].get<double>()) + "," +
-                 g["expected"].get<std::string>() + "," + g["observed"].get<std::string>() + "," +
-                 (g["success"].get<bool>() ? "1" : "0") + "," + (g["judged"].get<bool>() ? "1" : "0") + "\n";
-  return out.empty() ? out : "scenario,demo,rep,method,width_m,expected,observed,success,judged\n" + out;
+        for (const auto& g : u["generalization"]) {
+          csv.text(s->name).text(u["demo"].get<std::string>()).cell(u["rep"].get<int>() + 1);
+          csv.text(g["method"].get<std::string>()).cell(g["width_m"].get<double>());
+          csv.text(g["expected"].get<std::string>()).text(g["observed"].get<std::string>());
+          csv.cell(g["success"].get<bool>()).cell(g["judged"].get<bool>());
+          csv.end_row();
+        }
+  return csv.rows() == 0 ? std::string() : csv.str();
 }
 
 namespace {

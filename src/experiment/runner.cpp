@@ -14,6 +14,7 @@
 #include "core/hash.h"
 #include "demo/scripted_teacher.h"
 #include "experiment/generalization.h"
+#include "experiment/judge.h"
 #include "experiment/part_times.h"
 #include "render/renderer.h"
 #include "sim/scene_builder.h"
@@ -172,7 +173,7 @@ DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, 
   timer.reset();
   {
     const PartTimer learning(Part::kLearning);
-    for (const auto& m : e.methods) r.learned.push_back(sim.learner()->finish(parse_method(m)));
+    for (const Method m : e.methods) r.learned.push_back(sim.learner()->finish(m));
   }
   timer.emplace(Part::kDemonstration);
   if (snapshot) {
@@ -253,46 +254,8 @@ ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart
   sim.command_controller();
   sim.set_stop_when_stalled(true);
   sim.set_duration(e.validation_duration_s);
-  if (start.judge == Judge::kCorridor) {
-    // traversed: the robot reached the exit region (the run ends there); refused: it did not
-    // before the duration or a stall ended the run
-    const auto& q = start.exit;
-    const auto& b = start.back_out;
-    bool traversed = false, backed_out = false;
-    while (!traversed && !backed_out && sim.end_reason() == EndReason::kRunning) {
-      sim.step();
-      const Pose2 p = sim.pose();
-      traversed = p.x >= q[0] && p.x <= q[1] && p.y >= q[2] && p.y <= q[3];
-      backed_out = p.x >= b[0] && p.x <= b[1] && p.y >= b[2] && p.y <= b[3];
-    }
-    v.observed = traversed ? "traversed" : "refused";
-  } else if (start.judge == Judge::kGoal) {
-    sim.set_goal(Goal{{start.goal[0], start.goal[1]}, start.goal[2]});
-    sim.run();
-    v.observed = sim.outcome().reached_goal ? "reached_goal" : "stopped";
-  } else {
-    // via: the first named region the robot is in (the start pose counts), then whether it reached
-    // the goal; the run ends at the goal, at the duration or when stalled, as a goal run does
-    sim.set_goal(Goal{{start.goal[0], start.goal[1]}, start.goal[2]});
-    const ViaRegion* first = nullptr;
-    auto look = [&] {
-      if (first) return;
-      const Pose2 p = sim.pose();
-      for (const auto& r : start.via)
-        if (r.contains(p.x, p.y)) {
-          first = &r;
-          return;
-        }
-    };
-    look();
-    while (sim.end_reason() == EndReason::kRunning) {
-      sim.step();
-      look();
-    }
-    v.observed = !sim.outcome().reached_goal ? "stopped" : first ? "via_" + first->name : "reached_goal";
-  }
-  // leaving the world is an outcome no start expects; tipping over fails the run
-  if (sim.end_reason() == EndReason::kLeftWorld) v.observed = kLeftWorld;
+  v.observed = judge_run(sim, start);
+  // tipping over fails the run
   if (sim.end_reason() == EndReason::kTippedOver)
     throw RunError(e.name + " validation from '" + start.name + "': " + sim.end_message());
   v.outcome = sim.outcome();
@@ -321,13 +284,13 @@ ValidationResult run_unit_validation(const LoadedExperiment& x, const std::strin
   } else {
     v.start = vs.name;
     v.weights = weights;
-    v.observed = kNoEstimate;
+    v.observed = OutcomeKind::kNoEstimate;
   }
   v.demo = demo;
   v.rep = rep;
   v.method = e.methods[m];
   v.expected = vs.expected(v.demo);
-  v.success = !v.expected.empty() && v.expected == v.observed;
+  v.success = v.expected && *v.expected == v.observed;
   return v;
 }
 

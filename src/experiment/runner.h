@@ -6,11 +6,13 @@
 /// of jobs.
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "experiment/experiment.h"
+#include "experiment/validation_outcome.h"
 #include "learning/learn_result.h"
 #include "render/image.h"
 #include "robot/robot_model.h"
@@ -44,7 +46,7 @@ struct ReproductionStart {
 /// driving `horizon_s`; a start succeeds when it gets along the teacher's path at least `share` as
 /// far as the teacher did over the same time, without a collision.
 struct Reproduction {
-  std::string method;
+  std::optional<Method> method;  ///< nullopt until the caller names it
   std::vector<ReproductionStart> starts;
   int successes() const;
 };
@@ -69,10 +71,10 @@ struct DemoResult {
 struct ValidationResult {
   std::string demo;
   int rep = 0;
-  std::string method;
+  Method method = Method::kLsq;
   std::string start;
-  std::string expected;  ///< "" when the experiment gives no expectation
-  std::string observed;
+  std::optional<ValidationOutcome> expected;  ///< nullopt when the experiment gives no expectation
+  ValidationOutcome observed;
   bool success = false;
   std::vector<double> weights;
   Outcome outcome;
@@ -84,10 +86,10 @@ struct ValidationResult {
 struct GeneralizationResult {
   std::string demo;
   int rep = 0;
-  std::string method;
+  Method method = Method::kLsq;
   double width_m = 0.0;
-  std::string expected;  ///< "traversed" / "refused"; "" inside the ambiguity band (not judged)
-  std::string observed;
+  std::optional<ValidationOutcome> expected;  ///< traversed / refused; nullopt inside the ambiguity band (not judged)
+  ValidationOutcome observed;
   bool success = false;  ///< judged and observed == expected
   std::vector<double> weights;
   Outcome outcome;
@@ -118,18 +120,15 @@ DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, 
 /// is the caller's. No start when the weights are not finite (no estimate).
 Reproduction reproduce(const LoadedExperiment& x, const DemoResult& d, const std::vector<double>& weights);
 
-/// The observed outcome of a validation run that left the world's bounds (it is never expected).
-inline constexpr const char* kLeftWorld = "left_world";
-/// One validation run of weights from `start`. A run that leaves the world ends there, observed
-/// kLeftWorld; one that tips over throws RunError.
+/// One validation run of weights from `start`, judged by judge_run (experiment/judge.h). A run that
+/// leaves the world ends there, observed left_world (never expected); one that tips over throws RunError.
 ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart& start, const std::vector<double>& weights,
                                 std::uint64_t seed, bool snapshot);
-/// The observed outcome of a validation whose method gave no estimate (it is never expected).
-inline constexpr const char* kNoEstimate = "no_estimate";
 /// Validation `k` of a unit whose demonstration gave `demo`: method k / starts with its weights
 /// `weights` (demo.learned[method].weights), from start k % starts. Its result depends only on the
 /// unit (demonstration, repetition, seed), k and the weights, so it may run anywhere once they are known.
-/// Weights that are not all finite (no estimate) are not run: observed kNoEstimate, success false.
+/// Weights that are not all finite (no estimate) are not run: observed no_estimate (never expected),
+/// success false.
 ValidationResult run_unit_validation(const LoadedExperiment& x, const std::string& demo, int rep, std::uint64_t demo_seed,
                                      std::size_t k, const std::vector<double>& weights, bool snapshot);
 /// Number of validations of each unit of `e`: methods × starts.

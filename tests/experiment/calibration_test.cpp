@@ -55,7 +55,7 @@ TEST(Calibration, APassageExperimentHasOnePassageOneRouteOneStart) {
   const LoadedExperiment x = passage_experiment(s1, {Passage::Kind::kCorridor, 0.95});
   ASSERT_EQ(x.experiment.demonstrations.size(), 1u);
   ASSERT_EQ(x.experiment.validation.size(), 1u);
-  EXPECT_EQ(x.experiment.methods, std::vector<std::string>{"knee"});
+  EXPECT_EQ(method_names(x.experiment.methods), std::vector<std::string>{"knee"});
   EXPECT_EQ(x.experiment.learning.knee_margin, 1.0);
   // the generator's one corridor: entrance x = 0, its axis y = 0; the start 0.6 m inside
   EXPECT_DOUBLE_EQ(x.experiment.validation[0].start.x, 0.6);

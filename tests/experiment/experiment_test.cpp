@@ -57,8 +57,8 @@ TEST(LoadExperiment, Scenario1) {
   EXPECT_EQ(e.seed, 1u);
   EXPECT_EQ(e.repetitions, 3);
   EXPECT_EQ(e.behaviors, (std::vector<std::string>{"avoid", "wander"}));
-  EXPECT_EQ(e.methods, (std::vector<std::string>{"paper", "median", "lsq", "knee"}));
-  EXPECT_EQ(e.default_method, "knee");
+  EXPECT_EQ(method_names(e.methods), (std::vector<std::string>{"paper", "median", "lsq", "knee"}));
+  EXPECT_EQ(method_name(e.default_method), "knee");
   EXPECT_EQ(e.learning.outlier_bound, 1000.0);
   EXPECT_EQ(e.learning.bootstrap_resamples, 200);
   EXPECT_EQ(e.validation_duration_s, 60.0);
@@ -86,18 +86,18 @@ TEST(LoadExperiment, Scenario1) {
     EXPECT_EQ(v.judge, Judge::kCorridor);
     EXPECT_EQ(v.start.x, 0.6);
     EXPECT_EQ(v.start.y, ys[i]);
-    EXPECT_EQ(v.exit[0], 5.3);
-    EXPECT_EQ(v.back_out[1], -0.2);
+    EXPECT_EQ(v.exit.x_min, 5.3);
+    EXPECT_EQ(v.back_out->x_max, -0.2);
   }
   // the paper's pattern: trained on a corridor, traverse it and every wider one, refuse narrower ones
-  EXPECT_EQ(e.validation[0].expected("narrow"), "traversed");
-  EXPECT_EQ(e.validation[0].expected("medium"), "refused");
-  EXPECT_EQ(e.validation[0].expected("wide"), "refused");
-  EXPECT_EQ(e.validation[1].expected("narrow"), "traversed");
-  EXPECT_EQ(e.validation[1].expected("medium"), "traversed");
-  EXPECT_EQ(e.validation[1].expected("wide"), "refused");
-  for (const char* d : demos) EXPECT_EQ(e.validation[2].expected(d), "traversed");
-  EXPECT_EQ(e.validation[2].expected("nonexistent"), "");
+  EXPECT_EQ(outcome_name(e.validation[0].expected("narrow")), "traversed");
+  EXPECT_EQ(outcome_name(e.validation[0].expected("medium")), "refused");
+  EXPECT_EQ(outcome_name(e.validation[0].expected("wide")), "refused");
+  EXPECT_EQ(outcome_name(e.validation[1].expected("narrow")), "traversed");
+  EXPECT_EQ(outcome_name(e.validation[1].expected("medium")), "traversed");
+  EXPECT_EQ(outcome_name(e.validation[1].expected("wide")), "refused");
+  for (const char* d : demos) EXPECT_EQ(outcome_name(e.validation[2].expected(d)), "traversed");
+  EXPECT_EQ(outcome_name(e.validation[2].expected("nonexistent")), "");
 }
 
 TEST(LoadExperiment, Scenario2) {
@@ -107,7 +107,7 @@ TEST(LoadExperiment, Scenario2) {
   EXPECT_EQ(e.seed, 2u);
   EXPECT_EQ(e.repetitions, 3);
   EXPECT_EQ(e.behaviors, (std::vector<std::string>{"avoid", "attract"}));
-  EXPECT_EQ(e.default_method, "knee");
+  EXPECT_EQ(method_name(e.default_method), "knee");
   ASSERT_EQ(e.demonstrations.size(), 2u);
   EXPECT_EQ(e.demonstrations[0].name, "traverse");
   EXPECT_EQ(e.demonstrations[1].name, "avoid");
@@ -117,18 +117,18 @@ TEST(LoadExperiment, Scenario2) {
   EXPECT_EQ(gap.name, "gap");
   EXPECT_EQ(gap.judge, Judge::kGoal);
   EXPECT_EQ(gap.start.x, -1.2);
-  EXPECT_EQ(gap.goal[0], 6.0);
-  EXPECT_EQ(gap.goal[1], 0.0);
-  EXPECT_EQ(gap.goal[2], 1.0);
-  EXPECT_EQ(gap.expected("traverse"), "reached_goal");
-  EXPECT_EQ(gap.expected("avoid"), "stopped");
+  EXPECT_EQ(gap.goal.xy_W.x, 6.0);
+  EXPECT_EQ(gap.goal.xy_W.y, 0.0);
+  EXPECT_EQ(gap.goal.radius_m, 1.0);
+  EXPECT_EQ(outcome_name(gap.expected("traverse")), "reached_goal");
+  EXPECT_EQ(outcome_name(gap.expected("avoid")), "stopped");
   const ValidationStart& open = e.validation[1];
   EXPECT_EQ(open.name, "open");
   EXPECT_EQ(open.start.x, 5.0);
   EXPECT_EQ(open.start.y, 3.5);
   EXPECT_NEAR(open.start.yaw, -75.0 * kPi / 180.0, 1e-15);
-  EXPECT_EQ(open.expected("traverse"), "reached_goal");
-  EXPECT_EQ(open.expected("avoid"), "reached_goal");
+  EXPECT_EQ(outcome_name(open.expected("traverse")), "reached_goal");
+  EXPECT_EQ(outcome_name(open.expected("avoid")), "reached_goal");
 }
 
 TEST(LoadExperimentInputs, LoadsBothScenariosWorldsAndRobot) {
@@ -240,8 +240,8 @@ TEST(LoadExperiment, Scenario3ViaStarts) {
   EXPECT_EQ(e.seed, 3u);
   EXPECT_EQ(e.repetitions, 3);
   EXPECT_EQ(e.behaviors, (std::vector<std::string>{"avoid", "wander", "attract"}));
-  EXPECT_EQ(e.methods, (std::vector<std::string>{"knee", "lsq"}));
-  EXPECT_EQ(e.default_method, "lsq");
+  EXPECT_EQ(method_names(e.methods), (std::vector<std::string>{"knee", "lsq"}));
+  EXPECT_EQ(method_name(e.default_method), "lsq");
   ASSERT_EQ(e.demonstrations.size(), 2u);
   EXPECT_EQ(e.demonstrations[0].name, "direct");
   EXPECT_EQ(e.demonstrations[1].name, "detour");
@@ -259,22 +259,24 @@ TEST(LoadExperiment, Scenario3ViaStarts) {
     EXPECT_EQ(v.judge, Judge::kVia);
     ASSERT_EQ(v.via.size(), 2u);
     EXPECT_EQ(v.via[0].name, "narrow");
-    EXPECT_EQ(v.via[0].box, (std::array<double, 4>{0.5, 2.5, -0.5, 0.5}));
+    EXPECT_EQ(v.via[0].box, (Region{0.5, 2.5, -0.5, 0.5}));
     EXPECT_EQ(v.via[1].name, "detour");
-    EXPECT_EQ(v.via[1].box, (std::array<double, 4>{-2.0, 2.0, 2.0, 4.0}));
-    EXPECT_EQ(v.goal, (std::array<double, 3>{5.0, 0.0, 1.0}));
-    EXPECT_EQ(v.outcome_names(), (std::vector<std::string>{"via_narrow", "via_detour", "reached_goal", "stopped"}));
-    EXPECT_EQ(v.expected("detour"), "via_detour");
+    EXPECT_EQ(v.via[1].box, (Region{-2.0, 2.0, 2.0, 4.0}));
+    EXPECT_EQ(v.goal.xy_W.x, 5.0);
+    EXPECT_EQ(v.goal.xy_W.y, 0.0);
+    EXPECT_EQ(v.goal.radius_m, 1.0);
+    EXPECT_EQ(outcome_names(v.outcomes()), (std::vector<std::string>{"via_narrow", "via_detour", "reached_goal", "stopped"}));
+    EXPECT_EQ(outcome_name(v.expected("detour")), "via_detour");
   }
-  EXPECT_EQ(e.validation[0].expected("direct"), "via_narrow");
-  EXPECT_EQ(e.validation[1].expected("direct"), "via_narrow");
-  EXPECT_EQ(e.validation[2].expected("direct"), "via_detour");
+  EXPECT_EQ(outcome_name(e.validation[0].expected("direct")), "via_narrow");
+  EXPECT_EQ(outcome_name(e.validation[1].expected("direct")), "via_narrow");
+  EXPECT_EQ(outcome_name(e.validation[2].expected("direct")), "via_detour");
   EXPECT_EQ(e.validation[0].start.x, -1.0);
   EXPECT_EQ(e.validation[1].start.x, -4.0);
   // the east leg's start is inside the detour region (the start pose counts as entered)
-  EXPECT_TRUE(e.validation[2].via[1].contains(e.validation[2].start.x, e.validation[2].start.y));
-  EXPECT_FALSE(e.validation[0].via[0].contains(e.validation[0].start.x, e.validation[0].start.y));
-  EXPECT_FALSE(e.validation[0].via[1].contains(e.validation[0].start.x, e.validation[0].start.y));
+  EXPECT_TRUE(e.validation[2].via[1].box.contains(e.validation[2].start.position()));
+  EXPECT_FALSE(e.validation[0].via[0].box.contains(e.validation[0].start.position()));
+  EXPECT_FALSE(e.validation[0].via[1].box.contains(e.validation[0].start.position()));
   // the loader's checks against the world: starts and routes inside, no route through a block
   const LoadedExperiment x = load_experiment_inputs(kSource + "/config/scenario3.yaml");
   EXPECT_EQ(x.world.models.size(), 9u);
@@ -282,16 +284,16 @@ TEST(LoadExperiment, Scenario3ViaStarts) {
 
 TEST(ValidationStart, OutcomeNamesOfTheOtherJudges) {
   ValidationStart c;
-  EXPECT_EQ(c.outcome_names(), (std::vector<std::string>{"traversed", "refused"}));
+  EXPECT_EQ(outcome_names(c.outcomes()), (std::vector<std::string>{"traversed", "refused"}));
   c.judge = Judge::kGoal;
-  EXPECT_EQ(c.outcome_names(), (std::vector<std::string>{"reached_goal", "stopped"}));
+  EXPECT_EQ(outcome_names(c.outcomes()), (std::vector<std::string>{"reached_goal", "stopped"}));
   c.judge = Judge::kVia;
-  EXPECT_EQ(c.outcome_names(), (std::vector<std::string>{"reached_goal", "stopped"}));  // no regions
+  EXPECT_EQ(outcome_names(c.outcomes()), (std::vector<std::string>{"reached_goal", "stopped"}));  // no regions
   ViaRegion r{"a", {0, 1, 0, 1}};
-  EXPECT_TRUE(r.contains(0, 1));  // closed: the edges count
-  EXPECT_TRUE(r.contains(0.5, 0.5));
-  EXPECT_FALSE(r.contains(1.0000001, 0.5));
-  EXPECT_FALSE(r.contains(0.5, -1e-9));
+  EXPECT_TRUE(r.box.contains({0, 1}));  // closed: the edges count
+  EXPECT_TRUE(r.box.contains({0.5, 0.5}));
+  EXPECT_FALSE(r.box.contains({1.0000001, 0.5}));
+  EXPECT_FALSE(r.box.contains({0.5, -1e-9}));
 }
 
 // A valid experiment with one via start, one line per entry.
@@ -326,13 +328,13 @@ TEST(LoadExperiment, TheBaseOfTheViaCasesIsValid) {
   const Experiment e = load_experiment(write_experiment(tmp.path, "via", via_lines()));
   ASSERT_EQ(e.validation.size(), 1u);
   EXPECT_EQ(e.validation[0].via.size(), 2u);
-  EXPECT_EQ(e.validation[0].expected("direct"), "via_narrow");
+  EXPECT_EQ(outcome_name(e.validation[0].expected("direct")), "via_narrow");
   // reached_goal and stopped are outcomes of a via start too; regions that only touch are allowed
   std::vector<std::string> l = via_lines();
   l[18] = "        detour: [2.5, 3.0, -0.5, 0.5]";  // shares the edge x = 2.5 with narrow
   l[20] = "      expect: {direct: reached_goal, detour: stopped}";
   const Experiment e2 = load_experiment(write_experiment(tmp.path, "via2", l));
-  EXPECT_EQ(e2.validation[0].expected("detour"), "stopped");
+  EXPECT_EQ(outcome_name(e2.validation[0].expected("detour")), "stopped");
 }
 
 struct ViaBadCase {

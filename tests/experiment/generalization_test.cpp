@@ -19,14 +19,14 @@ TEST(Generalization, ExpectedTraverseFromTheDemonstratedWidthRefuseBelowTheBand)
   g.enabled = true;
   g.band_m = 0.1;
   g.demonstrated_width_m = {{"medium", 1.2}};
-  EXPECT_EQ(generalization_expected(g, "medium", 1.2), "traversed");
-  EXPECT_EQ(generalization_expected(g, "medium", 2.4), "traversed");
-  EXPECT_EQ(generalization_expected(g, "medium", 1.2 - 0.1), "");  // 1.0999…: inside the band
-  EXPECT_EQ(generalization_expected(g, "medium", 1.15), "");
-  EXPECT_EQ(generalization_expected(g, "medium", 1.0), "refused");
-  EXPECT_EQ(generalization_expected(g, "medium", 0.6), "refused");
+  EXPECT_EQ(outcome_name(generalization_expected(g, "medium", 1.2)), "traversed");
+  EXPECT_EQ(outcome_name(generalization_expected(g, "medium", 2.4)), "traversed");
+  EXPECT_EQ(outcome_name(generalization_expected(g, "medium", 1.2 - 0.1)), "");  // 1.0999…: inside the band
+  EXPECT_EQ(outcome_name(generalization_expected(g, "medium", 1.15)), "");
+  EXPECT_EQ(outcome_name(generalization_expected(g, "medium", 1.0)), "refused");
+  EXPECT_EQ(outcome_name(generalization_expected(g, "medium", 0.6)), "refused");
   g.band_m = 0.0;
-  EXPECT_EQ(generalization_expected(g, "medium", 1.1), "refused");
+  EXPECT_EQ(outcome_name(generalization_expected(g, "medium", 1.1)), "refused");
 }
 
 TEST(Generalization, ScenarioOneRunsEveryTenthOfAMetreFromPointSixToTwoPointFour) {
@@ -58,13 +58,13 @@ TEST(Generalization, FarAboveTheThresholdTraversesFarBelowRefuses) {
   x.experiment.generalization.widths_m = {1.0};
   const GeneralizationResult hi = run_unit_generalization(x, "medium", 0, 11, 0, {1.0, 12.0});
   const GeneralizationResult lo = run_unit_generalization(x, "medium", 0, 11, 0, {1.0, 1.5});
-  EXPECT_EQ(hi.observed, "traversed");
-  EXPECT_EQ(lo.observed, "refused");
-  EXPECT_EQ(lo.expected, "refused");  // demonstrated 1.2, band 0.1
+  EXPECT_EQ(hi.observed.name(), "traversed");
+  EXPECT_EQ(lo.observed.name(), "refused");
+  EXPECT_EQ(outcome_name(lo.expected), "refused");  // demonstrated 1.2, band 0.1
   EXPECT_TRUE(lo.success);
   EXPECT_FALSE(hi.success);
   const GeneralizationResult none = run_unit_generalization(x, "medium", 0, 11, 0, {1.0, std::nan("")});
-  EXPECT_EQ(none.observed, "no_estimate");
+  EXPECT_EQ(none.observed.name(), "no_estimate");
   EXPECT_FALSE(none.success);
 }
 

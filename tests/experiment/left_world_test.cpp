@@ -67,8 +67,8 @@ TEST(LeftWorld, AValidationThatLeavesTheWorldIsObservedLeftWorldAndFails) {
   TempDir dir;
   const LoadedExperiment x = load(dir, "traversed");
   const ValidationResult v = run_unit_validation(x, "out", 0, 7, 0, {1.0, 1.0}, false);
-  EXPECT_EQ(v.expected, "traversed");
-  EXPECT_EQ(v.observed, "left_world");
+  EXPECT_EQ(outcome_name(v.expected), "traversed");
+  EXPECT_EQ(v.observed.name(), "left_world");
   EXPECT_FALSE(v.success);
   EXPECT_EQ(v.outcome.end, EndReason::kLeftWorld);
   EXPECT_TRUE(outside(v.outcome.final_pose)) << v.outcome.final_pose.x << ", " << v.outcome.final_pose.y;
@@ -79,7 +79,7 @@ TEST(LeftWorld, AValidationThatLeavesTheWorldIsObservedLeftWorldAndFails) {
   UnitResult u;
   u.demo.demo = "out";
   u.validations.push_back(v);
-  const ExperimentSummary s = summarize("open", x.experiment.behaviors, x.experiment.methods, "knee", {"out"}, {"se"},
+  const ExperimentSummary s = summarize("open", x.experiment.behaviors, method_names(x.experiment.methods), "knee", {"out"}, {"se"},
                                         {unit_json("open", u)});
   EXPECT_EQ(validation_csv({&s}), "scenario,demo,rep,method,start,expected,observed,success\n"
                                   "open,out,1,knee,se,traversed,left_world,0\n");

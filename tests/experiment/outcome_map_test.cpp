@@ -77,23 +77,30 @@ TEST(ParseWeightsGrid, BadGridsNameTheFlag) {
   }
 }
 
+// Outcomes by name (each a name the parser knows).
+std::vector<ValidationOutcome> outcomes(std::initializer_list<const char*> names) {
+  std::vector<ValidationOutcome> v;
+  for (const char* n : names) v.push_back(ValidationOutcome::parse(n).value());
+  return v;
+}
+
 TEST(OutcomeChars, FixedAndFromTheRegionNames) {
-  EXPECT_EQ(outcome_chars({"via_narrow", "via_detour", "reached_goal", "stopped"}), (std::vector<char>{'N', 'D', '*', '.'}));
-  EXPECT_EQ(outcome_chars({"traversed", "refused"}), (std::vector<char>{'T', 'R'}));
+  EXPECT_EQ(outcome_chars(outcomes({"via_narrow", "via_detour", "reached_goal", "stopped"})), (std::vector<char>{'N', 'D', '*', '.'}));
+  EXPECT_EQ(outcome_chars(outcomes({"traversed", "refused"})), (std::vector<char>{'T', 'R'}));
   // taken letters move on along the name; a name without a free letter gets a digit
-  EXPECT_EQ(outcome_chars({"via_direct", "via_detour", "via_dd", "reached_goal", "stopped"}),
+  EXPECT_EQ(outcome_chars(outcomes({"via_direct", "via_detour", "via_dd", "reached_goal", "stopped"})),
             (std::vector<char>{'D', 'E', '0', '*', '.'}));
 }
 
 TEST(OutcomeMapText, OneCharacterPerCellHighestRowFirst) {
   OutcomeMap m;
   m.start = "fork";
-  m.outcomes = {"via_narrow", "via_detour", "reached_goal", "stopped"};
+  m.outcomes = outcomes({"via_narrow", "via_detour", "reached_goal", "stopped"});
   m.behaviors = kBehaviors;
   m.axes = {MapAxis{"wander", 0.1, 10.0, 3, true}, MapAxis{"attract", 1.0, 100.0, 2, true}};
   m.seed = 3;
   // cells: axis 0 fastest; row attract = 1 first
-  for (const char* o : {"stopped", "via_detour", "via_detour", "stopped", "via_narrow", "reached_goal"}) {
+  for (const ValidationOutcome& o : outcomes({"stopped", "via_detour", "via_detour", "stopped", "via_narrow", "reached_goal"})) {
     OutcomeMapCell c;
     c.observed = o;
     m.cells.push_back(c);
@@ -119,10 +126,10 @@ TEST(OutcomeMap, RealDrivesInCellOrderWithTheCsv) {
   EXPECT_EQ(m.cells[0].weights, (std::vector<double>{1.0, 0.1778279410038923, 10.0}));
   EXPECT_EQ(m.cells[1].weights, (std::vector<double>{1.0, 10.0, 10.0}));
   EXPECT_EQ(m.cells[2].weights, (std::vector<double>{1.0, 0.1778279410038923, 562.341325190349}));
-  EXPECT_EQ(m.cells[0].observed, "stopped");
-  EXPECT_EQ(m.cells[1].observed, "via_detour");
-  EXPECT_EQ(m.cells[2].observed, "via_narrow");
-  EXPECT_EQ(m.cells[3].observed, "stopped");
+  EXPECT_EQ(m.cells[0].observed.name(), "stopped");
+  EXPECT_EQ(m.cells[1].observed.name(), "via_detour");
+  EXPECT_EQ(m.cells[2].observed.name(), "via_narrow");
+  EXPECT_EQ(m.cells[3].observed.name(), "stopped");
   // each cell is the validation run itself
   const ValidationResult v = run_validation(x, fork, m.cells[2].weights, 3, false);
   EXPECT_EQ(v.observed, m.cells[2].observed);

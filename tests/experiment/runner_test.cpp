@@ -91,7 +91,7 @@ TEST(Scenario3ViaJudge, StrongGoalModerateWanderTakesTheNarrowWay) {
   for (const char* s : {"fork", "approach"}) {
     SCOPED_TRACE(s);
     const ValidationResult v = drive(s, 1.0, 562.0);
-    EXPECT_EQ(v.observed, "via_narrow");
+    EXPECT_EQ(v.observed.name(), "via_narrow");
     EXPECT_TRUE(v.outcome.reached_goal);
     EXPECT_LE(std::hypot(v.outcome.final_pose.x - 5.0, v.outcome.final_pose.y), 1.0);
   }
@@ -102,7 +102,7 @@ TEST(Scenario3ViaJudge, WeakGoalStrongWanderTakesTheDetour) {
   for (const char* s : {"fork", "approach"}) {
     SCOPED_TRACE(s);
     const ValidationResult v = drive(s, 10.0, 10.0);
-    EXPECT_EQ(v.observed, "via_detour");
+    EXPECT_EQ(v.observed.name(), "via_detour");
     EXPECT_TRUE(v.outcome.reached_goal);
   }
 }
@@ -110,14 +110,14 @@ TEST(Scenario3ViaJudge, WeakGoalStrongWanderTakesTheDetour) {
 TEST(Scenario3ViaJudge, OneWeightChangedFlipsTheWay) {
   // From the narrow cell (1, 562): attract down to 10 gives the detour; from the approach, wander
   // up to 31.6 does too (docs/learning.md, the separation).
-  EXPECT_EQ(drive("fork", 1.0, 10.0).observed, "via_detour");
-  EXPECT_EQ(drive("approach", 31.6, 562.0).observed, "via_detour");
+  EXPECT_EQ(drive("fork", 1.0, 10.0).observed.name(), "via_detour");
+  EXPECT_EQ(drive("approach", 31.6, 562.0).observed.name(), "via_detour");
 }
 
 TEST(Scenario3ViaJudge, TooLittleWanderStopsAndTheRunSaysSo) {
   // wander 0.178, attract 10: avoid wins at the fork; the robot never reaches the goal.
   const ValidationResult v = drive("fork", 0.178, 10.0);
-  EXPECT_EQ(v.observed, "stopped");
+  EXPECT_EQ(v.observed.name(), "stopped");
   EXPECT_FALSE(v.outcome.reached_goal);
 }
 
@@ -127,10 +127,10 @@ TEST(Scenario3ViaJudge, TheGoalThroughNoRegionIsReachedGoal) {
   s.name = "goal_area";
   s.start = Pose2{4.0, 2.0, -kPi / 2};
   const ValidationResult v = run_validation(scenario3(), s, {1.0, 1.0, 100.0}, 3, false);
-  EXPECT_EQ(v.observed, "reached_goal");
+  EXPECT_EQ(v.observed.name(), "reached_goal");
   // The same run with the start inside a region: the start pose counts as entered.
   s.via[1].box = {3.5, 4.5, 1.5, 2.5};
-  EXPECT_EQ(run_validation(scenario3(), s, {1.0, 1.0, 100.0}, 3, false).observed, "via_detour");
+  EXPECT_EQ(run_validation(scenario3(), s, {1.0, 1.0, 100.0}, 3, false).observed.name(), "via_detour");
 }
 
 }  // namespace

@@ -14,14 +14,14 @@ const std::string kSource = FUSELAB_SOURCE_DIR;
 
 std::string way(const LoadedExperiment& x, const std::string& start, const std::vector<double>& w) {
   for (const auto& s : x.experiment.validation)
-    if (s.name == start) return run_validation(x, s, w, 3, false).observed;
+    if (s.name == start) return run_validation(x, s, w, 3, false).observed.name();
   return "no start " + start;
 }
 
 TEST(Scenario3Learning, EachTeachersWeightsTakeItsWayAndOneSwappedWeightFlipsIt) {
   const LoadedExperiment x = load_experiment_inputs(kSource + "/config/scenario3.yaml");
   const auto& methods = x.experiment.methods;
-  const std::size_t knee = static_cast<std::size_t>(std::find(methods.begin(), methods.end(), "knee") - methods.begin());
+  const std::size_t knee = static_cast<std::size_t>(std::find(methods.begin(), methods.end(), Method::kKnee) - methods.begin());
   ASSERT_LT(knee, methods.size());
   const DemoResult direct = run_demonstration(x, 0, 0, false), detour = run_demonstration(x, 1, 0, false);
   ASSERT_EQ(direct.demo, "direct");

@@ -5,14 +5,17 @@
 // decides whether it pushes through the 1 m gap to the goal, and from the open any weight reaches it.
 // The thresholds quoted come from config/scenario1.yaml and config/scenario2.yaml (measured with
 // fuselab drive); the sweep weights sit well clear of them, so a model change that moves a threshold
-// by a little does not flip a test, and one that breaks the physics does.
+// by a little does not flip a test, and one that breaks the physics does. The runs are judged by the
+// validation's own judge (experiment/judge.h), so what is measured here is what the experiments see.
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "behaviors/behavior_factory.h"
+#include "experiment/judge.h"
 #include "robot/robot_model.h"
 #include "sim/robot_config.h"
 #include "sim/simulation.h"
@@ -63,6 +66,8 @@ const char* name(CorridorResult r) {
   return "?";
 }
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
 /// The corridors of scenario 1 run along +x from x = 0 to x = 5 m (worlds/scenario1.sdf header); a run
 /// traverses once the robot is past x = 5.3 m and backs out once it is west of x = −0.2 m (the same
 /// regions as config/scenario1.yaml's validation starts).
@@ -74,11 +79,10 @@ CorridorResult drive_corridor(double corridor_y_m, double wander_weight, std::ui
   sim.command_controller();
   sim.set_stop_when_stalled(true);
   sim.set_duration(60.0);
-  while (sim.end_reason() == EndReason::kRunning) {
-    sim.step();
-    const Pose2 p = sim.pose();
-    if (p.x >= 5.3) return CorridorResult::kTraversed;
-    if (p.x <= -0.2) return CorridorResult::kBackedOut;
+  switch (run_corridor(sim, Region{5.3, kInf, -kInf, kInf}, Region{-kInf, -0.2, -kInf, kInf})) {
+    case CorridorEnd::kTraversed: return CorridorResult::kTraversed;
+    case CorridorEnd::kBackedOut: return CorridorResult::kBackedOut;
+    case CorridorEnd::kEnded: break;
   }
   return sim.end_reason() == EndReason::kStalled ? CorridorResult::kStalled : CorridorResult::kTimedOut;
 }
@@ -168,11 +172,14 @@ GoalRun drive_to_goal(const Pose2& start, double attract_weight) {
   sim.add_behavior(make_behavior("attract", YAML::Node(), "test"), attract_weight);
   sim.command_controller();
   sim.set_stop_when_stalled(true);
-  sim.set_goal(Goal{{6.0, 0.0}, 1.0});
   sim.set_duration(60.0);
-  sim.run();
+  ValidationStart goal;
+  goal.judge = Judge::kGoal;
+  goal.goal = Goal{{6.0, 0.0}, 1.0};
+  const ValidationOutcome judged = judge_run(sim, goal);
   const Outcome o = sim.outcome();
-  return {o.reached_goal, o.final_pose, o.collisions};
+  EXPECT_EQ(judged == OutcomeKind::kReachedGoal, o.reached_goal) << judged;
+  return {judged == OutcomeKind::kReachedGoal, o.final_pose, o.collisions};
 }
 
 TEST(GapPhysics, LargeAttractWeightGoesThroughTheGapSmallOneStopsAtTheMouth) {
