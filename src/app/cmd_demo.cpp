@@ -8,6 +8,7 @@
 #include "core/files.h"
 #include "experiment/runner.h"
 #include "render/image.h"
+#include "sim/outcome_json.h"
 
 namespace fuselab::app {
 
@@ -55,7 +56,7 @@ int demo(const DemoOptions& o) {
       traj += row[c0] + "," + row[cx] + "," + row[cy] + "," + row[cyaw] + "," + row[cv] + "," + row[cw] + "\n";
   }
   write_file_atomic(dir + "/trajectory.csv", traj);
-  nlohmann::json outcome = outcome_json(r.outcome);
+  nlohmann::json outcome = to_json(r.outcome);
   outcome["arrived"] = r.arrived;
   outcome["provenance"] = prov;
   for (const auto& l : r.learned) outcome["learned"][method_name(l.method)] = learn_json(l);

@@ -13,6 +13,7 @@
 #include "demo/live_joystick.h"
 #include "demo/timeline_source.h"
 #include "render/video_writer.h"
+#include "sim/outcome_json.h"
 #include "sim/scene_builder.h"
 #include "core/format.h"
 #include <cmath>
@@ -125,7 +126,7 @@ int run_drive(const DriveOptions& o) {
   const auto prov = provenance(in.files, o.ro.seed);
   write_file_atomic(dir + "/trajectory.csv", trajectory_csv(sim.trajectory()));
   write_json(dir + "/trajectory.json", {{"provenance", prov}, {"rows", sim.trajectory().size()}});
-  nlohmann::json outcome = outcome_json(sim.outcome());
+  nlohmann::json outcome = to_json(sim.outcome());
   outcome["provenance"] = prov;
   write_json(dir + "/outcome.json", outcome);
   // leaving the world is an outcome like any other end; tipping over fails the run, its outputs kept

@@ -47,8 +47,6 @@ Pose2 parse_pose(const std::string& text, const std::string& flag);
 
 /// trajectory.csv text.
 std::string trajectory_csv(const std::vector<TrajectorySample>& t);
-/// outcome.json for a run.
-nlohmann::json outcome_json(const Outcome& o);
 
 /// The default output folder runs/<command> when --out is not given.
 std::string default_out(const std::string& command);
