@@ -10,85 +10,13 @@
 #include <vector>
 
 #include "core/angles.h"
-#include "core/pose2_isometry.h"
 #include "core/rng.h"
 #include "sensors/laser.h"
 #include "sensors/sonar.h"
+#include "support/test_worlds.h"
 
 namespace fuselab {
 namespace {
-
-Eigen::Isometry3d pose(double x, double y, double z, double yaw) { return isometry(Pose2{x, y, yaw}, z); }
-
-ModelDesc one(const std::string& name, const Eigen::Isometry3d& X, const Geometry& g) {
-  ModelDesc m;
-  m.name = name;
-  m.X_WM = X;
-  LinkDesc l;
-  CollisionDesc c;
-  c.geometry = g;
-  l.collisions.push_back(c);
-  m.links.push_back(l);
-  return m;
-}
-
-ModelDesc wall(const std::string& name, double x0, double y0, double x1, double y1, double t = 0.1) {
-  Geometry g;
-  g.type = GeometryType::kBox;
-  g.box_size = Eigen::Vector3d(std::hypot(x1 - x0, y1 - y0), t, 1.0);
-  return one(name, pose((x0 + x1) / 2, (y0 + y1) / 2, 0.5, std::atan2(y1 - y0, x1 - x0)), g);
-}
-
-// Scenario 1's kind of world: three corridors (0.8, 1.2, 1.8 m) in a 16 × 12 m room.
-WorldDesc corridor_world() {
-  WorldDesc d;
-  d.models.push_back(wall("north", -8, 6, 8, 6));
-  d.models.push_back(wall("south", -8, -6, 8, -6));
-  d.models.push_back(wall("west", -8, -6, -8, 6));
-  d.models.push_back(wall("east", 8, -6, 8, 6));
-  double y = -4.0;
-  int k = 0;
-  for (double w : {0.8, 1.2, 1.8}) {
-    d.models.push_back(wall("c" + std::to_string(k++), -3, y, 3, y, 0.2));
-    y += w + 0.2;
-    d.models.push_back(wall("c" + std::to_string(k++), -3, y, 3, y, 0.2));
-    y += 1.5;
-  }
-  return d;
-}
-
-// n random boxes (any yaw) and upright cylinders in a square room, not overlapping.
-WorldDesc arena(int n, std::uint64_t seed) {
-  const double half = std::max(5.0, std::sqrt(n * 2.0));
-  Rng rng(seed);
-  WorldDesc d;
-  d.models.push_back(wall("north", -half, half, half, half));
-  d.models.push_back(wall("south", -half, -half, half, -half));
-  d.models.push_back(wall("west", -half, -half, -half, half));
-  d.models.push_back(wall("east", half, -half, half, half));
-  std::vector<Eigen::Vector3d> placed;
-  int tries = 0;
-  while (static_cast<int>(placed.size()) < n && tries++ < 100000) {
-    const double r = rng.uniform(0.1, 0.4);
-    const double x = rng.uniform(-half + 0.6, half - 0.6), y = rng.uniform(-half + 0.6, half - 0.6);
-    bool free = true;
-    for (const auto& p : placed) free = free && std::hypot(p.x() - x, p.y() - y) > p.z() + r + 0.05;
-    if (!free) continue;
-    placed.emplace_back(x, y, r);
-    Geometry g;
-    if (rng.uniform() < 0.5) {
-      g.type = GeometryType::kBox;
-      g.box_size = Eigen::Vector3d(r * std::sqrt(2.0) * rng.uniform(0.6, 1.0), r * std::sqrt(2.0), 1.0);
-      d.models.push_back(one("o" + std::to_string(placed.size()), pose(x, y, 0.5, rng.uniform(-kPi, kPi)), g));
-    } else {
-      g.type = GeometryType::kCylinder;
-      g.radius = r;
-      g.length = 1.0;
-      d.models.push_back(one("o" + std::to_string(placed.size()), pose(x, y, 0.5, 0.0), g));
-    }
-  }
-  return d;
-}
 
 struct Scene {
   std::unique_ptr<World> world;
@@ -98,13 +26,13 @@ struct Scene {
 Scene make_scene(int which) {
   Scene s;
   const int n = which == 1 ? 10 : which == 2 ? 100 : 1000;
-  s.world = std::make_unique<World>(which == 0 ? corridor_world() : arena(n, 100 + n));
+  s.world = std::make_unique<World>(which == 0 ? test::corridor_room() : test::random_arena(n, 100 + n, 0.0, 0.0));
   const double half = which == 0 ? 7.5 : std::max(5.0, std::sqrt(n * 2.0)) * 0.9;
   Rng rng(5);
   while (s.poses.size() < 64) {
     const double x = rng.uniform(-half, half), y = rng.uniform(-half * (which == 0 ? 0.75 : 1.0), half * (which == 0 ? 0.75 : 1.0));
     const RayHit probe = bullet_ray(s.world->bullet(), {x, y, 3.0}, {x, y, 0.3}, kRayMask);
-    if (!probe.hit()) s.poses.push_back(pose(x, y, 0.3, rng.uniform(-kPi, kPi)));
+    if (!probe.hit()) s.poses.push_back(test::pose(x, y, 0.3, rng.uniform(-kPi, kPi)));
   }
   return s;
 }
@@ -155,7 +83,7 @@ void BM_SonarCycle(benchmark::State& state) {
   std::size_t k = 0;
   for (auto _ : state) {
     const Eigen::Isometry3d& X_WR = s.poses[k++ % s.poses.size()];
-    for (int i = 0; i < 16; ++i) X[i] = X_WR * pose(kRing[i][0] / 1000, kRing[i][1] / 1000, 0.0, deg_to_rad(kRing[i][2]));
+    for (int i = 0; i < 16; ++i) X[i] = X_WR * test::pose(kRing[i][0] / 1000, kRing[i][1] / 1000, 0.0, deg_to_rad(kRing[i][2]));
     ring.scan(X, 0.0, out);
     benchmark::DoNotOptimize(out.range_m.data());
   }

@@ -1,5 +1,5 @@
 #pragma once
-/// \file The online learner: fed one record per control tick by the step loop (docs/architecture.md, phase 4).
+/// \file The online learner: fed one record per control tick by the step loop (docs/architecture.md, phase 5).
 /// The paper's estimate is kept as a running sum, added in record order exactly as the offline mean
 /// adds, so it equals learn_paper() on the same records bit for bit; median and lsq are computed on
 /// demand from the kept records, by the offline code itself.
