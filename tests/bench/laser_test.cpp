@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "bench_test_inputs.h"
+
 #include <cmath>
 #include <set>
 #include <string>
@@ -13,16 +15,8 @@
 namespace fuselab::bench {
 namespace {
 
-struct Inputs {
-  DefaultRobot robot = load_default_robot();
-  WorldDesc world = load_data_world("scenario1.sdf");
-  BenchInputs in() const { return BenchInputs{world, robot.model, robot.config, 1}; }
-};
-
-const Inputs& inputs() {
-  static const Inputs i;
-  return i;
-}
+using testing_inputs::Inputs;
+using testing_inputs::inputs;
 
 TEST(LaserMount, IsTheUrdfsLaserJoint) {
   // models/pioneer3dx: laser_joint at xyz 0.018 0 0.3 from base_link, not rotated (docs/architecture.md)

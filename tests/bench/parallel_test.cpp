@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "bench_test_inputs.h"
+
 #include <algorithm>
 
 #include "core/process.h"
@@ -15,16 +17,8 @@
 namespace fuselab::bench {
 namespace {
 
-struct Inputs {
-  DefaultRobot robot = load_default_robot();
-  WorldDesc world = load_data_world("scenario1.sdf");
-  BenchInputs in() const { return BenchInputs{world, robot.model, robot.config, 1}; }
-};
-
-const Inputs& inputs() {
-  static const Inputs i;
-  return i;
-}
+using testing_inputs::Inputs;
+using testing_inputs::inputs;
 
 TEST(PoolThroughput, TwoWorkersGiveAFinitePositiveThroughput) {
   const double t = pool_throughput(run_spec(inputs().in(), Pose2{0.5, -3.0, 0.0}, 0.5), 2);
