@@ -1,5 +1,7 @@
 // fuselab demo EXPERIMENT.yaml --demo NAME [--rep K] [--out DIR] [--seed S] [--force]: record one demonstration.
+#include <functional>
 #include <memory>
+#include <optional>
 
 #include "app/commands.h"
 #include "app/common.h"
@@ -8,6 +10,8 @@
 #include "core/files.h"
 #include "experiment/runner.h"
 #include "render/image.h"
+#include "render/video_writer.h"
+#include "sim/overhead_film.h"
 #include "sim/outcome_json.h"
 
 namespace fuselab::app {
@@ -18,6 +22,8 @@ struct DemoOptions {
   std::string experiment, demo, out;
   int rep = 1;
   bool force = false;
+  std::string video;
+  double fps = 10.0;
   RobotOptions ro;
   bool seed_given = false;
 };
@@ -34,10 +40,20 @@ int demo(const DemoOptions& o) {
     throw InputError("--demo", 0, "no demonstration '" + o.demo + "' in " + o.experiment + " (it has " + names + ")");
   }
   if (o.rep < 1 || o.rep > 1000000) throw InputError("--rep", 0, "must be >= 1");
+  if (!o.video.empty() && !VideoWriter::ffmpeg_available())
+    throw InputError("--video", 0, "ffmpeg is not installed: install it (apt-get install ffmpeg) or drop --video");
+  if (!(o.fps > 0.0 && o.fps <= 120.0)) throw InputError("--fps", 0, "must be in (0, 120]");
   const std::string dir = o.out.empty() ? default_out("demo") : o.out;
   prepare_output_dir(dir, o.force);
   set_stage("demonstrating");
-  const DemoResult r = run_demonstration(x, index, o.rep - 1, true, true);
+  std::optional<OverheadFilm> film;
+  if (!o.video.empty()) film.emplace(x.world, FilmOptions{0.0, "", o.video, o.fps});
+  const auto filming = [&film](Simulation& sim) {
+    if (sim.end_reason() == EndReason::kRunning) film->tick(sim);
+    else film->finish(sim);
+  };
+  const DemoResult r = run_demonstration(x, index, o.rep - 1, true, true,
+                                         film ? std::function<void(Simulation&)>(filming) : std::function<void(Simulation&)>());
   set_stage("writing the outputs");
   const auto prov = provenance(x.files, r.seed);
   write_file_atomic(dir + "/recording.csv", r.recording_csv);
@@ -76,6 +92,8 @@ void register_demo(CLI::App& app, Action& action) {
   c->add_option("--rep", o->rep, "repetition (1-based): the teacher seed of that repetition");
   c->add_option("--out", o->out, "output folder (default runs/demo)");
   c->add_flag("--force", o->force, "replace the contents of a non-empty --out");
+  c->add_option("--video", o->video, "also write the demonstration's overhead view as an H.264 MP4 (needs ffmpeg)");
+  c->add_option("--fps", o->fps, "video frames per simulated (and played) second (default 10)");
   o->ro.add_to(*c);
   c->callback([&action, c, o] {
     o->seed_given = c->count("--seed") > 0;

@@ -14,6 +14,7 @@
 #include "demo/timeline_source.h"
 #include "render/video_writer.h"
 #include "sim/outcome_json.h"
+#include "sim/overhead_film.h"
 #include "sim/scene_builder.h"
 #include "core/format.h"
 #include <cmath>
@@ -25,7 +26,7 @@ namespace {
 
 struct DriveOptions {
   std::string world, start, weights, cmd, joystick, goal, out;
-  double duration = 60.0, snapshot_every = 0.0;
+  double duration = 60.0, snapshot_every = 0.0, fps = 2.0;
   std::string video;
   bool force = false;
   RobotOptions ro;
@@ -66,9 +67,9 @@ int run_drive(const DriveOptions& o) {
     }
   }
   if (o.snapshot_every < 0 || !std::isfinite(o.snapshot_every)) throw InputError("--snapshot-every", 0, "must be >= 0 s");
-  const double snapshot_every = !o.video.empty() && o.snapshot_every == 0 ? 0.5 : o.snapshot_every;
   if (!o.video.empty() && !VideoWriter::ffmpeg_available())
     throw InputError("--video", 0, "ffmpeg is not installed: install it (apt-get install ffmpeg) or drop --video");
+  if (!(o.fps > 0.0 && o.fps <= 120.0)) throw InputError("--fps", 0, "must be in (0, 120]");
   const std::string dir = o.out.empty() ? default_out("drive") : o.out;
   prepare_output_dir(dir, o.force);
 
@@ -85,40 +86,13 @@ int run_drive(const DriveOptions& o) {
   if (g) sim.set_goal(*g);
   sim.set_duration(o.duration);
   set_stage("driving");
-  if (snapshot_every > 0) {
-    std::filesystem::create_directories(dir + "/snapshots");
-    Renderer renderer;
-    SimulationScene scene(in.world);
-    std::unique_ptr<VideoWriter> vw;
-    double next = 0.0;
-    auto shoot = [&] {
-      const Image img = overhead_snapshot_of(sim, scene, renderer, "t = " + format_double(sim.time_s()) + " s");
-      char name[64];
-      std::snprintf(name, sizeof name, "/snapshots/t%08.2f.png", sim.time_s());
-      write_png(dir + name, img);
-      if (!o.video.empty()) {
-        if (!vw) vw = std::make_unique<VideoWriter>(o.video, img.width - img.width % 2, img.height - img.height % 2, 1.0 / snapshot_every);
-        Image even = img;
-        if (img.width % 2 || img.height % 2) {
-          even.width = img.width - img.width % 2;
-          even.height = img.height - img.height % 2;
-          even.rgb.resize(static_cast<std::size_t>(even.width) * even.height * 3);
-          for (int y = 0; y < even.height; ++y)
-            std::copy_n(img.rgb.begin() + static_cast<std::ptrdiff_t>(y) * img.width * 3, even.width * 3,
-                        even.rgb.begin() + static_cast<std::ptrdiff_t>(y) * even.width * 3);
-        }
-        vw->write(even);
-      }
-    };
+  if (o.snapshot_every > 0 || !o.video.empty()) {
+    OverheadFilm film(in.world, FilmOptions{o.snapshot_every, dir + "/snapshots", o.video, o.fps});
     while (sim.end_reason() == EndReason::kRunning) {
-      if (sim.time_s() + 1e-9 >= next) {
-        shoot();
-        next += snapshot_every;
-      }
+      film.tick(sim);
       sim.step();
     }
-    shoot();
-    if (vw) vw->close();
+    film.finish(sim);
   } else {
     sim.run();
   }
@@ -152,7 +126,8 @@ void register_drive(CLI::App& app, Action& action) {
   c->add_option("--out", o->out, "output folder (default runs/drive)");
   c->add_flag("--force", o->force, "replace the contents of a non-empty --out");
   c->add_option("--snapshot-every", o->snapshot_every, "an overhead snapshot every S simulated seconds, and one at the end (DIR/snapshots/)");
-  c->add_option("--video", o->video, "also write the overhead frames (at the snapshot period, default 0.5 s) as an MP4 (needs ffmpeg)");
+  c->add_option("--video", o->video, "also write the overhead view as an H.264 MP4, a frame every 1/fps simulated s played at --fps (needs ffmpeg)");
+  c->add_option("--fps", o->fps, "video frames per simulated (and played) second (default 2)");
   o->ro.add_to(*c);
   c->callback([&action, o] {
     action = [o] { return run_drive(*o); };

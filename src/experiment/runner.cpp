@@ -139,7 +139,8 @@ void preload_snapshot_inputs(const LoadedExperiment& x) {
       for (const auto& l : m.links) load(l.visuals);
 }
 
-DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, int rep, bool snapshot, bool perception) {
+DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, int rep, bool snapshot, bool perception,
+                             const std::function<void(Simulation&)>& before_step) {
   const Experiment& e = x.experiment;
   const Demonstration& d = e.demonstrations[demo_index];
   std::optional<PartTimer> timer(std::in_place, Part::kDemonstration);
@@ -157,7 +158,15 @@ DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, 
   lc.seed = r.seed;
   sim.enable_learning(lc);
   sim.set_duration(d.max_duration_s);
-  sim.run();
+  if (before_step) {
+    while (sim.end_reason() == EndReason::kRunning) {
+      before_step(sim);
+      sim.step();
+    }
+    before_step(sim);
+  } else {
+    sim.run();
+  }
   kill_point("demo");  // tests of --resume: killed with a demonstration simulated, nothing of it written
   // a teacher who drove the robot out of the world or over gave no demonstration to learn from
   if (sim.end_reason() == EndReason::kLeftWorld || sim.end_reason() == EndReason::kTippedOver)

@@ -4,6 +4,7 @@
 /// is each validation once its demonstration's weights are known, so they run in any order, in worker
 /// processes (app/cmd_experiment.cpp) and in shards, and the outputs are the same whatever the number
 /// of jobs.
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -114,8 +115,10 @@ std::uint64_t unit_seed(std::uint64_t experiment_seed, std::size_t demo_index, i
 
 /// One demonstration: the scripted teacher drives, behaviors predict, the learner learns, all recorded.
 /// Throws RunError when the robot leaves the world or tips over during it.
+/// `before_step`, when given, is called with the simulation before each step and once after the last
+/// (`demo --video` films through it); it must not change the run.
 DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, int rep, bool snapshot,
-                             bool perception = false);
+                             bool perception = false, const std::function<void(Simulation&)>& before_step = {});
 /// The closed-loop reproduction of demonstration `d` by `weights` (Reproduction); the method's name
 /// is the caller's. No start when the weights are not finite (no estimate).
 Reproduction reproduce(const LoadedExperiment& x, const DemoResult& d, const std::vector<double>& weights);
