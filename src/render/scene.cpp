@@ -2,6 +2,8 @@
 
 #include <cstddef>
 
+#include "world/world.h"
+
 namespace fuselab {
 namespace {
 
@@ -67,6 +69,17 @@ void update_link_pose(std::vector<SceneItem>& scene, const WorldDesc& world, int
     if (k < parts.size()) item.X_WG = X_WL * parts[k].X_LG;
     ++k;
   }
+}
+
+void update_dynamic_bodies(std::vector<SceneItem>& scene, const World& world) {
+  for (const WorldBody& b : world.bodies())
+    if (!b.is_static && b.rigid) {
+      const ModelDesc& model = world.desc().models[static_cast<std::size_t>(b.model_index)];
+      const LinkDesc& link = model.links[static_cast<std::size_t>(b.link_index)];
+      // the body frame is the link's inertial frame (World::build)
+      const Eigen::Isometry3d X_WL = from_bt(b.rigid->getWorldTransform()) * link.X_LI.inverse();
+      update_link_pose(scene, world.desc(), b.model_index, b.link_index, X_WL);
+    }
 }
 
 }  // namespace fuselab

@@ -32,4 +32,10 @@ std::vector<SceneItem> scene_from_world(const WorldDesc& world);
 void update_link_pose(std::vector<SceneItem>& scene, const WorldDesc& world, int model_index, int link_index,
                       const Eigen::Isometry3d& X_WL);
 
+class World;
+
+/// Moves the items of every dynamic body of `world` (a rigid body, not static) to the body's current
+/// pose in the physics: what a camera frame or snapshot of `world` as it is now must draw.
+void update_dynamic_bodies(std::vector<SceneItem>& scene, const World& world);
+
 }  // namespace fuselab

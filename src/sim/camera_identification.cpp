@@ -45,7 +45,8 @@ void CameraIdentification::identify(std::vector<FiducialDetection>& fiducials, c
   }
 }
 
-void CameraIdentification::update(Robot& robot) {
+void CameraIdentification::update(Robot& robot, const World& world) {
+  update_dynamic_bodies(scene_, world);
   identifier_->update(dt_s_, scene_, robot.root_pose());
   for (const CameraIdResult& r : identifier_->take_results()) {
     if (r.confident && r.detection.id >= 0) beacons_.push_back(Beacon{pending_p_W_, r.detection.id});

@@ -44,13 +44,16 @@ class CameraIdentification {
   void identify(std::vector<FiducialDetection>& fiducials, const Pose2& laser_W, const Pose2& X_WR);
   /// One control period (physics.control_period_s) of the look, `robot` where it is now: the PTZ
   /// turns, zooms and reads; a finished look ends the pending one and, when it confirmed an id,
-  /// remembers that beacon; `robot`'s pan and tilt joints are then set to the PTZ's pan and tilt.
-  void update(Robot& robot);
+  /// remembers that beacon; `robot`'s pan and tilt joints are then set to the PTZ's pan and tilt. The
+  /// camera's frames see `world` as it is now: its dynamic bodies at their current poses.
+  void update(Robot& robot, const World& world);
 
   const PtzCamera& ptz() const { return *ptz_; }
   const CameraIdentifier& identifier() const { return *identifier_; }
   /// The beacons identified so far, in the order their looks finished.
   const std::vector<Beacon>& beacons() const { return beacons_; }
+  /// What the camera's frames draw: the world's visuals, dynamic bodies where the last update found them.
+  const std::vector<SceneItem>& scene() const { return scene_; }
   /// True from a look's request to its result.
   bool pending() const { return pending_; }
 

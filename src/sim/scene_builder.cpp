@@ -29,14 +29,7 @@ std::vector<SceneItem> robot_scene(const Robot& robot) {
 SimulationScene::SimulationScene(const WorldDesc& world) : world_(scene_from_world(world)) {}
 
 const std::vector<SceneItem>& SimulationScene::update(Simulation& sim) {
-  for (const WorldBody& b : sim.world().bodies())
-    if (!b.is_static && b.rigid) {
-      const ModelDesc& model = sim.world().desc().models[static_cast<std::size_t>(b.model_index)];
-      const LinkDesc& link = model.links[static_cast<std::size_t>(b.link_index)];
-      // the body frame is the link's inertial frame (World::build)
-      const Eigen::Isometry3d X_WL = from_bt(b.rigid->getWorldTransform()) * link.X_LI.inverse();
-      update_link_pose(world_, sim.world().desc(), b.model_index, b.link_index, X_WL);
-    }
+  update_dynamic_bodies(world_, sim.world());
   all_ = world_;
   const auto robot = robot_scene(sim.robot());
   all_.insert(all_.end(), robot.begin(), robot.end());

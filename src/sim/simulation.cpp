@@ -166,7 +166,7 @@ bool Simulation::sense() {
 void Simulation::identify(bool scanned) {
   if (!camera_) return;
   if (scanned) camera_->identify(perception_.fiducials, perception_.laser.origin_W, pose());
-  camera_->update(*robot_);
+  camera_->update(*robot_, *world_);
 }
 
 void Simulation::behave() {

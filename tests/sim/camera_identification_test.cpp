@@ -81,7 +81,7 @@ TEST(CameraIdentification, ReadsTheBeaconItWasShownThenNamesDetectionsNearIt) {
 
   int ticks = 0;
   while (camera.beacons().empty() && ticks < 100) {
-    camera.update(*s.robot);
+    camera.update(*s.robot, s.world);
     ++ticks;
     // the head's joints follow the PTZ every tick
     EXPECT_EQ(s.robot->joint_position(pan), camera.ptz().pan_rad());
@@ -117,7 +117,7 @@ TEST(CameraIdentification, WithNothingToLookAtTheHeadStaysAhead) {
   std::vector<FiducialDetection> none;
   camera.identify(none, s.X_WR, s.X_WR);
   EXPECT_FALSE(camera.pending());
-  for (int i = 0; i < 10; ++i) camera.update(*s.robot);
+  for (int i = 0; i < 10; ++i) camera.update(*s.robot, s.world);
   EXPECT_EQ(camera.ptz().pan_rad(), 0.0);
   EXPECT_EQ(camera.identifier().frames_rendered(), 0);
   EXPECT_TRUE(camera.beacons().empty());
