@@ -31,6 +31,9 @@ std::string fmt(double v, int digits = 2) {
   return ss.str();
 }
 
+// "no estimate" for a weight that has none.
+std::string weight_text(const std::optional<double>& x) { return x ? fmt(*x, 2) : "no estimate"; }
+
 // The mean of the numbers of a list (a repetition without an estimate is null); NaN when none.
 double mean(const nlohmann::json& a) {
   double s = 0;
@@ -57,14 +60,14 @@ std::string inside(const std::filesystem::path& path, const std::filesystem::pat
 // The experiment file of each experiment of a manifest, from its provenance: every experiment lists
 // its files in the same order (the experiment, its world, ...), so the one before its world's first
 // entry after the previous experiment's is its experiment file ("" when that cannot be told).
-std::vector<std::string> experiment_files(const nlohmann::json& man) {
+std::vector<std::string> experiment_files(const RunManifest& man) {
   std::vector<std::string> out;
-  const nlohmann::json& inputs = man["provenance"].value("inputs", nlohmann::json::array());
+  const nlohmann::json& inputs = man.provenance.value("inputs", nlohmann::json::array());
   std::size_t at = 0;
-  for (const auto& d : man["experiments"]) {
+  for (const auto& d : man.experiments) {
     std::string file;
     for (std::size_t i = at + 1; i < inputs.size(); ++i)
-      if (inputs[i] == d["world"] && inputs[i - 1].is_string()) {
+      if (inputs[i] == d.world && inputs[i - 1].is_string()) {
         file = inputs[i - 1].get<std::string>();
         at = i + 1;
         break;
@@ -115,8 +118,8 @@ std::string report_path(const std::string& path, const std::string& experiment_f
   return p.filename().string();
 }
 
-nlohmann::json world_layout(const std::string& world_path) {
-  nlohmann::json l = nlohmann::json::object();
+WorldLayout world_layout(const std::string& world_path) {
+  WorldLayout l;
   std::string text;
   try {
     text = read_file(world_path);
@@ -127,24 +130,37 @@ nlohmann::json world_layout(const std::string& world_path) {
   std::smatch m;
   std::string::const_iterator it = text.cbegin();
   while (std::regex_search(it, text.cend(), m, corridor)) {
-    l["corridor_width_m"].push_back(std::stod(m[3]));
+    if (!l.corridor_width_m) l.corridor_width_m.emplace();
+    l.corridor_width_m->push_back(std::stod(m[3]));
     it = m.suffix().first;
   }
-  if (std::regex_search(text, m, gap)) l["gap_width_m"] = std::stod(m[1]);
+  if (std::regex_search(text, m, gap)) l.gap_width_m = std::stod(m[1]);
   return l;
 }
 
 void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& manifests,
                     const std::vector<std::vector<nlohmann::json>>& units_per_dir) {
-  const nlohmann::json& man = manifests.front();
-  const bool paper = man["kind"] == "paper";
+  std::vector<RunManifest> mans;
+  for (const auto& m : manifests) mans.push_back(RunManifest::from_json(m, "manifest.json"));
+  std::vector<std::vector<UnitRecord>> units;
+  for (const auto& us : units_per_dir) {
+    units.emplace_back();
+    for (const auto& u : us) units.back().push_back(UnitRecord::from_json(u, "unit file"));
+  }
+  finish_outputs(dir, mans, units);
+}
+
+void finish_outputs(const std::string& dir, const std::vector<RunManifest>& manifests,
+                    const std::vector<std::vector<UnitRecord>>& units_per_dir) {
+  const RunManifest& man = manifests.front();
+  const bool paper = man.paper();
   std::vector<ExperimentSummary> sums;
-  for (const auto& d : man["experiments"]) {
-    std::vector<nlohmann::json> units;
+  for (const auto& d : man.experiments) {
+    std::vector<UnitRecord> units;
     for (const auto& us : units_per_dir)
       for (const auto& u : us)
-        if (u["experiment"] == d["name"]) units.push_back(u);
-    sums.push_back(summarize(d["name"], d["behaviors"], d["methods"], d["default_method"], d["demos"], d["starts"], units));
+        if (u.experiment == d.name) units.push_back(u);
+    sums.push_back(summarize(d, units));
   }
   std::vector<const ExperimentSummary*> ptrs;
   for (const auto& s : sums) ptrs.push_back(&s);
@@ -153,45 +169,48 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
   const std::string gen_csv = generalization_csv(ptrs);
   if (!gen_csv.empty()) write_file_atomic(dir + "/generalization.csv", gen_csv);
   // the descriptor's generalization settings of each experiment that has them
-  std::map<std::string, nlohmann::json> gen;
-  for (const auto& d : man["experiments"])
-    if (d.contains("generalization")) gen[d["name"].get<std::string>()] = d["generalization"];
+  std::map<std::string, GeneralizationSettings> gen;
+  for (const auto& d : man.experiments)
+    if (d.generalization) gen[d.name] = *d.generalization;
 
   // JSON: the paper's method on top, every method under by_method, success per method
   nlohmann::json j = nlohmann::json::object();
   nlohmann::json by_method = nlohmann::json::object();
   nlohmann::json success = nlohmann::json::object();
-  const std::string default_method = sums.front().default_method;
+  const Method default_method = sums.front().experiment.default_method;
   for (const auto& s : sums) {
     const nlohmann::json w = s.weights();
-    for (const auto& [method, per] : w.items()) {
-      by_method[method][s.name] = per;
-      if (method == "paper" || (!w.contains("paper") && method == s.default_method)) j[s.name] = per;
+    const auto& methods = s.experiment.methods;
+    const bool has_paper = std::find(methods.begin(), methods.end(), Method::kPaper) != methods.end();
+    for (const auto& [name, per] : w.items()) {
+      const Method method = parse_method(name);
+      by_method[name][s.name()] = per;
+      if (method == Method::kPaper || (!has_paper && method == s.experiment.default_method)) j[s.name()] = per;
       nlohmann::json sj = s.success_count(method).to_json();
       nlohmann::json cells = nlohmann::json::object();
-      for (const auto& d : s.demos)
-        for (const auto& st : s.starts) {
+      for (const auto& d : s.experiment.demos)
+        for (const auto& st : s.experiment.starts) {
           const SuccessCount c = s.cell_count(method, d, st);
           if (c.rows > 0) cells[d][st] = c.to_json();
         }
       sj["cells"] = cells;
-      success[method][s.name] = sj;
+      success[name][s.name()] = sj;
     }
   }
   nlohmann::json widths = nlohmann::json::object();
-  for (const auto& d : man["experiments"]) {
-    const auto& lay = d["layout"];
-    if (lay.contains("corridor_width_m") && d["demos"].size() == lay["corridor_width_m"].size())
-      for (std::size_t i = 0; i < d["demos"].size(); ++i) widths[d["demos"][i].get<std::string>()] = lay["corridor_width_m"][i];
-    if (lay.contains("gap_width_m")) widths[d["name"].get<std::string>()] = lay["gap_width_m"];
+  for (const auto& d : man.experiments) {
+    const WorldLayout& lay = d.layout;
+    if (lay.corridor_width_m && d.demos.size() == lay.corridor_width_m->size())
+      for (std::size_t i = 0; i < d.demos.size(); ++i) widths[d.demos[i]] = (*lay.corridor_width_m)[i];
+    if (lay.gap_width_m) widths[d.name] = *lay.gap_width_m;
   }
   j["corridor_width_m"] = widths;
-  j["default_method"] = default_method;
+  j["default_method"] = method_name(default_method);
   j["by_method"] = by_method;
   j["validation_success"] = success;
   for (const auto& s : sums)
-    if (gen.count(s.name)) j["generalization"][s.name] = generalization_table_json(s, gen.at(s.name));
-  j["provenance"] = man["provenance"];
+    if (gen.count(s.name())) j["generalization"][s.name()] = generalization_table_json(s, gen.at(s.name()));
+  j["provenance"] = man.provenance;
   write_json(dir + (paper ? "/table1.json" : "/results.json"), j);
 
   // Markdown tables
@@ -200,36 +219,38 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
               : "# Results: behavior weights learned through demonstration (reference fixed at 1)\n\n";
   for (const auto& s : sums) {
     const nlohmann::json w = s.weights();
-    for (const auto& method : s.methods) {
+    const auto& behaviors = s.experiment.behaviors;
+    for (const Method m : s.experiment.methods) {
+      const std::string method = method_name(m);
       std::string free;
-      for (std::size_t b = 1; b < s.behaviors.size(); ++b) free += (b > 1 ? (b + 1 == s.behaviors.size() ? " and " : ", ") : "") + s.behaviors[b];
-      md += "## " + s.name + ": " + free + (s.behaviors.size() == 2 ? " vs. " + s.behaviors[0] + " weight" : " vs. " + s.behaviors[0] + " weights") +
-            ", method " + method + (method == s.default_method ? " (default)" : "") + "\n\n";
+      for (std::size_t b = 1; b < behaviors.size(); ++b) free += (b > 1 ? (b + 1 == behaviors.size() ? " and " : ", ") : "") + behaviors[b];
+      md += "## " + s.name() + ": " + free + (behaviors.size() == 2 ? " vs. " + behaviors[0] + " weight" : " vs. " + behaviors[0] + " weights") +
+            ", method " + method + (m == s.experiment.default_method ? " (default)" : "") + "\n\n";
       md += "| demonstration | width (m) |";
-      const int reps = static_cast<int>(w[method][s.demos[0]].size());
+      const int reps = static_cast<int>(w[method][s.experiment.demos[0]].size());
       for (int r = 0; r < reps; ++r) md += " Exp. " + std::to_string(r + 1) + " |";
       md += " mean |" + std::string(paper ? " paper Exp. 1 / 2 / 3 |" : "") + "\n|---|---|";
       for (int r = 0; r < reps + 1 + (paper ? 1 : 0); ++r) md += "---|";
       md += "\n";
-      for (const auto& d : s.demos) {
+      for (const auto& d : s.experiment.demos) {
         const std::string width = widths.contains(d) ? fmt(widths[d].get<double>(), 2)
-                                  : widths.contains(s.name) ? fmt(widths[s.name].get<double>(), 2)
-                                                            : "";
+                                  : widths.contains(s.name()) ? fmt(widths[s.name()].get<double>(), 2)
+                                                              : "";
         md += "| " + d + " | " + width + " |";
         for (const auto& v : w[method][d]) {
           if (v.is_number()) md += " " + fmt(v.get<double>(), 1) + " |";
           else if (v.is_object()) {  // several free weights: each but the reference's
             std::string cell;
-            for (std::size_t b = 1; b < s.behaviors.size(); ++b) {
-              const auto& x = v[s.behaviors[b]];
-              cell += (cell.empty() ? "" : ", ") + s.behaviors[b] + " " + (x.is_number() ? fmt(x.get<double>(), 2) : "no estimate");
+            for (std::size_t b = 1; b < behaviors.size(); ++b) {
+              const auto& x = v[behaviors[b]];
+              cell += (cell.empty() ? "" : ", ") + behaviors[b] + " " + (x.is_number() ? fmt(x.get<double>(), 2) : "no estimate");
             }
             md += " " + cell + " |";
           } else {
             md += " no estimate |";
           }
         }
-        md += s.behaviors.size() == 2 ? " " + fmt(mean(w[method][d]), 1) + " |" : " |";
+        md += behaviors.size() == 2 ? " " + fmt(mean(w[method][d]), 1) + " |" : " |";
         if (paper && kPaper.count(d)) {
           const auto& p = kPaper.at(d);
           md += " " + fmt(p[0], 1) + " / " + fmt(p[1], 1) + " / " + fmt(p[2], 1) + " |";
@@ -238,14 +259,14 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
         }
         md += "\n";
       }
-      md += "\nValidation (" + method + "): " + fmt(100 * s.success_rate(method), 0) + " % of " +
-            std::to_string(s.validation_rows(method)) + " runs as expected (" + s.success_count(method).text() +
-            ", Wilson score interval).\n\n" + outcome_matrix_md(s, method) + "\n";
+      md += "\nValidation (" + method + "): " + fmt(100 * s.success_rate(m), 0) + " % of " +
+            std::to_string(s.validation_rows(m)) + " runs as expected (" + s.success_count(m).text() +
+            ", Wilson score interval).\n\n" + outcome_matrix_md(s, m) + "\n";
     }
-    if (gen.count(s.name)) {
-      const nlohmann::json& g = gen.at(s.name);
-      md += "## " + s.name + ": generalisation, method " + g["method"].get<std::string>() +
-            " (traversed / runs per corridor width; ✓ as expected, ✗ not, ~ within " + fmt(g["band_m"].get<double>(), 2) +
+    if (gen.count(s.name())) {
+      const GeneralizationSettings& g = gen.at(s.name());
+      md += "## " + s.name() + ": generalisation, method " + method_name(g.method) +
+            " (traversed / runs per corridor width; ✓ as expected, ✗ not, ~ within " + fmt(g.band_m, 2) +
             " m below the demonstrated width: not judged)\n\n" + generalization_md(s, g) + "\nJudged runs as expected: " +
             generalization_count(s).text() + ".\n\n";
     }
@@ -264,26 +285,27 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
        "and Robotics (ICINCO 2005), SciTePress, 2005.\n\n";
   r += "## What was run\n\n";
   const std::vector<std::string> exp_files = experiment_files(man);
-  for (std::size_t k = 0; k < man["experiments"].size(); ++k) {
-    const nlohmann::json& d = man["experiments"][k];
-    r += "- **" + d["name"].get<std::string>() + "**: behaviors " + d["behaviors"].dump() + ", demonstrations " +
-         d["demos"].dump() + " × " + std::to_string(d["repetitions"].get<int>()) + " repetitions (different teacher seeds), "
-         "methods " + d["methods"].dump() + ", validation starts " + d["starts"].dump() + "; world `" +
-         report_path(d["world"].get<std::string>(), exp_files[k]) + "`.\n";
+  for (std::size_t k = 0; k < man.experiments.size(); ++k) {
+    const ExperimentDescriptor& d = man.experiments[k];
+    r += "- **" + d.name + "**: behaviors " + nlohmann::json(d.behaviors).dump() + ", demonstrations " +
+         nlohmann::json(d.demos).dump() + " × " + std::to_string(d.repetitions) + " repetitions (different teacher seeds), "
+         "methods " + nlohmann::json(method_names(d.methods)).dump() + ", validation starts " + nlohmann::json(d.starts).dump() + "; world `" +
+         report_path(d.world, exp_files[k]) + "`.\n";
   }
-  r += "\nProvenance: FuseLab " + man["provenance"]["fuselab_version"].get<std::string>() + ", commit " +
-       man["provenance"]["commit"].get<std::string>() + ", inputs hash " + man["provenance"]["inputs_hash"].get<std::string>() +
+  const nlohmann::json& prov = man.provenance;
+  r += "\nProvenance: FuseLab " + prov.at("fuselab_version").get<std::string>() + ", commit " +
+       prov.at("commit").get<std::string>() + ", inputs hash " + prov.at("inputs_hash").get<std::string>() +
        ".\n\n## Results\n\nThe tables and the outcome matrices are in `" + std::string(paper ? "table1.md" : "results.md") +
        "`; every validation run is a row of `validation.csv`; recordings are under `recordings/` and overhead snapshots "
        "(trajectory, laser scan, behavior vectors) under `snapshots/`.\n\n";
   r += "| experiment | method | validation success | successes, 95 % interval (Wilson) |\n|---|---|---|---|\n";
   for (const auto& s : sums)
-    for (const auto& m : s.methods)
-      r += "| " + s.name + " | " + m + (m == s.default_method ? " (default)" : "") + " | " + fmt(100 * s.success_rate(m), 0) +
-           " % of " + std::to_string(s.validation_rows(m)) + " | " + s.success_count(m).text() + " |\n";
+    for (const Method m : s.experiment.methods)
+      r += "| " + s.name() + " | " + method_name(m) + (m == s.experiment.default_method ? " (default)" : "") + " | " +
+           fmt(100 * s.success_rate(m), 0) + " % of " + std::to_string(s.validation_rows(m)) + " | " + s.success_count(m).text() + " |\n";
   for (const auto& s : sums)
-    if (gen.count(s.name))
-      r += "\nGeneralisation (" + s.name + ", method " + gen.at(s.name)["method"].get<std::string>() +
+    if (gen.count(s.name()))
+      r += "\nGeneralisation (" + s.name() + ", method " + method_name(gen.at(s.name()).method) +
            "): the learned controllers in generated corridors of every width, expected to traverse those at least as wide as "
            "the demonstrated one and refuse the narrower ones: " + generalization_count(s).text() +
            " of the judged runs as expected (the matrix is in `" + std::string(paper ? "table1.md" : "results.md") +
@@ -294,34 +316,36 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
        " % as far along the teacher's path as the teacher did, without a collision (docs/learning.md). Per repetition: the "
        "learned weights, and the starts that succeeded.\n\n";
   for (const auto& s : sums) {
-    r += "| " + s.name + ": demonstration (method) | per repetition: learned weights: starts reproduced |\n|---|---|\n";
-    for (const auto& d : s.demos) {
+    const auto& behaviors = s.experiment.behaviors;
+    r += "| " + s.name() + ": demonstration (method) | per repetition: learned weights: starts reproduced |\n|---|---|\n";
+    for (const auto& d : s.experiment.demos) {
       std::string cells;
       for (const auto& u : s.units) {
-        if (u["demo"] != d || !u.contains("reproduction")) continue;
-        const auto& rp = u["reproduction"];
+        if (u.demo != d || !u.reproduction) continue;
+        const UnitRecord::Reproduction& rp = *u.reproduction;
         std::string w;
-        for (std::size_t b = 1; b < s.behaviors.size(); ++b) {
-          const auto& m = s.methods;
-          const std::size_t k = static_cast<std::size_t>(std::find(m.begin(), m.end(), rp["method"].get<std::string>()) - m.begin());
-          const auto& x = u["learned"][k]["weights"][s.behaviors[b]];
-          w += (w.empty() ? "" : ", ") + s.behaviors[b] + " " + (x.is_number() ? fmt(x.get<double>(), 2) : "no estimate");
+        for (std::size_t b = 1; b < behaviors.size(); ++b) {
+          const auto& m = s.experiment.methods;
+          const std::size_t k = static_cast<std::size_t>(std::find(m.begin(), m.end(), rp.method) - m.begin());
+          const auto& weights = u.learned.at(k).weights;
+          const auto x = weights.find(behaviors[b]);
+          w += (w.empty() ? "" : ", ") + behaviors[b] + " " + weight_text(x == weights.end() ? std::nullopt : x->second);
         }
-        cells += (cells.empty() ? "" : "; ") + w + ": " + std::to_string(rp["successes"].get<int>()) + "/" +
-                 std::to_string(rp["starts"].size());
+        cells += (cells.empty() ? "" : "; ") + w + ": " + std::to_string(rp.successes) + "/" + std::to_string(rp.starts);
       }
-      r += "| " + d + " (" + s.default_method + ") | " + cells + " |\n";
+      r += "| " + d + " (" + method_name(s.experiment.default_method) + ") | " + cells + " |\n";
     }
     r += "\n";
   }
   r += "\n## Comparison with the paper\n\n";
   for (const auto& s : sums) {
-    if (s.behaviors.size() != 2) continue;
+    if (s.experiment.behaviors.size() != 2) continue;
     const nlohmann::json w = s.weights();
-    for (const auto& m : s.methods) {
+    for (const Method m : s.experiment.methods) {
       std::vector<double> means;
-      for (const auto& d : s.demos) means.push_back(mean(w[m][d]));
-      r += "- " + s.name + ", " + m + ": mean " + s.behaviors[1] + " weight " + order_sentence(s.demos, means) + ".\n";
+      for (const auto& d : s.experiment.demos) means.push_back(mean(w[method_name(m)][d]));
+      r += "- " + s.name() + ", " + method_name(m) + ": mean " + s.experiment.behaviors[1] + " weight " +
+           order_sentence(s.experiment.demos, means) + ".\n";
     }
   }
   r += "\nThe paper's exact values depend on its geometry, laser resolution and human teacher; what must carry over is "
@@ -332,15 +356,14 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
        "(≈129 for 1 m) to push through.\n\n";
   r += "## What differs and why\n\n";
   for (const auto& s : sums)
-    for (const auto& m : s.methods) {
+    for (const Method m : s.experiment.methods) {
       std::map<std::string, int> fails;
       for (const auto& u : s.units)
-        for (const auto& v : u["validations"])
-          if (v["method"] == m && !v["success"].get<bool>() && !v["expected"].get<std::string>().empty())
-            ++fails[u["demo"].get<std::string>() + "-trained from " + v["start"].get<std::string>() + ": expected " +
-                    v["expected"].get<std::string>() + ", observed " + v["observed"].get<std::string>()];
+        for (const auto& v : u.validations)
+          if (v.method == m && !v.success && v.expected)
+            ++fails[u.demo + "-trained from " + v.start + ": expected " + v.expected->name() + ", observed " + v.observed.name()];
       if (fails.empty()) continue;
-      r += "- " + s.name + ", method " + m + " failed:";
+      r += "- " + s.name() + ", method " + method_name(m) + " failed:";
       for (const auto& [k, n] : fails) r += " " + k + " (×" + std::to_string(n) + ");";
       r += "\n";
     }
@@ -352,8 +375,8 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
        "bound.\n\n## Pictures\n\n";
   for (const auto& s : sums)
     for (const auto& u : s.units) {
-      const std::string stem = s.name + "_" + u["demo"].get<std::string>() + "_rep" + std::to_string(u["rep"].get<int>() + 1);
-      if (u["rep"].get<int>() != 0) continue;
+      const std::string stem = s.name() + "_" + u.demo + "_rep" + std::to_string(u.rep + 1);
+      if (u.rep != 0) continue;
       r += "![" + stem + " demonstration](snapshots/" + stem + "_demo.png)\n\n";
     }
   write_file_atomic(dir + "/report.md", r);

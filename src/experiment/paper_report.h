@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "experiment/report.h"
+
 namespace fuselab {
 
 /// `path` as report.md names it, never as an absolute path of the machine that ran: relative to the
@@ -22,9 +24,13 @@ std::string report_path(const std::string& path, const std::string& experiment_f
 std::string order_sentence(const std::vector<std::string>& names, const std::vector<double>& means);
 
 /// The layout a generated world carries in its `fuselab-layout` comment (corridor widths, the gap).
-nlohmann::json world_layout(const std::string& world_path);
+WorldLayout world_layout(const std::string& world_path);
 
 /// Writes the final outputs into `dir` from the manifests and units of one or more shard folders.
+void finish_outputs(const std::string& dir, const std::vector<RunManifest>& manifests,
+                    const std::vector<std::vector<UnitRecord>>& units);
+/// The same from the files' JSON (read_manifest, read_units in experiment/sweep.h, which check that
+/// they are FuseLab's and name the file when not).
 void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& manifests,
                     const std::vector<std::vector<nlohmann::json>>& units);
 

@@ -57,38 +57,188 @@ nlohmann::json validation_json(const ValidationResult& v) {
           {"observed", v.observed.name()},   {"success", v.success}, {"weights", v.weights}, {"outcome", to_json(v.outcome, OutcomeEnd::kWithout)}};
 }
 
-ExperimentSummary summarize(const std::string& name, const std::vector<std::string>& behaviors,
-                            const std::vector<std::string>& methods, const std::string& default_method,
-                            const std::vector<std::string>& demos, const std::vector<std::string>& starts,
-                            std::vector<nlohmann::json> units) {
-  ExperimentSummary s{name, behaviors, methods, default_method, demos, starts, {}};
+namespace {
+
+// The parsers' errors: a missing or mistyped field is nlohmann's exception, an unknown method or
+// outcome InputError; either becomes InputError naming the file.
+template <typename F>
+auto parsing(const std::string& file, const char* what, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file, 0, std::string("not a FuseLab ") + what + ": " + e.what());
+  } catch (const InputError& e) {
+    throw InputError(file, 0, std::string("not a FuseLab ") + what + ": " + e.message());
+  }
+}
+
+Method method_of(const nlohmann::json& j) { return parse_method(j.get<std::string>(), "method"); }
+
+ValidationOutcome outcome_of(const nlohmann::json& j) {
+  const std::string name = j.get<std::string>();
+  const auto o = ValidationOutcome::parse(name);
+  if (!o) throw InputError("outcome", 0, "unknown outcome '" + name + "'");
+  return *o;
+}
+
+// "" is no expectation (outcome_name).
+std::optional<ValidationOutcome> expectation_of(const nlohmann::json& j) {
+  if (j.get<std::string>().empty()) return std::nullopt;
+  return outcome_of(j);
+}
+
+std::optional<double> number_or_none(const nlohmann::json& j) {
+  if (j.is_null()) return std::nullopt;
+  return j.get<double>();
+}
+
+nlohmann::json to_json(const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); }
+
+}  // namespace
+
+ExperimentDescriptor ExperimentDescriptor::from_json(const nlohmann::json& j, const std::string& file) {
+  return parsing(file, "experiment descriptor", [&] {
+    ExperimentDescriptor d;
+    d.name = j.at("name").get<std::string>();
+    d.behaviors = j.at("behaviors").get<std::vector<std::string>>();
+    for (const auto& m : j.at("methods")) d.methods.push_back(method_of(m));
+    d.default_method = method_of(j.at("default_method"));
+    d.repetitions = j.at("repetitions").get<int>();
+    d.world = j.at("world").get<std::string>();
+    d.validation_world = j.at("validation_world").get<std::string>();
+    d.demos = j.at("demos").get<std::vector<std::string>>();
+    d.starts = j.at("starts").get<std::vector<std::string>>();
+    const nlohmann::json& l = j.at("layout");
+    if (!l.is_object()) throw InputError(file, 0, "not a FuseLab experiment descriptor: \"layout\" is not an object");
+    if (l.contains("corridor_width_m")) d.layout.corridor_width_m = l.at("corridor_width_m").get<std::vector<double>>();
+    if (l.contains("gap_width_m")) d.layout.gap_width_m = l.at("gap_width_m").get<double>();
+    if (j.contains("generalization")) {
+      const nlohmann::json& g = j.at("generalization");
+      GeneralizationSettings s;
+      s.method = method_of(g.at("method"));
+      s.widths_m = g.at("widths_m").get<std::vector<double>>();
+      s.band_m = g.at("band_m").get<double>();
+      s.demonstrated_width_m = g.at("demonstrated_width_m").get<std::map<std::string, double>>();
+      d.generalization = s;
+    }
+    return d;
+  });
+}
+
+nlohmann::json to_json(const GeneralizationSettings& g) {
+  nlohmann::json dw = nlohmann::json::object();
+  for (const auto& [demo, w] : g.demonstrated_width_m) dw[demo] = w;
+  return {{"method", method_name(g.method)}, {"widths_m", g.widths_m}, {"band_m", g.band_m}, {"demonstrated_width_m", dw}};
+}
+
+nlohmann::json to_json(const ExperimentDescriptor& e) {
+  nlohmann::json d{{"name", e.name}, {"behaviors", e.behaviors}, {"methods", method_names(e.methods)}, {"default_method", method_name(e.default_method)},
+                   {"repetitions", e.repetitions}, {"world", e.world}, {"validation_world", e.validation_world}};
+  d["demos"] = e.demos;
+  d["starts"] = e.starts;
+  nlohmann::json l = nlohmann::json::object();
+  if (e.layout.corridor_width_m) l["corridor_width_m"] = *e.layout.corridor_width_m;
+  if (e.layout.gap_width_m) l["gap_width_m"] = *e.layout.gap_width_m;
+  d["layout"] = l;
+  if (e.generalization) d["generalization"] = to_json(*e.generalization);
+  return d;
+}
+
+RunManifest RunManifest::from_json(const nlohmann::json& j, const std::string& file) {
+  return parsing(file, "manifest", [&] {
+    RunManifest m;
+    m.kind = j.at("kind").get<std::string>();
+    m.shard = j.at("shard").get<std::string>();
+    for (const auto& d : j.at("experiments")) m.experiments.push_back(ExperimentDescriptor::from_json(d, file));
+    m.provenance = j.at("provenance");
+    if (!m.provenance.is_object()) throw InputError(file, 0, "not a FuseLab manifest: \"provenance\" is not an object");
+    return m;
+  });
+}
+
+nlohmann::json to_json(const RunManifest& m) {
+  nlohmann::json j{{"kind", m.kind}, {"shard", m.shard}, {"experiments", nlohmann::json::array()}, {"provenance", m.provenance}};
+  for (const auto& d : m.experiments) j["experiments"].push_back(to_json(d));
+  return j;
+}
+
+UnitRecord UnitRecord::from_json(const nlohmann::json& j, const std::string& file) {
+  return parsing(file, "unit file", [&] {
+    UnitRecord u;
+    u.experiment = j.at("experiment").get<std::string>();
+    u.demo = j.at("demo").get<std::string>();
+    u.rep = j.at("rep").get<int>();
+    for (const auto& l : j.at("learned")) {
+      Learned x;
+      x.method = method_of(l.at("method"));
+      for (const auto& [b, w] : l.at("weights").items()) x.weights[b] = number_or_none(w);
+      u.learned.push_back(std::move(x));
+    }
+    for (const auto& v : j.at("validations")) {
+      Validation x;
+      x.method = method_of(v.at("method"));
+      x.start = v.at("start").get<std::string>();
+      x.expected = expectation_of(v.at("expected"));
+      x.observed = outcome_of(v.at("observed"));
+      x.success = v.at("success").get<bool>();
+      u.validations.push_back(std::move(x));
+    }
+    if (j.contains("generalization"))
+      for (const auto& g : j.at("generalization")) {
+        Generalization x;
+        x.width_m = g.at("width_m").get<double>();
+        x.method = method_of(g.at("method"));
+        x.expected = expectation_of(g.at("expected"));
+        x.observed = outcome_of(g.at("observed"));
+        x.success = g.at("success").get<bool>();
+        x.judged = g.at("judged").get<bool>();
+        u.generalization.push_back(std::move(x));
+      }
+    if (j.contains("reproduction")) {
+      const nlohmann::json& r = j.at("reproduction");
+      u.reproduction = Reproduction{method_of(r.at("method")), r.at("successes").get<int>(), static_cast<int>(r.at("starts").size())};
+    }
+    return u;
+  });
+}
+
+ExperimentSummary summarize(const ExperimentDescriptor& experiment, std::vector<UnitRecord> units) {
+  ExperimentSummary s{experiment, {}};
+  const auto& demos = experiment.demos;
   auto demo_index = [&](const std::string& d) {
     return static_cast<int>(std::find(demos.begin(), demos.end(), d) - demos.begin());
   };
-  std::sort(units.begin(), units.end(), [&](const nlohmann::json& a, const nlohmann::json& b) {
-    const int da = demo_index(a["demo"]), db = demo_index(b["demo"]);
-    return da != db ? da < db : a["rep"].get<int>() < b["rep"].get<int>();
+  std::sort(units.begin(), units.end(), [&](const UnitRecord& a, const UnitRecord& b) {
+    const int da = demo_index(a.demo), db = demo_index(b.demo);
+    return da != db ? da < db : a.rep < b.rep;
   });
   std::set<std::pair<std::string, int>> seen;
   for (const auto& u : units)
-    if (!seen.insert({u["demo"].get<std::string>(), u["rep"].get<int>()}).second)
-      throw InputError(name, 0, "two results for demonstration " + u["demo"].get<std::string>() + " rep " +
-                                    std::to_string(u["rep"].get<int>() + 1) + " (merging overlapping shards?)");
+    if (!seen.insert({u.demo, u.rep}).second)
+      throw InputError(experiment.name, 0, "two results for demonstration " + u.demo + " rep " +
+                                               std::to_string(u.rep + 1) + " (merging overlapping shards?)");
   s.units = std::move(units);
   return s;
 }
 
 nlohmann::json ExperimentSummary::weights() const {
+  const auto& behaviors = experiment.behaviors;
   nlohmann::json w = nlohmann::json::object();
-  for (std::size_t m = 0; m < methods.size(); ++m) {
+  for (std::size_t m = 0; m < experiment.methods.size(); ++m) {
     nlohmann::json per = nlohmann::json::object();
-    for (const auto& d : demos) per[d] = nlohmann::json::array();
+    for (const auto& d : experiment.demos) per[d] = nlohmann::json::array();
     for (const auto& u : units) {
-      const auto& l = u["learned"][m];
-      if (behaviors.size() == 2) per[u["demo"].get<std::string>()].push_back(l["weights"][behaviors[1]]);
-      else per[u["demo"].get<std::string>()].push_back(l["weights"]);
+      const auto& l = u.learned.at(m).weights;
+      if (behaviors.size() == 2) {
+        const auto it = l.find(behaviors[1]);
+        per[u.demo].push_back(it == l.end() ? nlohmann::json(nullptr) : to_json(it->second));
+      } else {
+        nlohmann::json all = nlohmann::json::object();
+        for (const auto& [b, x] : l) all[b] = to_json(x);
+        per[u.demo].push_back(all);
+      }
     }
-    w[methods[m]] = per;
+    w[method_name(experiment.methods[m])] = per;
   }
   return w;
 }
@@ -105,41 +255,41 @@ std::string SuccessCount::text() const {
   return std::to_string(successes) + "/" + std::to_string(rows) + ", 95 % CI " + std::to_string(l) + "–" + std::to_string(h) + " %";
 }
 
-SuccessCount ExperimentSummary::success_count(const std::string& method) const {
+SuccessCount ExperimentSummary::success_count(Method method) const {
   SuccessCount c;
   for (const auto& u : units)
-    for (const auto& v : u["validations"])
-      if (v["method"] == method && !v["expected"].get<std::string>().empty()) {
+    for (const auto& v : u.validations)
+      if (v.method == method && v.expected) {
         ++c.rows;
-        c.successes += v["success"].get<bool>() ? 1 : 0;
+        c.successes += v.success ? 1 : 0;
       }
   return c;
 }
 
-SuccessCount ExperimentSummary::cell_count(const std::string& method, const std::string& demo, const std::string& start) const {
+SuccessCount ExperimentSummary::cell_count(Method method, const std::string& demo, const std::string& start) const {
   SuccessCount c;
   for (const auto& u : units)
-    if (u["demo"] == demo)
-      for (const auto& v : u["validations"])
-        if (v["method"] == method && v["start"] == start && !v["expected"].get<std::string>().empty()) {
+    if (u.demo == demo)
+      for (const auto& v : u.validations)
+        if (v.method == method && v.start == start && v.expected) {
           ++c.rows;
-          c.successes += v["success"].get<bool>() ? 1 : 0;
+          c.successes += v.success ? 1 : 0;
         }
   return c;
 }
 
-int ExperimentSummary::validation_rows(const std::string& method) const { return success_count(method).rows; }
+int ExperimentSummary::validation_rows(Method method) const { return success_count(method).rows; }
 
-double ExperimentSummary::success_rate(const std::string& method) const { return success_count(method).rate(); }
+double ExperimentSummary::success_rate(Method method) const { return success_count(method).rate(); }
 
 std::string validation_csv(const std::vector<const ExperimentSummary*>& ss) {
   CsvWriter csv{"scenario", "demo", "rep", "method", "start", "expected", "observed", "success"};
   for (const auto* s : ss)
     for (const auto& u : s->units)
-      for (const auto& v : u["validations"]) {
-        csv.text(s->name).text(u["demo"].get<std::string>()).cell(u["rep"].get<int>() + 1);
-        csv.text(v["method"].get<std::string>()).text(v["start"].get<std::string>());
-        csv.text(v["expected"].get<std::string>()).text(v["observed"].get<std::string>()).cell(v["success"].get<bool>());
+      for (const auto& v : u.validations) {
+        csv.text(s->name()).text(u.demo).cell(u.rep + 1);
+        csv.text(method_name(v.method)).text(v.start);
+        csv.text(outcome_name(v.expected)).text(v.observed.name()).cell(v.success);
         csv.end_row();
       }
   return csv.str();
@@ -148,12 +298,11 @@ std::string validation_csv(const std::vector<const ExperimentSummary*>& ss) {
 SuccessCount generalization_count(const ExperimentSummary& s) {
   SuccessCount c;
   for (const auto& u : s.units)
-    if (u.contains("generalization"))
-      for (const auto& g : u["generalization"])
-        if (g["judged"].get<bool>()) {
-          ++c.rows;
-          c.successes += g["success"].get<bool>() ? 1 : 0;
-        }
+    for (const auto& g : u.generalization)
+      if (g.judged) {
+        ++c.rows;
+        c.successes += g.success ? 1 : 0;
+      }
   return c;
 }
 
@@ -161,14 +310,13 @@ std::string generalization_csv(const std::vector<const ExperimentSummary*>& ss) 
   CsvWriter csv{"scenario", "demo", "rep", "method", "width_m", "expected", "observed", "success", "judged"};
   for (const auto* s : ss)
     for (const auto& u : s->units)
-      if (u.contains("generalization"))
-        for (const auto& g : u["generalization"]) {
-          csv.text(s->name).text(u["demo"].get<std::string>()).cell(u["rep"].get<int>() + 1);
-          csv.text(g["method"].get<std::string>()).cell(g["width_m"].get<double>());
-          csv.text(g["expected"].get<std::string>()).text(g["observed"].get<std::string>());
-          csv.cell(g["success"].get<bool>()).cell(g["judged"].get<bool>());
-          csv.end_row();
-        }
+      for (const auto& g : u.generalization) {
+        csv.text(s->name()).text(u.demo).cell(u.rep + 1);
+        csv.text(method_name(g.method)).cell(g.width_m);
+        csv.text(outcome_name(g.expected)).text(g.observed.name());
+        csv.cell(g.success).cell(g.judged);
+        csv.end_row();
+      }
   return csv.rows() == 0 ? std::string() : csv.str();
 }
 
@@ -182,20 +330,19 @@ struct GenCell {
 std::map<std::string, std::map<double, GenCell>> generalization_cells(const ExperimentSummary& s) {
   std::map<std::string, std::map<double, GenCell>> cells;
   for (const auto& u : s.units)
-    if (u.contains("generalization"))
-      for (const auto& g : u["generalization"]) {
-        GenCell& c = cells[u["demo"].get<std::string>()][g["width_m"].get<double>()];
-        ++c.runs;
-        c.traversed += g["observed"] == "traversed" ? 1 : 0;
-        c.expected = g["expected"].get<std::string>();
-        c.all_ok = c.all_ok && (!g["judged"].get<bool>() || g["success"].get<bool>());
-      }
+    for (const auto& g : u.generalization) {
+      GenCell& c = cells[u.demo][g.width_m];
+      ++c.runs;
+      c.traversed += g.observed == OutcomeKind::kTraversed ? 1 : 0;
+      c.expected = outcome_name(g.expected);
+      c.all_ok = c.all_ok && (!g.judged || g.success);
+    }
   return cells;
 }
 }  // namespace
 
-nlohmann::json generalization_table_json(const ExperimentSummary& s, const nlohmann::json& descriptor) {
-  nlohmann::json j = descriptor;
+nlohmann::json generalization_table_json(const ExperimentSummary& s, const GeneralizationSettings& g) {
+  nlohmann::json j = to_json(g);
   j["success"] = generalization_count(s).to_json();
   nlohmann::json cells = nlohmann::json::object();
   for (const auto& [demo, per] : generalization_cells(s))
@@ -205,20 +352,20 @@ nlohmann::json generalization_table_json(const ExperimentSummary& s, const nlohm
   return j;
 }
 
-std::string generalization_md(const ExperimentSummary& s, const nlohmann::json& descriptor) {
+std::string generalization_md(const ExperimentSummary& s, const GeneralizationSettings& g) {
   const auto cells = generalization_cells(s);
   std::string md = "| trained on (width) \\ corridor width (m) |";
-  const auto& widths = descriptor["widths_m"];
-  for (const auto& w : widths) md += " " + format_double(w.get<double>()) + " |";
+  const auto& widths = g.widths_m;
+  for (const double w : widths) md += " " + format_double(w) + " |";
   md += "\n|---|";
   for (std::size_t i = 0; i < widths.size(); ++i) md += "---|";
   md += "\n";
-  for (const auto& d : s.demos) {
+  for (const auto& d : s.experiment.demos) {
     const auto it = cells.find(d);
     if (it == cells.end()) continue;
-    md += "| " + d + " (" + format_double(descriptor["demonstrated_width_m"][d].get<double>()) + ") |";
-    for (const auto& w : widths) {
-      const auto c = it->second.find(w.get<double>());
+    md += "| " + d + " (" + format_double(g.demonstrated_width_m.at(d)) + ") |";
+    for (const double w : widths) {
+      const auto c = it->second.find(w);
       if (c == it->second.end()) {
         md += " |";
         continue;
@@ -231,23 +378,24 @@ std::string generalization_md(const ExperimentSummary& s, const nlohmann::json& 
   return md;
 }
 
-std::string outcome_matrix_md(const ExperimentSummary& s, const std::string& method) {
+std::string outcome_matrix_md(const ExperimentSummary& s, Method method) {
+  const auto& starts = s.experiment.starts;
   std::string md = "| trained on \\ started in |";
-  for (const auto& st : s.starts) md += " " + st + " |";
+  for (const auto& st : starts) md += " " + st + " |";
   md += "\n|---|";
-  for (std::size_t i = 0; i < s.starts.size(); ++i) md += "---|";
+  for (std::size_t i = 0; i < starts.size(); ++i) md += "---|";
   md += "\n";
-  for (const auto& d : s.demos) {
+  for (const auto& d : s.experiment.demos) {
     md += "| " + d + " |";
-    for (const auto& st : s.starts) {
+    for (const auto& st : starts) {
       std::map<std::string, int> counts;
       std::string expected;
       for (const auto& u : s.units) {
-        if (u["demo"] != d) continue;
-        for (const auto& v : u["validations"])
-          if (v["method"] == method && v["start"] == st) {
-            ++counts[v["observed"].get<std::string>()];
-            expected = v["expected"].get<std::string>();
+        if (u.demo != d) continue;
+        for (const auto& v : u.validations)
+          if (v.method == method && v.start == st) {
+            ++counts[v.observed.name()];
+            expected = outcome_name(v.expected);
           }
       }
       std::string cell;

@@ -83,20 +83,26 @@ namespace {
 // The descriptor of one experiment in a run, saved beside the units so that merge can finish the job.
 nlohmann::json descriptor(const LoadedExperiment& x) {
   const Experiment& e = x.experiment;
-  nlohmann::json d{{"name", e.name}, {"behaviors", e.behaviors}, {"methods", method_names(e.methods)}, {"default_method", method_name(e.default_method)},
-                   {"repetitions", e.repetitions}, {"world", e.world}, {"validation_world", e.validation_world}};
-  d["demos"] = nlohmann::json::array();
-  for (const auto& dm : e.demonstrations) d["demos"].push_back(dm.name);
-  d["starts"] = nlohmann::json::array();
-  for (const auto& s : e.validation) d["starts"].push_back(s.name);
-  d["layout"] = world_layout(e.world);
+  ExperimentDescriptor d;
+  d.name = e.name;
+  d.behaviors = e.behaviors;
+  d.methods = e.methods;
+  d.default_method = e.default_method;
+  d.repetitions = e.repetitions;
+  d.world = e.world;
+  d.validation_world = e.validation_world;
+  for (const auto& dm : e.demonstrations) d.demos.push_back(dm.name);
+  for (const auto& s : e.validation) d.starts.push_back(s.name);
+  d.layout = world_layout(e.world);
   if (e.generalization.enabled) {
-    nlohmann::json dw = nlohmann::json::object();
-    for (const auto& [demo, w] : e.generalization.demonstrated_width_m) dw[demo] = w;
-    d["generalization"] = {{"method", method_name(e.default_method)}, {"widths_m", e.generalization.widths_m},
-                           {"band_m", e.generalization.band_m}, {"demonstrated_width_m", dw}};
+    GeneralizationSettings g;
+    g.method = e.default_method;
+    g.widths_m = e.generalization.widths_m;
+    g.band_m = e.generalization.band_m;
+    for (const auto& [demo, w] : e.generalization.demonstrated_width_m) g.demonstrated_width_m[demo] = w;
+    d.generalization = g;
   }
-  return d;
+  return to_json(d);
 }
 
 std::string unit_stem(const LoadedExperiment& x, const std::string& demo, int rep) {
@@ -492,6 +498,7 @@ std::vector<nlohmann::json> read_units(const std::string& dir) {
   for (const auto& p : paths) {
     try {
       out.push_back(nlohmann::json::parse(read_file(p)));
+      UnitRecord::from_json(out.back(), p.string());  // InputError naming the file when it is not a unit
     } catch (const nlohmann::json::exception& e) {
       throw InputError(p.string(), 0, std::string("not a FuseLab unit file: ") + e.what());
     }
@@ -501,11 +508,14 @@ std::vector<nlohmann::json> read_units(const std::string& dir) {
 
 nlohmann::json read_manifest(const std::string& dir) {
   const std::string p = dir + "/manifest.json";
+  nlohmann::json j;
   try {
-    return nlohmann::json::parse(read_file(p));
+    j = nlohmann::json::parse(read_file(p));
   } catch (const nlohmann::json::exception& e) {
     throw InputError(p, 0, std::string("not a FuseLab manifest: ") + e.what());
   }
+  RunManifest::from_json(j, p);  // InputError naming the file when it is not a manifest
+  return j;
 }
 
 void merge_sweeps(const std::vector<std::string>& inputs, const std::string& out, bool force) {

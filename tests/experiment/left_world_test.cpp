@@ -80,12 +80,18 @@ TEST(LeftWorld, AValidationThatLeavesTheWorldIsObservedLeftWorldAndFails) {
   UnitResult u;
   u.demo.demo = "out";
   u.validations.push_back(v);
-  const ExperimentSummary s = summarize("open", x.experiment.behaviors, method_names(x.experiment.methods), "knee", {"out"}, {"se"},
-                                        {unit_json("open", u)});
+  ExperimentDescriptor d;
+  d.name = "open";
+  d.behaviors = x.experiment.behaviors;
+  d.methods = x.experiment.methods;
+  d.default_method = Method::kKnee;
+  d.demos = {"out"};
+  d.starts = {"se"};
+  const ExperimentSummary s = summarize(d, {UnitRecord::from_json(unit_json("open", u), "unit")});
   EXPECT_EQ(validation_csv({&s}), "scenario,demo,rep,method,start,expected,observed,success\n"
                                   "open,out,1,knee,se,traversed,left_world,0\n");
-  EXPECT_EQ(s.success_count("knee").rows, 1);
-  EXPECT_EQ(s.success_count("knee").successes, 0);
+  EXPECT_EQ(s.success_count(Method::kKnee).rows, 1);
+  EXPECT_EQ(s.success_count(Method::kKnee).successes, 0);
 }
 
 TEST(LeftWorld, NoStartMayExpectLeavingTheWorld) {
