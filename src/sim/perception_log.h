@@ -3,8 +3,10 @@
 /// (sim/recompute.h): perception.csv, one row per tick, and perception.json, the scan geometry the
 /// rows need. Simulation::step()'s record phase appends each tick's Perception.
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
+#include "core/csv.h"
 #include "sensors/perception.h"
 
 namespace fuselab {
@@ -16,13 +18,13 @@ class PerceptionLog {
   void append(const Perception& p);
   /// perception.csv: t_s, r0..r{N-1} (m), i0..i{N-1}, s0..s{M-1} (m), fiducials ("id:range_m:bearing_rad;…",
   /// empty without any); numbers as format_double writes them. Empty before the first append().
-  const std::string& csv() const { return csv_; }
+  const std::string& csv() const;
   /// perception.json: the laser's bearings and max range, the sonar's mounts in R ([x, y, yaw]) and
   /// max range — {"laser": {"bearing_rad", "max_range_m"}, "sonar": {"mount_R", "max_range_m"}}.
   static nlohmann::json geometry(const Perception& p);
 
  private:
-  std::string csv_;
+  std::optional<CsvWriter> csv_;  // made at the first append, when the column counts are known
 };
 
 }  // namespace fuselab

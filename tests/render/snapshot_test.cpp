@@ -1,6 +1,8 @@
 #include "render/snapshot.h"
 
 #include <gtest/gtest.h>
+#include <string>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -120,9 +122,18 @@ TEST(Snapshot, TextIsDrawn) {
 }
 
 TEST(VideoWriter, WithoutFfmpegIsAnInputErrorNamingTheFlag) {
-  if (VideoWriter::ffmpeg_available()) GTEST_SKIP() << "ffmpeg is installed here";
+  // tools/setup installs ffmpeg: hide it by searching an empty PATH folder, then put PATH back
+  const char* old = std::getenv("PATH");
+  const std::string saved = old ? old : "";
+  const auto empty = std::filesystem::temp_directory_path() / ("fuselab_no_ffmpeg_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(empty);
+  ::setenv("PATH", empty.c_str(), 1);
+  EXPECT_FALSE(VideoWriter::ffmpeg_available());
   EXPECT_INPUT_ERROR(VideoWriter w(std::filesystem::temp_directory_path() / "x.mp4", 64, 48, 10), "--video", 0,
                      "ffmpeg is not installed");
+  ::setenv("PATH", saved.c_str(), 1);
+  std::filesystem::remove_all(empty);
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::temp_directory_path() / "x.mp4"));
 }
 
 }  // namespace
