@@ -17,7 +17,13 @@ function(fuselab_tests module)
     FUSELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FUSELAB_BINARY="$<TARGET_FILE:fuselab>")
   fuselab_warnings(test_${module})
-  gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DISPLAY=" LABELS ${module})
+  # End-to-end tests are the longest (the resume test kills and resumes seven paper runs): on a machine
+  # with no timings of an earlier run, ctest starts them first instead of leaving them for the end.
+  set(cost 0)
+  if(module STREQUAL "e2e")
+    set(cost 1000)
+  endif()
+  gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DISPLAY=" LABELS ${module} COST ${cost})
 endfunction()
 foreach(m core parallel world robot render sensors behaviors learning demo sim experiment)
   fuselab_tests(${m} fuselab_${m})
