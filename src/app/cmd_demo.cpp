@@ -10,7 +10,6 @@
 #include "core/files.h"
 #include "experiment/runner.h"
 #include "render/image.h"
-#include "render/video_writer.h"
 #include "sim/overhead_film.h"
 #include "sim/outcome_json.h"
 
@@ -40,9 +39,7 @@ int demo(const DemoOptions& o) {
     throw InputError("--demo", 0, "no demonstration '" + o.demo + "' in " + o.experiment + " (it has " + names + ")");
   }
   if (o.rep < 1 || o.rep > 1000000) throw InputError("--rep", 0, "must be >= 1");
-  if (!o.video.empty() && !VideoWriter::ffmpeg_available())
-    throw InputError("--video", 0, "ffmpeg is not installed: install it (apt-get install ffmpeg) or drop --video");
-  if (!(o.fps > 0.0 && o.fps <= 120.0)) throw InputError("--fps", 0, "must be in (0, 120]");
+  check_film_options(FilmOptions{0.0, "", o.video, o.fps});
   const std::string dir = o.out.empty() ? default_out("demo") : o.out;
   prepare_output_dir(dir, o.force);
   set_stage("demonstrating");

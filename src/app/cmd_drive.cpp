@@ -12,7 +12,6 @@
 #include "core/files.h"
 #include "demo/live_joystick.h"
 #include "demo/timeline_source.h"
-#include "render/video_writer.h"
 #include "sim/outcome_json.h"
 #include "sim/overhead_film.h"
 #include "sim/scene_builder.h"
@@ -67,9 +66,7 @@ int run_drive(const DriveOptions& o) {
     }
   }
   if (o.snapshot_every < 0 || !std::isfinite(o.snapshot_every)) throw InputError("--snapshot-every", 0, "must be >= 0 s");
-  if (!o.video.empty() && !VideoWriter::ffmpeg_available())
-    throw InputError("--video", 0, "ffmpeg is not installed: install it (apt-get install ffmpeg) or drop --video");
-  if (!(o.fps > 0.0 && o.fps <= 120.0)) throw InputError("--fps", 0, "must be in (0, 120]");
+  check_film_options(FilmOptions{0.0, "", o.video, o.fps});
   const std::string dir = o.out.empty() ? default_out("drive") : o.out;
   prepare_output_dir(dir, o.force);
 

@@ -60,16 +60,30 @@ namespace {
 std::string temp_suffix(int pid) { return ".tmp." + std::to_string(pid); }
 }  // namespace
 
-void remove_temp_files_of(const fs::path& dir, int pid) {
-  const std::string suffix = temp_suffix(pid);
+namespace {
+// Removes every file below `dir` whose name `stale` accepts.
+template <class Pred>
+void remove_files_below(const fs::path& dir, Pred stale_name) {
   std::error_code ec;
   std::vector<fs::path> stale;
-  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
-      stale.push_back(it->path());
-  }
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+    if (stale_name(it->path().filename().string())) stale.push_back(it->path());
   for (const auto& f : stale) fs::remove(f, ec);
+}
+}  // namespace
+
+void remove_temp_files_of(const fs::path& dir, int pid) {
+  const std::string suffix = temp_suffix(pid);
+  remove_files_below(dir, [&](const std::string& name) {
+    return name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  });
+}
+
+void remove_temp_files(const fs::path& dir) {
+  remove_files_below(dir, [](const std::string& name) {
+    const auto at = name.rfind(".tmp.");
+    return at != std::string::npos && at + 5 < name.size() && name.find_first_not_of("0123456789", at + 5) == std::string::npos;
+  });
 }
 
 void write_file_atomic(const fs::path& path, const std::string& content) {

@@ -26,6 +26,8 @@ void remove_registered_temp_files() noexcept;
 /// Removes, anywhere under `dir`, the temporaries write_file_atomic in process `pid` left behind (a
 /// process killed by a signal it could not catch has no chance to remove them itself).
 void remove_temp_files_of(const std::filesystem::path& dir, int pid);
+/// Removes every temporary file (NAME.tmp.PID, any PID) below `dir`: what killed processes left.
+void remove_temp_files(const std::filesystem::path& dir);
 
 /// The folder holding FuseLab's data (models/, worlds/, config/): $FUSELAB_DATA_DIR when set, else the
 /// installed prefix next to the running executable (PREFIX/share/fuselab), else the source tree.

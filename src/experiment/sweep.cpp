@@ -393,20 +393,6 @@ std::string first_difference(const nlohmann::json& was, const nlohmann::json& no
   return (where.empty() ? std::string("the run") : where) + ": was " + was.dump() + ", now " + now.dump();
 }
 
-// Removes every temporary file (NAME.tmp.PID) under `dir` that an interrupted run left.
-void remove_stale_temporaries(const std::string& dir) {
-  std::error_code ec;
-  std::vector<fs::path> stale;
-  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    const auto at = name.rfind(".tmp.");
-    if (at != std::string::npos && at + 5 < name.size() &&
-        name.find_first_not_of("0123456789", at + 5) == std::string::npos)
-      stale.push_back(it->path());
-  }
-  for (const auto& f : stale) fs::remove(f, ec);
-}
-
 // The run record to continue: a fresh one, or with `resume` the folder's own when its fingerprint matches.
 nlohmann::json open_record(const std::string& dir, const nlohmann::json& fingerprint, bool resume) {
   const std::string path = run_record_path(dir);
@@ -443,7 +429,7 @@ void run_sweep(const std::string& dir, const std::vector<LoadedExperiment>& xs, 
   int si = 0, sn = 1;
   parse_shard(o.shard, si, sn);
   RunRecord record(dir, open_record(dir, run_fingerprint(xs, o), o.resume));
-  if (o.resume) remove_stale_temporaries(dir);
+  if (o.resume) remove_temp_files(dir);  // what an interrupted run left
   fs::create_directories(dir + "/units");
   fs::create_directories(dir + "/recordings");
   if (o.snapshots) fs::create_directories(dir + "/snapshots");

@@ -28,10 +28,14 @@ Image even_sides(const Image& img) {
 
 }  // namespace
 
-OverheadFilm::OverheadFilm(const WorldDesc& world, FilmOptions options) : o_(std::move(options)), scene_(world) {
-  if (!o_.video.empty() && !VideoWriter::ffmpeg_available())
+void check_film_options(const FilmOptions& o) {
+  if (!o.video.empty() && !VideoWriter::ffmpeg_available())
     throw InputError("--video", 0, "ffmpeg is not installed: install it (apt-get install ffmpeg) or drop --video");
-  if (!o_.video.empty() && !(o_.fps > 0.0 && o_.fps <= 120.0)) throw InputError("--fps", 0, "must be in (0, 120]");
+  if (!(o.fps > 0.0 && o.fps <= 120.0)) throw InputError("--fps", 0, "must be in (0, 120]");
+}
+
+OverheadFilm::OverheadFilm(const WorldDesc& world, FilmOptions options) : o_(std::move(options)), scene_(world) {
+  check_film_options(o_);
   if (o_.snapshot_every_s > 0.0) std::filesystem::create_directories(o_.snapshot_dir);
 }
 

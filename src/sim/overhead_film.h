@@ -20,9 +20,14 @@ struct FilmOptions {
   double fps = 2.0;               ///< video frames per (simulated and played) second, > 0
 };
 
+/// The checks of OverheadFilm's constructor, for a command to make before it prepares its outputs:
+/// InputError("--video", …) when a video is asked for and ffmpeg is not installed, InputError("--fps", …)
+/// for a frame rate outside (0, 120].
+void check_film_options(const FilmOptions& options);
+
 class OverheadFilm {
  public:
-  /// Throws InputError("--video", …) when a video is asked for and ffmpeg is not installed.
+  /// Throws what check_film_options throws.
   OverheadFilm(const WorldDesc& world, FilmOptions options);
   /// Called before each step: shoots what is due at the run's current time.
   void tick(Simulation& sim);
