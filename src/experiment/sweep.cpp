@@ -158,7 +158,6 @@ class RunRecord {
     save();
   }
   void save() const { write_json(run_record_path(dir_), record_); }
-  bool none_finished() const { return record_["units"].empty(); }
 
  private:
   std::string dir_;
@@ -450,26 +449,16 @@ void run_sweep(const std::string& dir, const std::vector<LoadedExperiment>& xs, 
   // and would then pay for its own renderer (~0.1 s) to share validations of ~30 ms (one unit of
   // scenario 2: 0.55 s in one process, 0.60-0.66 s with two).
   const int jobs = std::min<int>(std::max(1, o.jobs), static_cast<int>(std::max<std::size_t>(1, units.size())));
-  try {
-    if (jobs <= 1) {
-      for (std::size_t i = 0; i < units.size(); ++i) {
-        const LoadedExperiment& x = xs[units[i].experiment];
-        set_stage(("running " + x.experiment.name).c_str());
-        write_unit(dir, x, run_unit(x, units[i].demo, units[i].rep, o.snapshots), o.snapshots);
-        record.finish(unit_stem(x, x.experiment.demonstrations[units[i].demo].name, units[i].rep));
-        if (o.progress) o.progress(i + 1, units.size(), "units");
-      }
-    } else {
-      run_with_workers(dir, xs, units, jobs, o, record);
+  if (jobs <= 1) {
+    for (std::size_t i = 0; i < units.size(); ++i) {
+      const LoadedExperiment& x = xs[units[i].experiment];
+      set_stage(("running " + x.experiment.name).c_str());
+      write_unit(dir, x, run_unit(x, units[i].demo, units[i].rep, o.snapshots), o.snapshots);
+      record.finish(unit_stem(x, x.experiment.demonstrations[units[i].demo].name, units[i].rep));
+      if (o.progress) o.progress(i + 1, units.size(), "units");
     }
-  } catch (...) {
-    // A run that failed (rather than being killed) before any unit was finished leaves no file: there
-    // is nothing to resume, and the folder is as the failure found it.
-    if (record.none_finished()) {
-      std::error_code ec;
-      fs::remove(run_record_path(dir), ec);
-    }
-    throw;
+  } else {
+    run_with_workers(dir, xs, units, jobs, o, record);
   }
   manifest["provenance"] = provenance(files, seed);
   write_json(dir + "/manifest.json", manifest);
