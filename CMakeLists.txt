@@ -14,6 +14,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 
+# The same bytes from GCC and Clang (docs/toolchain.md, "Floating point"): no contraction of a*b+c into
+# an FMA, whatever -march a user adds; no -ffast-math anywhere.
+add_compile_options(-ffp-contract=off)
+
 option(FUSELAB_WERROR "Treat warnings as errors (CI)" OFF)
 option(FUSELAB_BUILD_TESTS "Build the tests" ON)
 option(FUSELAB_BUILD_BENCH "Build the Google Benchmarks" ON)
