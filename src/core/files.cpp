@@ -86,6 +86,8 @@ void remove_temp_files(const fs::path& dir) {
   });
 }
 
+void copy_file_atomic(const fs::path& from, const fs::path& to) { write_file_atomic(to, read_file(from)); }
+
 void write_file_atomic(const fs::path& path, const std::string& content) {
   const fs::path tmp = path.string() + temp_suffix(::getpid());
   register_temp_file(tmp);
@@ -129,6 +131,9 @@ void prepare_output_dir(const fs::path& dir, bool force) {
     }
   } else {
     fs::create_directories(dir, ec);
+    // A full or read-only file system is the machine's state, not a wrong argument: a run failure.
+    if (ec == std::errc::read_only_file_system || ec == std::errc::no_space_on_device || ec == std::errc::io_error)
+      throw RunError("cannot create " + dir.string() + ": " + ec.message());
     if (ec) throw InputError("--out", 0, "cannot create " + dir.string() + ": " + ec.message());
   }
 }

@@ -10,6 +10,9 @@ namespace fuselab {
 /// Throws RunError on I/O failure (and removes the temporary).
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 
+/// Copies `from` to `to` whole, as write_file_atomic writes (a copy cut short by a full disk leaves nothing).
+void copy_file_atomic(const std::filesystem::path& from, const std::filesystem::path& to);
+
 /// Reads a whole file; throws InputError(path, 0, "cannot read file") when it cannot.
 std::string read_file(const std::filesystem::path& path);
 

@@ -392,6 +392,14 @@ std::string first_difference(const nlohmann::json& was, const nlohmann::json& no
   return (where.empty() ? std::string("the run") : where) + ": was " + was.dump() + ", now " + now.dump();
 }
 
+// True when some regular file below `dir` is not `except`.
+bool holds_files_besides(const std::string& dir, const std::string& except) {
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+    if (it->is_regular_file(ec) && it->path() != fs::path(except)) return true;
+  return false;
+}
+
 // The run record to continue: a fresh one, or with `resume` the folder's own when its fingerprint matches.
 nlohmann::json open_record(const std::string& dir, const nlohmann::json& fingerprint, bool resume) {
   const std::string path = run_record_path(dir);
@@ -420,6 +428,8 @@ void prepare_sweep_dir(const std::string& dir, bool force, bool resume) {
   std::error_code ec;
   if (!fs::exists(dir, ec) || (fs::is_directory(dir, ec) && fs::is_empty(dir, ec))) return prepare_output_dir(dir, false);
   if (!fs::is_directory(dir, ec)) throw InputError("--out", 0, dir + " exists and is not a folder");
+  if (!holds_files_besides(dir, run_record_path(dir)) && !fs::exists(run_record_path(dir), ec))
+    return prepare_output_dir(dir, true);  // only empty folders: what a run that failed before writing leaves
   if (!fs::exists(run_record_path(dir), ec))
     throw InputError("--out", 0, dir + " holds no FuseLab run to resume (no " + fs::path(run_record_path(dir)).filename().string() + ")");
 }
@@ -449,16 +459,27 @@ void run_sweep(const std::string& dir, const std::vector<LoadedExperiment>& xs, 
   // and would then pay for its own renderer (~0.1 s) to share validations of ~30 ms (one unit of
   // scenario 2: 0.55 s in one process, 0.60-0.66 s with two).
   const int jobs = std::min<int>(std::max(1, o.jobs), static_cast<int>(std::max<std::size_t>(1, units.size())));
-  if (jobs <= 1) {
-    for (std::size_t i = 0; i < units.size(); ++i) {
-      const LoadedExperiment& x = xs[units[i].experiment];
-      set_stage(("running " + x.experiment.name).c_str());
-      write_unit(dir, x, run_unit(x, units[i].demo, units[i].rep, o.snapshots), o.snapshots);
-      record.finish(unit_stem(x, x.experiment.demonstrations[units[i].demo].name, units[i].rep));
-      if (o.progress) o.progress(i + 1, units.size(), "units");
+  try {
+    if (jobs <= 1) {
+      for (std::size_t i = 0; i < units.size(); ++i) {
+        const LoadedExperiment& x = xs[units[i].experiment];
+        set_stage(("running " + x.experiment.name).c_str());
+        write_unit(dir, x, run_unit(x, units[i].demo, units[i].rep, o.snapshots), o.snapshots);
+        record.finish(unit_stem(x, x.experiment.demonstrations[units[i].demo].name, units[i].rep));
+        if (o.progress) o.progress(i + 1, units.size(), "units");
+      }
+    } else {
+      run_with_workers(dir, xs, units, jobs, o, record);
     }
-  } else {
-    run_with_workers(dir, xs, units, jobs, o, record);
+  } catch (...) {
+    // A run that failed (rather than being killed) before it wrote any file but its record leaves no
+    // file: the folder is as the failure found it, and --resume there is a fresh run. Once it has
+    // written anything (a unit, a worker's part), the record stays: --resume continues from there.
+    if (!holds_files_besides(dir, run_record_path(dir))) {
+      std::error_code ec;
+      fs::remove(run_record_path(dir), ec);
+    }
+    throw;
   }
   manifest["provenance"] = provenance(files, seed);
   write_json(dir + "/manifest.json", manifest);
@@ -510,12 +531,12 @@ void merge_sweeps(const std::vector<std::string>& inputs, const std::string& out
       if (!fs::is_directory(d + "/" + sub)) continue;
       fs::create_directories(out + "/" + sub);
       for (const auto& e : fs::directory_iterator(d + "/" + sub))
-        fs::copy_file(e.path(), out + "/" + sub + "/" + e.path().filename().string(), fs::copy_options::overwrite_existing);
+        copy_file_atomic(e.path(), out + "/" + sub + "/" + e.path().filename().string());
     }
   fs::create_directories(out + "/units");
   for (const auto& d : inputs)
     for (const auto& e : fs::directory_iterator(d + "/units"))
-      fs::copy_file(e.path(), out + "/units/" + e.path().filename().string(), fs::copy_options::overwrite_existing);
+      copy_file_atomic(e.path(), out + "/units/" + e.path().filename().string());
   nlohmann::json manifest = manifests[0];
   manifest["shard"] = "merged";
   write_json(out + "/manifest.json", manifest);

@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 #include "core/error.h"
@@ -40,9 +42,14 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int heigh
     throw InputError("--video", 0, "video frames need even sides, got " + std::to_string(width) + "x" + std::to_string(height));
   if (!(fps > 0.0)) throw InputError("--video", 0, "frame rate must be positive");
   tmp_ = path.string() + ".tmp." + std::to_string(::getpid()) + ".mp4";
+  // ffmpeg's own messages go to a log in the temporary folder (not beside the video, whose disk may be
+  // the one that is full); its first line becomes part of FuseLab's one line when it fails.
+  log_ = std::filesystem::temp_directory_path() /
+         ("fuselab-ffmpeg-" + std::to_string(::getpid()) + "-" + std::to_string(reinterpret_cast<std::uintptr_t>(this)) + ".log");
   const std::string cmd = "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " + std::to_string(width) + "x" +
                           std::to_string(height) + " -r " + std::to_string(fps) +
-                          " -i - -an -c:v libx264 -pix_fmt yuv420p " + shell_quote(tmp_.string());
+                          " -i - -an -c:v libx264 -pix_fmt yuv420p " + shell_quote(tmp_.string()) + " 2>" +
+                          shell_quote(log_.string());
   pipe_ = ::popen(cmd.c_str(), "w");
   if (!pipe_) throw RunError("cannot start ffmpeg");
 }
@@ -69,9 +76,15 @@ void VideoWriter::close() {
   const int status = ::pclose(pipe_);
   pipe_ = nullptr;
   std::error_code ec;
+  std::string first;  // ffmpeg's first message: the cause (later ones tell what it could then not do)
+  {
+    std::ifstream log(log_);
+    for (std::string line; first.empty() && std::getline(log, line);) first = line;
+  }
+  std::filesystem::remove(log_, ec);
   if (status != 0) {
     std::filesystem::remove(tmp_, ec);
-    throw RunError("ffmpeg failed writing " + path_.string());
+    throw RunError("ffmpeg failed writing " + path_.string() + (first.empty() ? "" : ": " + first));
   }
   std::filesystem::rename(tmp_, path_, ec);
   if (ec) throw RunError("cannot move the video into place: " + path_.string());

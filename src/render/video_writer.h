@@ -29,7 +29,7 @@ class VideoWriter {
   static bool ffmpeg_available();
 
  private:
-  std::filesystem::path path_, tmp_;
+  std::filesystem::path path_, tmp_, log_;  // the video, its temporary name, ffmpeg's messages
   int width_, height_;
   int frames_ = 0;
   std::FILE* pipe_ = nullptr;
