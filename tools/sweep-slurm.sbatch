@@ -10,15 +10,19 @@
 # It submits `sbatch --array=0-(N-1)` of this file (each task runs
 #   fuselab run EXPERIMENT.yaml --shard $((SLURM_ARRAY_TASK_ID+1))/N --out OUT.shards/shard-I --resume ...;
 # --resume: a task that was preempted or requeued continues where it stopped, a finished one is a no-op)
-# and then `sbatch --dependency=afterok:ARRAY_ID` of a job running
+# and then `sbatch --dependency=afterok:ARRAY_ID --kill-on-invalid-dep=yes` of a job running
 #   fuselab merge OUT.shards/shard-1 ... OUT.shards/shard-N --out OUT
+# (a task that fails for good makes the dependency invalid: the merge is then cancelled instead of
+# pending forever; a requeued task keeps it waiting, and the merge runs once the task has succeeded).
 # `paper` instead of an experiment shards `fuselab paper`. Every task uses --jobs $SLURM_CPUS_PER_TASK.
 # Environment: FUSELAB (the binary, default build/release/fuselab of this checkout; build it once with tools/setup on
 # a node that has the Debian packages), SBATCH_EXTRA (extra sbatch options, e.g. "--partition=short").
+# Tested on a one-node Slurm 22.05 cluster, requeue included: tests/tools/slurm_test.sh (ctest -L slurm;
+# docs/reliability.md, Sweeps). A requeued task waits ~2 min before Slurm starts it again.
 set -euo pipefail
 
 if [ $# -lt 3 ]; then
-  sed -n '6,18p' "$0" | sed 's/^# \{0,1\}//' >&2
+  sed -n '6,21p' "$0" | sed 's/^# \{0,1\}//' >&2
   exit 2
 fi
 experiment="$1"; shards="$2"; out="$3"; shift 3
@@ -46,6 +50,6 @@ array_id="${array_id%%;*}"  # --parsable prints "id" or "id;cluster"
 dirs=""
 for i in $(seq 1 "$shards"); do dirs="$dirs $(printf '%q' "$out.shards/shard-$i")"; done
 # shellcheck disable=SC2086
-merge_id=$(sbatch --parsable ${SBATCH_EXTRA:-} --job-name=fuselab-merge --dependency="afterok:$array_id" \
+merge_id=$(sbatch --parsable ${SBATCH_EXTRA:-} --job-name=fuselab-merge --dependency="afterok:$array_id" --kill-on-invalid-dep=yes \
   --output="fuselab-merge-%j.log" --wrap="$(printf '%q' "$fuselab") merge$dirs --out $(printf '%q' "$out") --force")
 echo "sweep-slurm: array job $array_id ($shards shards of ${cmd[*]}), merge job ${merge_id%%;*} into $out"
