@@ -37,3 +37,26 @@ endif()
 if(TARGET test_e2e)
   add_dependencies(test_e2e fuselab)
 endif()
+
+# The sweep scripts on real schedulers (docs/reliability.md, Sweeps): tests/tools/*.sh, label `sweep`
+# beside `slurm` / `parallel`. They install Debian packages when missing and the Slurm one runs its own
+# cluster as root, so tools/test and tools/asan leave them out (-LE sweep) and .ci/run runs them as a
+# step of their own: `ctest --test-dir build/release -L sweep`. The cluster is a fixture: started by
+# sweep_slurm_start, stopped by its recorded PIDs in sweep_slurm_stop, which ctest runs after a failure too.
+set(sweep_env "FUSELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "FUSELAB_BINARY=$<TARGET_FILE:fuselab>" "DISPLAY=")
+set(slurm_dir "${CMAKE_CURRENT_BINARY_DIR}/slurm_cluster")
+add_test(NAME sweep_packages COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tools/sweep_packages.sh")
+set_tests_properties(sweep_packages PROPERTIES FIXTURES_SETUP sweep_packages TIMEOUT 900)
+add_test(NAME sweep_slurm_start COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_test.sh" start "${slurm_dir}")
+add_test(NAME sweep_slurm COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_test.sh" sweep "${slurm_dir}")
+add_test(NAME sweep_slurm_stop COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_test.sh" stop "${slurm_dir}")
+set_tests_properties(sweep_slurm_start PROPERTIES FIXTURES_SETUP slurm_cluster FIXTURES_REQUIRED sweep_packages TIMEOUT 600)
+set_tests_properties(sweep_slurm PROPERTIES FIXTURES_REQUIRED slurm_cluster TIMEOUT 1200)
+set_tests_properties(sweep_slurm_stop PROPERTIES FIXTURES_CLEANUP slurm_cluster TIMEOUT 60)
+set_tests_properties(sweep_slurm_start sweep_slurm sweep_slurm_stop PROPERTIES
+  LABELS "slurm;sweep" ENVIRONMENT "${sweep_env}" SKIP_RETURN_CODE 77)
+add_test(NAME sweep_parallel COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tools/sweep_parallel_test.sh"
+  "${CMAKE_CURRENT_BINARY_DIR}/sweep_parallel")
+set_tests_properties(sweep_parallel PROPERTIES FIXTURES_REQUIRED sweep_packages TIMEOUT 1200)
+set_tests_properties(sweep_parallel PROPERTIES LABELS "parallel;sweep" ENVIRONMENT "${sweep_env}")
+set_tests_properties(sweep_packages PROPERTIES LABELS "sweep" ENVIRONMENT "${sweep_env}")
