@@ -24,6 +24,9 @@ find_package(PkgConfig REQUIRED)
 # Bullet: float build, through pkg-config (docs/toolchain.md, traps 1 and 2). Never define BT_USE_DOUBLE_PRECISION.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# PLplot's C++ binding (libplplot-dev) for the report's figures; its pngcairo device is
+# plplot-driver-cairo, loaded by PLplot at run time (docs/toolchain.md).
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED CONFIG)
 find_package(assimp REQUIRED CONFIG)
@@ -113,7 +116,9 @@ fuselab_module(learning fuselab_core)
 fuselab_module(demo fuselab_core)
 fuselab_module(sim fuselab_demo fuselab_learning fuselab_behaviors fuselab_sensors fuselab_robot)
 fuselab_module(parallel fuselab_core)
-fuselab_module(experiment fuselab_sim fuselab_parallel Threads::Threads)
+# The report's figures as PNGs (PLplot, pngcairo): plain typed data in, no experiment types.
+fuselab_module(plot fuselab_core PkgConfig::PLPLOT)
+fuselab_module(experiment fuselab_sim fuselab_parallel fuselab_plot Threads::Threads)
 # The measurements of `fuselab bench` and the rigs bench/*.cpp share (docs/performance.md). Its target is
 # fuselab_bench_module: fuselab_bench is the Google Benchmark program (bench/CMakeLists.txt).
 fuselab_module(bench TARGET fuselab_bench_module fuselab_sim fuselab_parallel)

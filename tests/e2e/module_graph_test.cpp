@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 const fs::path kSource = FUSELAB_SOURCE_DIR;
 
 // docs/architecture.md, "Modules and their dependency direction": the modules each may include
-// (directly or not). learning depends on core only.
+// (directly or not). learning and plot depend on core only.
 const std::map<std::string, std::set<std::string>>& may_include() {
   static const std::map<std::string, std::set<std::string>> m = [] {
     std::map<std::string, std::set<std::string>> g;
@@ -30,8 +30,9 @@ const std::map<std::string, std::set<std::string>>& may_include() {
     g["learning"] = {"core"};
     g["sim"] = {"demo", "learning", "behaviors", "sensors", "robot", "render", "world", "core"};
     g["parallel"] = {"core"};
+    g["plot"] = {"core"};
     g["experiment"] = g["sim"];
-    g["experiment"].insert({"sim", "parallel"});
+    g["experiment"].insert({"sim", "parallel", "plot"});
     g["bench"] = g["experiment"];
     g["bench"].insert("experiment");
     g["app"] = g["bench"];
