@@ -53,8 +53,13 @@ nlohmann::json generalization_json(const GeneralizationResult& g) {
 }
 
 nlohmann::json validation_json(const ValidationResult& v) {
-  return {{"method", method_name(v.method)}, {"start", v.start}, {"expected", outcome_name(v.expected)},
-          {"observed", v.observed.name()},   {"success", v.success}, {"weights", v.weights}, {"outcome", to_json(v.outcome, OutcomeEnd::kWithout)}};
+  nlohmann::json j = {{"method", method_name(v.method)}, {"start", v.start}, {"expected", outcome_name(v.expected)},
+                      {"observed", v.observed.name()},   {"success", v.success}, {"weights", v.weights}, {"outcome", to_json(v.outcome, OutcomeEnd::kWithout)}};
+  if (v.path_m) {
+    j["path_m"] = nlohmann::json::array();
+    for (const Vec2& p : *v.path_m) j["path_m"].push_back({p.x, p.y});
+  }
+  return j;
 }
 
 namespace {
@@ -181,6 +186,10 @@ UnitRecord UnitRecord::from_json(const nlohmann::json& j, const std::string& fil
       x.expected = expectation_of(v.at("expected"));
       x.observed = outcome_of(v.at("observed"));
       x.success = v.at("success").get<bool>();
+      if (v.contains("path_m")) {
+        x.path_m.emplace();
+        for (const auto& p : v.at("path_m")) x.path_m->push_back(Vec2{p.at(0).get<double>(), p.at(1).get<double>()});
+      }
       u.validations.push_back(std::move(x));
     }
     if (j.contains("generalization"))

@@ -81,6 +81,7 @@ struct UnitRecord {
     std::optional<ValidationOutcome> expected;
     ValidationOutcome observed;
     bool success = false;
+    std::optional<std::vector<Vec2>> path_m;  ///< the default method's runs: the path (ValidationResult::path_m)
   };
   struct Generalization {
     double width_m = 0;

@@ -270,6 +270,11 @@ ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart
   if (sim.end_reason() == EndReason::kTippedOver)
     throw RunError(e.name + " validation from '" + start.name + "': " + sim.end_message());
   v.outcome = sim.outcome();
+  const auto& tr = sim.trajectory();
+  const auto round = [](double a) { return std::round(100.0 * a) / 100.0; };  // to the centimetre
+  v.path_m.emplace();
+  for (std::size_t i = 0; i < tr.size(); ++i)
+    if (i % kValidationPathEvery == 0 || i + 1 == tr.size()) v.path_m->push_back(Vec2{round(tr[i].X_WR.x), round(tr[i].X_WR.y)});
   if (snapshot) {
     SimulationScene scene(x.validation_world);
     v.snapshot = overhead_snapshot_of(sim, scene, thread_renderer(), e.name + " validation from " + start.name, 40.0);
@@ -300,6 +305,11 @@ ValidationResult run_unit_validation(const LoadedExperiment& x, const std::strin
   v.demo = demo;
   v.rep = rep;
   v.method = e.methods[m];
+  if (v.method == e.default_method) {
+    if (!v.path_m) v.path_m.emplace();
+  } else {
+    v.path_m.reset();
+  }
   v.expected = vs.expected(v.demo);
   v.success = v.expected && *v.expected == v.observed;
   return v;

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/vec2.h"
 #include "experiment/experiment.h"
 #include "experiment/validation_outcome.h"
 #include "learning/learn_result.h"
@@ -80,7 +81,12 @@ struct ValidationResult {
   std::vector<double> weights;
   Outcome outcome;
   Image snapshot;
+  /// The robot's path in W, every kValidationPathEvery ticks and the last sample, each coordinate
+  /// rounded to the centimetre (round(100·x)/100: shortest form "1.23"); kept (and written to the unit) for the default method's
+  /// runs only, for the report's trajectory figures (empty for a run without an estimate).
+  std::optional<std::vector<Vec2>> path_m;
 };
+inline constexpr int kValidationPathEvery = 5;  ///< control ticks (0.5 s at 10 Hz)
 
 /// One generalisation run (experiment.h Generalization): the default method's weights in a generated
 /// corridor of width_m.

@@ -109,6 +109,27 @@ TEST(ReportTypes, AUnitGivesItsFields) {
   EXPECT_EQ(u.reproduction->starts, 3);
 }
 
+// A validation's path (the default method's runs) goes into the unit file and back as it was.
+TEST(ReportTypes, AValidationsPathRoundTrips) {
+  ValidationResult v;
+  v.method = Method::kKnee;
+  v.start = "n";
+  v.observed = OutcomeKind::kTraversed;
+  v.path_m = std::vector<Vec2>{{0.6, 0.0}, {1.23, -0.05}, {5.31, 0.02}};
+  nlohmann::json u = unit_json_text();
+  u["validations"] = nlohmann::json::array({validation_json(v)});
+  EXPECT_EQ(u["validations"][0]["path_m"], nlohmann::json::parse("[[0.6, 0.0], [1.23, -0.05], [5.31, 0.02]]"));
+  const UnitRecord r = UnitRecord::from_json(u, "units/u.json");
+  ASSERT_TRUE(r.validations[0].path_m.has_value());
+  ASSERT_EQ(r.validations[0].path_m->size(), 3u);
+  EXPECT_EQ((*r.validations[0].path_m)[1].x, 1.23);
+  EXPECT_EQ((*r.validations[0].path_m)[1].y, -0.05);
+  // a run of another method keeps none, and writes none
+  v.path_m.reset();
+  EXPECT_FALSE(validation_json(v).contains("path_m"));
+  EXPECT_FALSE(UnitRecord::from_json(unit_json_text(), "units/u.json").validations[0].path_m.has_value());
+}
+
 TEST(ReportTypes, AUnitWithoutGeneralizationOrReproductionHasNone) {
   nlohmann::json j = unit_json_text();
   j.erase("generalization");

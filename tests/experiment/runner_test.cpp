@@ -133,5 +133,24 @@ TEST(Scenario3ViaJudge, TheGoalThroughNoRegionIsReachedGoal) {
   EXPECT_EQ(run_validation(scenario3(), s, {1.0, 1.0, 100.0}, 3, false).observed.name(), "via_detour");
 }
 
+// The path a validation keeps for the report's figures: from the start pose, a sample every
+// kValidationPathEvery ticks and the last one, to the centimetre, ending at the outcome's final pose.
+TEST(ValidationPath, StartsAtTheStartEndsAtTheFinalPoseAndIsRoundedToTheCentimetre) {
+  const ValidationStart s = start_named("fork");
+  const ValidationResult v = run_validation(scenario3(), s, {1.0, 1.0, 100.0}, 3, false);
+  ASSERT_TRUE(v.path_m.has_value());
+  const std::vector<Vec2>& p = *v.path_m;
+  const std::size_t ticks = static_cast<std::size_t>(std::lround(v.outcome.duration_s / 0.1)) + 1;  // samples, 10 Hz
+  EXPECT_EQ(p.size(), (ticks - 1) / kValidationPathEvery + 1 + ((ticks - 1) % kValidationPathEvery != 0));
+  EXPECT_NEAR(p.front().x, s.start.x, 0.005 + 1e-3);  // the first sample is the start, where the robot settles
+  EXPECT_NEAR(p.front().y, s.start.y, 0.005 + 1e-3);
+  EXPECT_NEAR(p.back().x, v.outcome.final_pose.x, 0.005 + 1e-12);
+  EXPECT_NEAR(p.back().y, v.outcome.final_pose.y, 0.005 + 1e-12);
+  for (const Vec2& q : p) {
+    EXPECT_EQ(q.x, std::round(100.0 * q.x) / 100.0);
+    EXPECT_EQ(q.y, std::round(100.0 * q.y) / 100.0);
+  }
+}
+
 }  // namespace
 }  // namespace fuselab
