@@ -82,14 +82,18 @@ Threshold closed_loop_threshold(const LoadedExperiment& x, const ValidationStart
   return t;
 }
 
-PassageCalibration calibrate_passage(const LoadedExperiment& base, const Passage& p, const CalibrationOptions& o,
-                                     std::size_t index) {
-  LoadedExperiment x = passage_experiment(base, p);
+std::uint64_t passage_seed(const CalibrationOptions& o, std::size_t index) {
   Hasher h;
   h.add_u64(o.seed);
   h.add_u64(0x63616c6962726174ull);  // "calibrat": the calibration's own seeds
   h.add_u64(index);
-  x.experiment.seed = h.value();
+  return h.value();
+}
+
+PassageCalibration calibrate_passage(const LoadedExperiment& base, const Passage& p, const CalibrationOptions& o,
+                                     std::size_t index) {
+  LoadedExperiment x = passage_experiment(base, p);
+  x.experiment.seed = passage_seed(o, index);
   PassageCalibration c;
   c.passage = p;
   const Pose2& s = x.experiment.validation.front().start;
@@ -157,6 +161,23 @@ nlohmann::json calibration_json(const Calibration& c) {
                              {"ratios", p.ratios},
                              {"max_ratio", p.max_ratio}});
   return j;
+}
+
+const std::vector<MeasuredThreshold>& calibrated_thresholds() {
+  using K = Passage::Kind;
+  // `fuselab calibrate --json`'s threshold lo and hi, in shortest round-trip form
+  static const std::vector<MeasuredThreshold> t = {
+      {{K::kCorridor, 0.85}, 7.3764956344133, 7.416549276267186},
+      {{K::kCorridor, 0.95}, 5.68648630157207, 5.717363359868914},
+      {{K::kCorridor, 1.05}, 4.261958495921639, 4.285100509101364},
+      {{K::kCorridor, 1.45}, 1.754555367719177, 1.7640824298628295},
+      {{K::kCorridor, 1.65}, 1.12524636658296, 1.131356343081046},
+      {{K::kCorridor, 2.25}, 0.3643823039433391, 0.3663608638210067},
+      {{K::kGap, 0.95}, 157.83017891443814, 158.6871811785595},
+      {{K::kGap, 1.15}, 112.9838365894293, 113.59732764945497},
+      {{K::kGap, 1.35}, 84.37788930359555, 84.83605289862109},
+  };
+  return t;
 }
 
 }  // namespace fuselab

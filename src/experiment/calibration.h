@@ -63,11 +63,26 @@ struct Calibration {
 /// its axis; gap: 1.2 m before its mouth), methods [knee] with margin 1.
 LoadedExperiment passage_experiment(const LoadedExperiment& base, const Passage& p);
 
+/// The seed of the passage experiment of passage `index` of `o`: its demonstrations take repetitions
+/// 0 … seeds − 1 of it, the threshold's drives this seed + 1.
+std::uint64_t passage_seed(const CalibrationOptions& o, std::size_t index);
+
 /// Calibrates one passage (its demonstrations, knees, threshold, ratios).
 PassageCalibration calibrate_passage(const LoadedExperiment& base, const Passage& p, const CalibrationOptions& o,
                                      std::size_t index);
 /// Every passage of `o`; `corridor_base` and `gap_base` are the loaded scenario 1 and 2.
 Calibration calibrate(const LoadedExperiment& corridor_base, const LoadedExperiment& gap_base, const CalibrationOptions& o);
+
+/// The closed-loop thresholds the shipped knee_margin comes from: `fuselab calibrate`'s brackets
+/// (docs/learning.md "The margin", 1 % bisections from each passage's stated start), corridors (wander
+/// weight, scenario 1's fields) and gaps (attract weight, scenario 2's), in calibrate's order (its
+/// default passages: the index of each is its seed's, passage_seed). tests/experiment/calibration_test.cpp
+/// drives every bracket's two ends again.
+struct MeasuredThreshold {
+  Passage passage;
+  double lo = 0, hi = 0;  ///< the largest weight that failed, the smallest that got through
+};
+const std::vector<MeasuredThreshold>& calibrated_thresholds();
 
 /// The calibration as text (a table, one line per passage and seed) and as JSON.
 std::string calibration_text(const Calibration& c);

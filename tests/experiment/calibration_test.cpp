@@ -50,6 +50,26 @@ TEST(Calibration, TheShippedMarginHoldsFromBothSides) {
   }
 }
 
+// The thresholds the report draws (calibrated_thresholds) are what `fuselab calibrate` measures: with
+// the drives' seed of each passage, the bracket's lower end fails and its upper end gets through.
+TEST(Calibration, TheReportsThresholdsAreBracketsOfTheCalibrationsDrives) {
+  const LoadedExperiment s1 = load_experiment_inputs(kSource + "/config/scenario1.yaml");
+  const LoadedExperiment s2 = load_experiment_inputs(kSource + "/config/scenario2.yaml");
+  const CalibrationOptions o;  // calibrate's seed
+  const auto& table = calibrated_thresholds();
+  ASSERT_EQ(table.size(), 9u);
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const MeasuredThreshold& t = table[i];
+    const bool corridor = t.passage.kind == Passage::Kind::kCorridor;
+    const LoadedExperiment x = passage_experiment(corridor ? s1 : s2, t.passage);
+    const ValidationStart& start = x.experiment.validation.front();
+    const std::string through = corridor ? "traversed" : "reached_goal";
+    const std::uint64_t seed = passage_seed(o, i) + 1;
+    EXPECT_NE(run_validation(x, start, {1.0, t.lo}, seed, false).observed.name(), through) << t.passage.name() << " at " << t.lo;
+    EXPECT_EQ(run_validation(x, start, {1.0, t.hi}, seed, false).observed.name(), through) << t.passage.name() << " at " << t.hi;
+  }
+}
+
 TEST(Calibration, APassageExperimentHasOnePassageOneRouteOneStart) {
   const LoadedExperiment s1 = load_experiment_inputs(kSource + "/config/scenario1.yaml");
   const LoadedExperiment x = passage_experiment(s1, {Passage::Kind::kCorridor, 0.95});
