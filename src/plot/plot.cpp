@@ -217,8 +217,8 @@ PanelFrame draw_grid(plstream& pls, Palette& pal, const Page& page, Box b, const
     if (row.size() != nc) throw std::invalid_argument("plot: grid '" + g.title + "' has a ragged row");
   std::size_t longest = 0;
   for (const auto& r : g.rows) longest = std::max(longest, r.size());
-  const double label_chars = 0.7 * static_cast<double>(longest) + 1.0;
-  b.x0 += (label_chars + 2.5) * page.ch_x();
+  const double label_chars = 0.8 * static_cast<double>(longest) + 1.5;
+  b.x0 += (label_chars + 2.0) * page.ch_x();
   b.x1 -= 1.5 * page.ch_x();
   b.y0 += 4.0 * page.ch_y();
   b.y1 -= 2.5 * page.ch_y();
@@ -233,7 +233,15 @@ PanelFrame draw_grid(plstream& pls, Palette& pal, const Page& page, Box b, const
       pls.col0(1);
       PLFLT xl[5] = {x0, x0 + 1, x0 + 1, x0, x0}, yl[5] = {y0, y0, y0 + 1, y0 + 1, y0};
       pls.line(5, xl, yl);
-      pls.ptex(x0 + 0.5, y0 + 0.5, 1, 0, 0.5, g.cells[r][k].text.c_str());
+      const Cell& cell = g.cells[r][k];
+      if (cell.note.empty()) {
+        pls.ptex(x0 + 0.5, y0 + 0.5, 1, 0, 0.5, cell.text.c_str());
+      } else {  // the text above the middle, the note below it, smaller
+        pls.ptex(x0 + 0.5, y0 + 0.62, 1, 0, 0.5, cell.text.c_str());
+        pls.schr(0, 0.75);
+        pls.ptex(x0 + 0.5, y0 + 0.3, 1, 0, 0.5, cell.note.c_str());
+        pls.schr(0, 1.0);
+      }
     }
   pls.col0(1);
   for (std::size_t k = 0; k < nc; ++k)

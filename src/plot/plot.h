@@ -59,6 +59,7 @@ struct Chart {
 struct Cell {
   std::string text;
   Rgb fill{255, 255, 255};
+  std::string note;  ///< a second, smaller line below the text ("" for none)
 };
 
 /// A grid of coloured cells with a text in each: cells[row][column], row 0 at the top.

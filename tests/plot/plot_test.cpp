@@ -75,7 +75,7 @@ Figure test_figure() {
   grid.y_label = "trained on";
   grid.columns = {"a", "b"};
   grid.rows = {"one", "two"};
-  grid.cells = {{{"1/1", kGreen}, {"0/1", kRed}}, {{"2/2", kBlue}, {"", kGrey}}};
+  grid.cells = {{{"1/1", kGreen, ""}, {"0/1", kRed, ""}}, {{"2/2", kBlue, ""}, {"", kGrey, ""}}};
   Figure f;
   f.width_px = 1200;
   f.height_px = 900;
