@@ -12,6 +12,7 @@
 #include "core/kill_point.h"
 #include "core/files.h"
 #include "core/format.h"
+#include "experiment/figures.h"
 #include "experiment/report.h"
 #include "experiment/runner.h"
 
@@ -310,6 +311,13 @@ void finish_outputs(const std::string& dir, const std::vector<RunManifest>& mani
            "the demonstrated one and refuse the narrower ones: " + generalization_count(s).text() +
            " of the judged runs as expected (the matrix is in `" + std::string(paper ? "table1.md" : "results.md") +
            "`, every run in `generalization.csv`).\n";
+  // the figures, beside report.md (experiment/figures.h), each with what to look at
+  const std::vector<ReportFigure> figures = report_figures(sums, paper ? kPaper : std::map<std::string, std::vector<double>>{});
+  write_report_figures(dir, figures);
+  if (!figures.empty()) {
+    r += "\n## Figures\n\n";
+    for (const auto& f : figures) r += "![" + f.title + "](" + f.file + ")\n\n" + f.look_at + "\n\n";
+  }
   r += "\n## Closed-loop reproduction\n\nEach demonstration's default-method controller started every " +
        fmt(kReproductionEvery_s, 0) + " s of the recording from the teacher's pose and speed, for " + fmt(kReproductionHorizon_s, 0) +
        " s: a start succeeds when it gets at least " + fmt(100 * kReproductionShare, 0) +

@@ -12,6 +12,10 @@
 #include <vector>
 
 #include "../app/fuselab_process.h"
+#include "experiment/figures.h"
+#include "experiment/sweep.h"
+#include "plot/plot.h"
+#include "render/image.h"
 
 namespace fuselab {
 namespace {
@@ -109,6 +113,58 @@ TEST_F(Paper, TheReportNamesTheWorldsWithoutTheCheckoutsPath) {
     EXPECT_NE(report.find("; world `worlds/" + std::string(w) + ".sdf`.\n"), std::string::npos) << w << "\n" << report;
 }
 
+// report.md's figures: every one the run writes is a PNG of the stated size beside report.md, embedded
+// in it with a line saying what to look at, and every PNG beside it is embedded: the weights, the
+// thresholds, and per experiment its validation matrices and the default method's paths.
+TEST_F(Paper, EveryFigureIsAPngOfTheStatedSizeEmbeddedInTheReport) {
+  const std::string report = slurp(out() / "report.md");
+  std::vector<std::string> expected = {"weights.png", "thresholds.png"};
+  for (const char* e : {"scenario1", "scenario2", "scenario3"}) {
+    expected.push_back(std::string("validation_") + e + ".png");
+    expected.push_back(std::string("paths_") + e + ".png");
+  }
+  for (const auto& f : expected) {
+    ASSERT_TRUE(fs::exists(out() / f)) << f;
+    const Image img = read_png(out() / f);
+    EXPECT_EQ(img.width, kFigureWidth_px) << f;
+    EXPECT_EQ(img.height, kFigureHeight_px) << f;
+    const std::size_t at = report.find("](" + f + ")\n\n");
+    ASSERT_NE(at, std::string::npos) << f << " is not embedded in report.md";
+    const std::size_t line = at + 2 + f.size() + 3, end = report.find('\n', line);
+    EXPECT_GT(end - line, 40u) << f << ": no line saying what to look at";
+  }
+  std::size_t pngs = 0;
+  for (const auto& e : fs::directory_iterator(out()))
+    if (e.path().extension() == ".png") {
+      ++pngs;
+      EXPECT_NE(report.find("](" + e.path().filename().string() + ")"), std::string::npos) << e.path().filename();
+    }
+  EXPECT_EQ(pngs, expected.size());
+}
+
+// The figures' labels are legible at the width report.md shows them: PLplot's own character height
+// (plgchr, in pixels by the page's plgspa) in every figure the report draws from this run's units is
+// at least 14 pixels, and each renders at the stated size.
+TEST_F(Paper, TheFiguresLabelsAreAtLeastFourteenPixelsHigh) {
+  const RunManifest man = RunManifest::from_json(read_manifest(out().string()), "manifest.json");
+  std::vector<UnitRecord> units;
+  for (const auto& u : read_units(out().string())) units.push_back(UnitRecord::from_json(u, "unit"));
+  std::vector<ExperimentSummary> sums;
+  for (const auto& d : man.experiments) {
+    std::vector<UnitRecord> mine;
+    for (const auto& u : units)
+      if (u.experiment == d.name) mine.push_back(u);
+    sums.push_back(summarize(d, mine));
+  }
+  const std::vector<ReportFigure> figures = report_figures(sums, {});
+  ASSERT_EQ(figures.size(), 8u);
+  for (const auto& f : figures) {
+    const plot::Rendered r = plot::render(f.figure);
+    EXPECT_GE(r.char_height_px, 14.0) << f.file;
+    EXPECT_EQ(r.frames.size(), f.figure.panels.size()) << f.file;
+  }
+}
+
 TEST_F(Paper, TheReportNamesThePaperWithItsAuthors) {
   const std::string report = slurp(out() / "report.md");
   EXPECT_NE(report.find("The paper reproduced here: Adam Olenderski, Monica Nicolescu, Sushil Louis, \"Robot learning by "
@@ -177,6 +233,14 @@ TEST_F(Paper, OneJobGivesTheSameTable1BytesAsTwo) {
   ASSERT_EQ(r.exit_code, 0) << describe(r);
   EXPECT_EQ(slurp(tmp_->path() / "J1" / "table1.json"), slurp(out() / "table1.json"));
   EXPECT_EQ(slurp(tmp_->path() / "J1" / "validation.csv"), slurp(out() / "validation.csv"));
+  // the figures too: the same run, the same PNG bytes (PLplot and cairo write no time into them)
+  int figures = 0;
+  for (const auto& e : fs::directory_iterator(out()))
+    if (e.path().extension() == ".png") {
+      EXPECT_EQ(slurp(tmp_->path() / "J1" / e.path().filename()), slurp(e.path())) << e.path().filename();
+      ++figures;
+    }
+  EXPECT_EQ(figures, 8);
 }
 
 TEST_F(Paper, FiveWorkersWriteTheSameFilesAsOneProcess) {
