@@ -368,6 +368,7 @@ std::vector<ReportFigure> report_figures(const std::vector<ExperimentSummary>& s
                    "every wider one, below it at the narrower ones.",
                    figure_of(std::move(thresholds), 1)});
   for (const auto& s : sums) {
+    if (s.experiment.starts.empty() || s.experiment.demos.empty()) continue;  // no validation: no matrix
     std::vector<plot::Panel> grids;
     for (const Method m : s.experiment.methods) grids.push_back(validation_grid(s, m));
     out.push_back({"validation_" + s.name() + ".png", s.name() + ": validation matrix of every method",
