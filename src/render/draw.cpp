@@ -84,6 +84,15 @@ void draw_disc(Image& img, double cx, double cy, double radius_px, const Rgba& c
   draw_line(img, cx, cy, cx, cy, color, 2.0 * radius_px);
 }
 
+void draw_ring(Image& img, double cx, double cy, double radius_px, double width_px, const Rgba& color) {
+  const double h = 0.5 * width_px, outer = radius_px + h;
+  const int x0 = std::max(0, static_cast<int>(std::floor(cx - outer))), x1 = std::min(img.width - 1, static_cast<int>(std::ceil(cx + outer)));
+  const int y0 = std::max(0, static_cast<int>(std::floor(cy - outer))), y1 = std::min(img.height - 1, static_cast<int>(std::ceil(cy + outer)));
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x)
+      if (std::abs(std::hypot(x + 0.5 - cx, y + 0.5 - cy) - radius_px) <= h) blend_pixel(img, x, y, color);
+}
+
 void draw_arrow(Image& img, double x0, double y0, double x1, double y1, const Rgba& color, double width_px,
                 double head_px) {
   draw_line(img, x0, y0, x1, y1, color, width_px);

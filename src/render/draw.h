@@ -15,6 +15,8 @@ void blend_pixel(Image& img, int x, int y, const Rgba& color);
 void draw_line(Image& img, double x0, double y0, double x1, double y1, const Rgba& color, double width_px = 1.0);
 /// A filled disc.
 void draw_disc(Image& img, double cx, double cy, double radius_px, const Rgba& color);
+/// A ring: every pixel whose centre is within width_px/2 of the circle of `radius_px` around (cx, cy).
+void draw_ring(Image& img, double cx, double cy, double radius_px, double width_px, const Rgba& color);
 /// An arrow from (x0, y0) to (x1, y1) with a head of `head_px`.
 void draw_arrow(Image& img, double x0, double y0, double x1, double y1, const Rgba& color, double width_px = 2.0,
                 double head_px = 8.0);

@@ -197,6 +197,27 @@ void main() {
 }
 )";
 
+// Flat shading (Shading::kFlat): every surface in its own colour, no light, so that a pixel is the
+// colour of the surface it shows (the overhead snapshots). The floor grid as in the lit shader. A
+// program of its own, so that the lit one (the camera's frames) stays exactly as it is.
+const char* kFlatFragmentShader = R"(#version 330 core
+in vec3 v_pos_W;
+in vec4 v_color;
+flat in float v_grid;
+uniform float u_grid_spacing;
+out vec4 frag_color;
+void main() {
+  vec3 c = v_color.rgb;
+  if (v_grid > 0.5) {
+    vec2 q = v_pos_W.xy / u_grid_spacing;
+    vec2 d = abs(fract(q + 0.5) - 0.5) / max(fwidth(q), vec2(1e-6));
+    float line = 1.0 - clamp(min(d.x, d.y) - 0.5, 0.0, 1.0);
+    c = mix(c, c * 0.55, line);
+  }
+  frag_color = vec4(min(c, vec3(1.0)), 1.0);
+}
+)";
+
 // Per-instance data: a 3×4 model matrix (rows), the normal matrix (rows), colour, grid flag.
 struct Instance {
   float r[12];
@@ -344,6 +365,8 @@ struct Renderer::Impl {
   int buf_w = 0, buf_h = 0;
   GLuint program = 0;
   GLint u_view_proj = -1, u_eye = -1, u_view_dir = -1, u_light = -1, u_ortho = -1, u_grid = -1;
+  GLuint flat_program = 0;  // built at the first flat render
+  GLint flat_u_view_proj = -1, flat_u_grid = -1;
   GLuint instance_vbo = 0;
   std::map<std::string, GpuMesh> meshes;
   std::vector<Instance> instances;
@@ -373,6 +396,33 @@ struct Renderer::Impl {
       throw RunError(std::string("OSMesa: shader compile failed: ") + log);
     }
     return s;
+  }
+
+  GLuint link(const char* fragment_shader) {
+    const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_shader);
+    const GLuint p = gl.glCreateProgram();
+    gl.glAttachShader(p, vs);
+    gl.glAttachShader(p, fs);
+    gl.glLinkProgram(p);
+    GLint ok = 0;
+    gl.glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    gl.glDeleteShader(vs);
+    gl.glDeleteShader(fs);
+    if (!ok) {
+      char log[2048];
+      gl.glGetProgramInfoLog(p, sizeof log, nullptr, log);
+      gl.glDeleteProgram(p);
+      throw RunError(std::string("OSMesa: shader link failed: ") + log);
+    }
+    return p;
+  }
+
+  void build_flat_program() {
+    if (flat_program) return;
+    flat_program = link(kFlatFragmentShader);
+    flat_u_view_proj = gl.glGetUniformLocation(flat_program, "u_view_proj");
+    flat_u_grid = gl.glGetUniformLocation(flat_program, "u_grid_spacing");
   }
 
   void build_program() {
@@ -568,17 +618,19 @@ std::string Renderer::gl_info() const {
 
 int Renderer::uploaded_mesh_count() const { return static_cast<int>(impl_->meshes.size()); }
 
-Image Renderer::render(const std::vector<SceneItem>& scene, const CameraView& view) {
+Image Renderer::render(const std::vector<SceneItem>& scene, const CameraView& view, Shading shading) {
   Image out;
-  render_into(scene, view, out);
+  render_into(scene, view, out, shading);
   return out;
 }
 
-void Renderer::render_into(const std::vector<SceneItem>& scene, const CameraView& view, Image& out) {
+void Renderer::render_into(const std::vector<SceneItem>& scene, const CameraView& view, Image& out, Shading shading) {
   view.validate("camera");
   Impl& im = *impl_;
   im.make_current(view.width, view.height);
   const GlFunctions& gl = im.gl;
+  const bool flat = shading == Shading::kFlat;
+  if (flat) im.build_flat_program();
 
   // View and projection. GL's eye frame looks down −z with y up; camera frame C has x forward,
   // y left, z up, so GL x = −C_y, GL y = C_z, GL z = −C_x.
@@ -691,14 +743,21 @@ void Renderer::render_into(const std::vector<SceneItem>& scene, const CameraView
   gl.glEnable(GL_DEPTH_TEST);
   gl.glDepthFunc(GL_LESS);
   gl.glDisable(GL_CULL_FACE);
-  gl.glUseProgram(im.program);
-  gl.glUniformMatrix4fv(im.u_view_proj, 1, GL_FALSE, view_proj.data());  // Eigen is column-major, as GL
-  gl.glUniform3fv(im.u_eye, 1, eye_W.data());
-  gl.glUniform3fv(im.u_view_dir, 1, view_dir_W.data());
-  const Eigen::Vector3f light = options_.light_dir_W.normalized().cast<float>();
-  gl.glUniform3fv(im.u_light, 1, light.data());
-  gl.glUniform1i(im.u_ortho, ortho ? 1 : 0);
-  gl.glUniform1f(im.u_grid, static_cast<float>(options_.grid_spacing_m > 0 ? options_.grid_spacing_m : 1.0));
+  const float grid_spacing = static_cast<float>(options_.grid_spacing_m > 0 ? options_.grid_spacing_m : 1.0);
+  if (flat) {
+    gl.glUseProgram(im.flat_program);
+    gl.glUniformMatrix4fv(im.flat_u_view_proj, 1, GL_FALSE, view_proj.data());
+    gl.glUniform1f(im.flat_u_grid, grid_spacing);
+  } else {
+    gl.glUseProgram(im.program);
+    gl.glUniformMatrix4fv(im.u_view_proj, 1, GL_FALSE, view_proj.data());  // Eigen is column-major, as GL
+    gl.glUniform3fv(im.u_eye, 1, eye_W.data());
+    gl.glUniform3fv(im.u_view_dir, 1, view_dir_W.data());
+    const Eigen::Vector3f light = options_.light_dir_W.normalized().cast<float>();
+    gl.glUniform3fv(im.u_light, 1, light.data());
+    gl.glUniform1i(im.u_ortho, ortho ? 1 : 0);
+    gl.glUniform1f(im.u_grid, grid_spacing);
+  }
   // Draw order. With GL_LESS the nearest fragment wins and, at equal depth, the one drawn first. A
   // ground plane drawn first is shaded everywhere and then mostly covered (walls, obstacles): when the
   // first group is one plane, draw it last with GL_LEQUAL instead, so that it is shaded only where it

@@ -33,6 +33,12 @@ struct RenderOptions {
   int cylinder_segments = 32;                  ///< facets around a cylinder
 };
 
+/// How surfaces are coloured. kLit: a sun-like light (RenderOptions::light_dir_W), a head light and a
+/// little specular, the camera's frames. kFlat: every surface in its own colour (the item's colour
+/// times the mesh's), no light, so that a pixel shows that colour to 8-bit rounding: the overhead
+/// snapshots, where everything seen faces up anyway. The floor grid is drawn in both.
+enum class Shading { kLit, kFlat };
+
 /// The OSMesa library the first Renderer loads: $FUSELAB_OSMESA_LIBRARY when set and not empty, else
 /// the library CMake found at configure time (its soname, e.g. "libOSMesa.so.8").
 std::string osmesa_library();
@@ -61,9 +67,9 @@ class Renderer {
 
   /// Draws `scene` as seen by `view`: RGB8, rows top-down. Throws InputError for an invalid view
   /// (CameraView::validate) and for a mesh file that is missing or unreadable (world/mesh.h).
-  Image render(const std::vector<SceneItem>& scene, const CameraView& view);
+  Image render(const std::vector<SceneItem>& scene, const CameraView& view, Shading shading = Shading::kLit);
   /// The same into `out` (reusing its storage).
-  void render_into(const std::vector<SceneItem>& scene, const CameraView& view, Image& out);
+  void render_into(const std::vector<SceneItem>& scene, const CameraView& view, Image& out, Shading shading = Shading::kLit);
 
   /// GL_RENDERER and GL_VERSION of the context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core Profile) Mesa 22.3.6".
   std::string gl_info() const;

@@ -210,6 +210,18 @@ RobotModel parse_urdf(const std::string& text, const std::string& file, const st
   model.file = file;
   model.name = robot->Attribute("name") ? robot->Attribute("name") : "";
 
+  // Named materials at the top level (<robot><material name="..."><color rgba="..."/></material>), which
+  // a visual's <material name="..."/> may refer to.
+  std::map<std::string, Rgba> materials;
+  for (const auto* me = robot->FirstChildElement("material"); me; me = me->NextSiblingElement("material")) {
+    const char* name = me->Attribute("name");
+    if (!name || !*name) chk.fail(me, "a top-level <material> needs a name");
+    if (const auto* col = me->FirstChildElement("color")) {
+      const auto rgba = chk.numbers(col, "rgba", 4, true);
+      materials[name] = {float(rgba[0]), float(rgba[1]), float(rgba[2]), float(rgba[3])};
+    }
+  }
+
   // Links, in file order, checked with their lines.
   for (const auto* le = robot->FirstChildElement("link"); le; le = le->NextSiblingElement("link")) {
     RobotLink link;
@@ -252,11 +264,24 @@ RobotModel parse_urdf(const std::string& text, const std::string& file, const st
       v.name = ve->Attribute("name") ? ve->Attribute("name") : link.name + "_visual_" + std::to_string(vi);
       v.X_LV = chk.origin(ve);
       chk.geometry(ve, v.geometry);
-      if (const auto* mat = ve->FirstChildElement("material"))
+      // The colour: the visual's <material><color rgba>, else the top-level material it names; with
+      // neither, a mesh is drawn in its file's material colours (white here: the renderer multiplies
+      // them by this) and a box, cylinder or sphere in the default grey.
+      bool colored = false;
+      if (const auto* mat = ve->FirstChildElement("material")) {
         if (const auto* col = mat->FirstChildElement("color")) {
           const auto rgba = chk.numbers(col, "rgba", 4, true);
           v.color = {float(rgba[0]), float(rgba[1]), float(rgba[2]), float(rgba[3])};
+          colored = true;
+        } else if (const char* name = mat->Attribute("name"); name && *name) {
+          const auto it = materials.find(name);
+          if (it == materials.end())
+            chk.fail(mat, "material '" + std::string(name) + "' has no <color> and no top-level <material> of that name gives one");
+          v.color = it->second;
+          colored = true;
         }
+      }
+      if (!colored && v.geometry.type == GeometryType::kMesh) v.color = {1.0f, 1.0f, 1.0f, 1.0f};
       link.visuals.push_back(v);
     }
     if (!link.collisions.empty() && link.mass_kg == 0.0 && le->FirstChildElement("inertial") == nullptr) {

@@ -63,6 +63,7 @@ class OutcomeTracker {
   OutcomeTracker(const OutcomeConfig& config, const Eigen::AlignedBox2d& footprint_R, const Aabb& bounds);
 
   void set_goal(const Goal& goal) { goal_ = goal; }
+  const std::optional<Goal>& goal() const { return goal_; }
   /// A stalled robot ends the run (kStalled) instead of only being reported stalled.
   void set_stop_when_stalled(bool on) { stop_when_stalled_ = on; }
   /// The run ends (kDuration) once this much simulated time has passed; none by default (unit: s).

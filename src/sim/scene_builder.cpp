@@ -71,8 +71,25 @@ Image overhead_snapshot_of(Simulation& sim, SimulationScene& scene, Renderer& re
     o.arrow_m_per_unit = 1.5 / longest;
   }
   o.title = title;
+  // the robot's outline: the disc around R that holds its collision shapes' box
+  const Eigen::AlignedBox2d fp = sim.robot().model().footprint();
+  if (!fp.isEmpty())
+    for (const auto& c : {fp.min(), fp.max(), Eigen::Vector2d(fp.min().x(), fp.max().y()), Eigen::Vector2d(fp.max().x(), fp.min().y())})
+      o.robot_radius_m = std::max(o.robot_radius_m, c.norm());
+  if (const auto& g = sim.goal()) o.goal = GoalOverlay{g->xy_W, g->radius_m};
+  // camera mode: the PTZ's view wedge and its last frame
+  if (const PtzCamera* ptz = sim.ptz()) {
+    PtzOverlay p;
+    const Eigen::Isometry3d X_WC = camera_pose(sim);
+    const Eigen::Vector3d ax = X_WC.linear().col(0);
+    p.camera_W = Pose2{X_WC.translation().x(), X_WC.translation().y(), std::atan2(ax.y(), ax.x())};
+    p.hfov_rad = ptz->hfov_rad();
+    if (const CameraIdentifier* id = sim.camera_identifier()) p.frame = id->last_frame();
+    o.ptz = p;
+  }
   OverheadOptions opt;
   opt.px_per_m = px_per_m;
+  opt.max_size_px = kMaxImageSize;
   const Aabb b = sim.world().desc().bounds(0.0);
   opt.x_min_m = b.min.x() - kOverheadMargin_m;
   opt.y_min_m = b.min.y() - kOverheadMargin_m;

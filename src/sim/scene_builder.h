@@ -27,9 +27,11 @@ class SimulationScene {
   std::vector<SceneItem> all_;
 };
 
-/// An overhead snapshot of `sim` now: the world (its bounds and a 0.5 m margin), the robot, its
-/// trajectory so far, its latest laser scan and behavior vectors (and the fused one), with `title` at
-/// the top.
+/// An overhead snapshot of `sim` now (render/snapshot.h): the world (its bounds and a 0.5 m margin,
+/// `px_per_m`, the longer side at most 4096 px), the robot in its URDF's colours with its outline left
+/// clear, its trajectory so far with start and end rings, the goal set_goal gave, its latest laser
+/// scan and behavior vectors (and the fused one), a scale bar, `title` at the top, and in camera mode
+/// the PTZ's view wedge and its last frame as an inset in the top-right corner.
 Image overhead_snapshot_of(Simulation& sim, SimulationScene& scene, Renderer& renderer, const std::string& title,
                            double px_per_m = 40.0);
 

@@ -94,6 +94,8 @@ class Simulation {
   /// Runs the online learner over the behaviors in their order (reference first).
   void enable_learning(const LearnerConfig& config);
   void set_goal(const Goal& goal) { outcome_.set_goal(goal); }
+  /// The goal set_goal gave, if any.
+  const std::optional<Goal>& goal() const { return outcome_.goal(); }
   /// Ends the run when the robot has stalled (outcome config), as the controller's runs do.
   void set_stop_when_stalled(bool on) { outcome_.set_stop_when_stalled(on); }
   /// Ends the run after this many simulated seconds; without, the run has no duration (unit: s).

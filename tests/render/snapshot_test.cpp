@@ -4,9 +4,12 @@
 #include <string>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <random>
+#include <tuple>
+#include <utility>
 
 #include "core/error.h"
 #include "render/draw.h"
@@ -78,6 +81,143 @@ TEST(Snapshot, DrawsTrajectoryLaserArrowsAndLegend) {
   EXPECT_LT(m[1], 60);
   // Legend in the bottom-left corner.
   EXPECT_NE(img.pixel(12, 195 - 12), plain.pixel(12, 195 - 12));
+}
+
+// 8-bit colour of an opaque overlay colour, as blending at opacity 1 writes it.
+std::array<std::uint8_t, 3> bytes(double r, double g, double b) {
+  return {static_cast<std::uint8_t>(std::lround(255 * r)), static_cast<std::uint8_t>(std::lround(255 * g)),
+          static_cast<std::uint8_t>(std::lround(255 * b))};
+}
+
+// The world [-2, 6] × [-3, 3] at `ppm` pixels a metre; a world point's pixel, worked out here.
+struct TopView {
+  double ppm;
+  OverheadOptions options() const {
+    OverheadOptions o;
+    o.x_min_m = -2;
+    o.x_max_m = 6;
+    o.y_min_m = -3;
+    o.y_max_m = 3;
+    o.px_per_m = ppm;
+    return o;
+  }
+  int col(double x) const { return static_cast<int>(std::floor((x + 2) * ppm)); }
+  int row(double y) const { return static_cast<int>(std::floor((3 - y) * ppm)); }
+};
+
+// The longest run of pure black (0, 0, 0) pixels along a row of the bottom `rows` rows.
+int longest_black_run(const Image& img, int rows) {
+  int best = 0;
+  for (int y = img.height - rows; y < img.height; ++y) {
+    int run = 0;
+    for (int x = 0; x < img.width; ++x) {
+      run = img.pixel(x, y) == std::array<std::uint8_t, 3>{0, 0, 0} ? run + 1 : 0;
+      best = std::max(best, run);
+    }
+  }
+  return best;
+}
+
+TEST(Snapshot, StartAndEndRingsGoalAndScaleBarAtTheirPixels) {
+  Renderer r;
+  const TopView tv{50.0};  // 400 × 300
+  SnapshotOverlay ov;
+  ov.trajectory_W = {{0, 0}, {1.5, 0.5}, {3, 1}};
+  ov.goal = GoalOverlay{{4.0, -1.5}, 0.6};
+  const Image plain = overhead_snapshot(r, {}, tv.options(), SnapshotOverlay{});
+  const Image img = overhead_snapshot(r, {}, tv.options(), ov);
+  ASSERT_EQ(img.width, 400);
+  ASSERT_EQ(img.height, 300);
+  // rings of radius 0.3 m · 50 + 4 = 19 px (no robot outline given), 3 px wide, around the first and
+  // last trajectory points: west, north and south of each centre (the path leaves east)
+  const double ring = 0.3 * 50 + 4;
+  const auto start = bytes(0.12f, 0.65f, 0.15f), end = bytes(0.8f, 0.0f, 0.4f);
+  for (const auto& [x, y, want] : {std::tuple{0.0, 0.0, start}, std::tuple{3.0, 1.0, end}}) {
+    const int cx = tv.col(x), cy = tv.row(y), d = static_cast<int>(ring);
+    EXPECT_EQ(img.pixel(cx - d, cy), want) << x << ", " << y;
+    EXPECT_EQ(img.pixel(cx, cy - d), want) << x << ", " << y;
+    EXPECT_EQ(img.pixel(cx, cy + d - 1), want) << x << ", " << y;
+    EXPECT_NE(img.pixel(cx - d + 5, cy), want) << "inside the ring";
+    EXPECT_NE(img.pixel(cx - d - 4, cy), want) << "outside the ring";
+  }
+  // the goal: its rim 0.6 m from its centre in the goal colour, the disc inside tinted, outside not
+  const auto goal = bytes(0.95f, 0.72f, 0.0f);
+  const int gx = tv.col(4.0), gy = tv.row(-1.5);
+  EXPECT_EQ(img.pixel(gx - 30, gy), goal);
+  EXPECT_EQ(img.pixel(gx, gy + 29), goal);
+  EXPECT_NE(img.pixel(gx, gy), plain.pixel(gx, gy));
+  EXPECT_EQ(img.pixel(gx - 36, gy), plain.pixel(gx - 36, gy));
+  // the scale bar: 1 m at 50 px/m is 50 black pixels in a row (drawn on the plain view too)
+  EXPECT_EQ(longest_black_run(plain, 60), 50);
+  ov.scale_bar = false;
+  EXPECT_EQ(longest_black_run(overhead_snapshot(r, {}, tv.options(), ov), 60), 0);
+}
+
+TEST(Snapshot, TheScaleBarIsOneMetreOrTheFirstOf2510ThatIs40PixelsLong) {
+  Renderer r;
+  for (const auto& [ppm, metres] : {std::pair{50.0, 1.0}, std::pair{120.0, 1.0}, std::pair{25.0, 2.0}, std::pair{10.0, 5.0}}) {
+    const TopView tv{ppm};
+    const Image img = overhead_snapshot(r, {}, tv.options(), SnapshotOverlay{});
+    EXPECT_EQ(longest_black_run(img, 60), static_cast<int>(std::lround(metres * ppm))) << ppm << " px/m";
+    EXPECT_EQ(scale_bar_m(ppm), metres);
+  }
+}
+
+TEST(Snapshot, NothingIsDrawnOverTheRobotsOutline) {
+  // a robot at (1, 0) with a 0.4 m outline: rays, arrows, the heading tick and the path start at its edge
+  Renderer r;
+  const TopView tv{50.0};
+  std::vector<SceneItem> scene = {box_at(1, 0, 0.6, 0.6, {0.2f, 0.4f, 0.6f, 1})};
+  SnapshotOverlay ov;
+  ov.robot_W = Pose2{1, 0, 0};
+  ov.robot_radius_m = 0.4;
+  ov.trajectory_W = {{-1, 0}, {0, 0}, {1, 0}};
+  ov.vectors = {{"avoid", {-1, 0.5}, overlay_color(0)}, {"fused", {1, 0}, {0, 0, 0, 1}}};
+  LaserOverlay l;
+  l.origin_W = {1.05, 0, 0};
+  for (int i = -90; i <= 90; ++i) {
+    l.bearing_rad.push_back(i * kPi / 180);
+    l.range_m.push_back(2.0);
+  }
+  ov.laser = l;
+  const Image img = overhead_snapshot(r, scene, tv.options(), ov);
+  const Image bare = overhead_snapshot(r, scene, tv.options(), [] {
+    SnapshotOverlay o;
+    o.scale_bar = false;
+    return o;
+  }());
+  // every pixel whose centre is inside the outline is as rendered (the box's flat colour)
+  const auto box = bytes(0.2f, 0.4f, 0.6f);
+  int inside = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x)
+      if (std::hypot(x + 0.5 - tv.col(1), y + 0.5 - tv.row(0)) < 0.4 * 50 - 1.5) {
+        ++inside;
+        ASSERT_EQ(img.pixel(x, y), bare.pixel(x, y)) << x << ", " << y;
+        if (std::abs(x + 0.5 - tv.col(1)) < 0.3 * 50 - 1 && std::abs(y + 0.5 - tv.row(0)) < 0.3 * 50 - 1) {
+          ASSERT_EQ(img.pixel(x, y), box);
+        }
+      }
+  EXPECT_GT(inside, 1000);
+  // and the overlays are there outside it: the hit dot of the ray straight ahead, the path behind
+  EXPECT_NE(img.pixel(tv.col(3.05), tv.row(0)), bare.pixel(tv.col(3.05), tv.row(0)));
+  EXPECT_NE(img.pixel(tv.col(-0.5), tv.row(0)), bare.pixel(tv.col(-0.5), tv.row(0)));
+}
+
+TEST(Snapshot, SameInputsSameBytes) {
+  Renderer a, b;
+  const TopView tv{60.0};
+  std::vector<SceneItem> scene = {box_at(4, 0, 0.2, 4, {0.5f, 0.5f, 0.5f, 1})};
+  SnapshotOverlay ov;
+  ov.robot_W = Pose2{0.5, 0.2, 0.3};
+  ov.robot_radius_m = 0.32;
+  ov.trajectory_W = {{-1, -1}, {0, 0}, {0.5, 0.2}};
+  ov.goal = GoalOverlay{{5, 2}, 0.5};
+  ov.vectors = {{"avoid", {-1, 0.3}, overlay_color(0)}};
+  ov.title = "same";
+  const std::string first = encode_png(overhead_snapshot(a, scene, tv.options(), ov));
+  EXPECT_EQ(encode_png(overhead_snapshot(a, scene, tv.options(), ov)), first);
+  EXPECT_EQ(encode_png(overhead_snapshot(b, scene, tv.options(), ov)), first);  // another renderer
 }
 
 TEST(Snapshot, PngRoundTrips) {
