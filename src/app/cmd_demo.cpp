@@ -1,4 +1,5 @@
-// fuselab demo EXPERIMENT.yaml --demo NAME [--rep K] [--out DIR] [--seed S] [--force]: record one demonstration.
+// fuselab demo EXPERIMENT.yaml --demo NAME [--rep K] [--out DIR] [--seed S] [--force] [--snapshot-width PX]
+//              [--video FILE.mp4] [--fps F]: record one demonstration.
 #include <functional>
 #include <memory>
 #include <optional>
@@ -23,6 +24,7 @@ struct DemoOptions {
   bool force = false;
   std::string video;
   double fps = 10.0;
+  int snapshot_width = kDefaultSnapshotWidth_px;
   RobotOptions ro;
   bool seed_given = false;
 };
@@ -39,12 +41,13 @@ int demo(const DemoOptions& o) {
     throw InputError("--demo", 0, "no demonstration '" + o.demo + "' in " + o.experiment + " (it has " + names + ")");
   }
   if (o.rep < 1 || o.rep > 1000000) throw InputError("--rep", 0, "must be >= 1");
-  check_film_options(FilmOptions{0.0, "", o.video, o.fps});
+  check_film_options(FilmOptions{0.0, "", o.video, o.fps, o.snapshot_width});
+  x.snapshot_width_px = o.snapshot_width;
   const std::string dir = o.out.empty() ? default_out("demo") : o.out;
   prepare_output_dir(dir, o.force);
   set_stage("demonstrating");
   std::optional<OverheadFilm> film;
-  if (!o.video.empty()) film.emplace(x.world, FilmOptions{0.0, "", o.video, o.fps});
+  if (!o.video.empty()) film.emplace(x.world, FilmOptions{0.0, "", o.video, o.fps, o.snapshot_width});
   const auto filming = [&film](Simulation& sim) {
     if (sim.end_reason() == EndReason::kRunning) film->tick(sim);
     else film->finish(sim);
@@ -89,6 +92,8 @@ void register_demo(CLI::App& app, Action& action) {
   c->add_option("--rep", o->rep, "repetition (1-based): the teacher seed of that repetition");
   c->add_option("--out", o->out, "output folder (default runs/demo)");
   c->add_flag("--force", o->force, "replace the contents of a non-empty --out");
+  c->add_option("--snapshot-width", o->snapshot_width,
+                "width of snapshot.png in pixels, 100..4096 (default " + std::to_string(kDefaultSnapshotWidth_px) + ")");
   c->add_option("--video", o->video, "also write the demonstration's overhead view as an H.264 MP4 (needs ffmpeg)");
   c->add_option("--fps", o->fps, "video frames per simulated (and played) second (default 10)");
   o->ro.add_to(*c);

@@ -1,5 +1,6 @@
 // fuselab drive WORLD.sdf --start X,Y,YAW_DEG (--weights a=1,b=2 | --cmd V,OMEGA | --joystick FILE)
-//               [--goal X,Y,R] [--duration S] [--out DIR] [--force]
+//               [--goal X,Y,R] [--duration S] [--out DIR] [--force] [--snapshot-every S] [--snapshot-width PX]
+//               [--video FILE.mp4] [--fps F]
 #include <filesystem>
 
 #include <memory>
@@ -26,6 +27,7 @@ namespace {
 struct DriveOptions {
   std::string world, start, weights, cmd, joystick, goal, out;
   double duration = 60.0, snapshot_every = 0.0, fps = 2.0;
+  int snapshot_width = kDefaultSnapshotWidth_px;
   std::string video;
   bool force = false;
   RobotOptions ro;
@@ -66,7 +68,7 @@ int run_drive(const DriveOptions& o) {
     }
   }
   if (o.snapshot_every < 0 || !std::isfinite(o.snapshot_every)) throw InputError("--snapshot-every", 0, "must be >= 0 s");
-  check_film_options(FilmOptions{0.0, "", o.video, o.fps});
+  check_film_options(FilmOptions{0.0, "", o.video, o.fps, o.snapshot_width});
   const std::string dir = o.out.empty() ? default_out("drive") : o.out;
   prepare_output_dir(dir, o.force);
 
@@ -84,7 +86,7 @@ int run_drive(const DriveOptions& o) {
   sim.set_duration(o.duration);
   set_stage("driving");
   if (o.snapshot_every > 0 || !o.video.empty()) {
-    OverheadFilm film(in.world, FilmOptions{o.snapshot_every, dir + "/snapshots", o.video, o.fps});
+    OverheadFilm film(in.world, FilmOptions{o.snapshot_every, dir + "/snapshots", o.video, o.fps, o.snapshot_width});
     while (sim.end_reason() == EndReason::kRunning) {
       film.tick(sim);
       sim.step();
@@ -123,6 +125,8 @@ void register_drive(CLI::App& app, Action& action) {
   c->add_option("--out", o->out, "output folder (default runs/drive)");
   c->add_flag("--force", o->force, "replace the contents of a non-empty --out");
   c->add_option("--snapshot-every", o->snapshot_every, "an overhead snapshot every S simulated seconds, and one at the end (DIR/snapshots/)");
+  c->add_option("--snapshot-width", o->snapshot_width,
+                "width of those snapshots in pixels, 100..4096 (default " + std::to_string(kDefaultSnapshotWidth_px) + ")");
   c->add_option("--video", o->video, "also write the overhead view as an H.264 MP4, a frame every 1/fps simulated s played at --fps (needs ffmpeg)");
   c->add_option("--fps", o->fps, "video frames per simulated (and played) second (default 2)");
   o->ro.add_to(*c);

@@ -1,5 +1,7 @@
-// fuselab paper [--out DIR] [--jobs N] [--reps N] [--seed S] [--shard I/N] [--force | --resume] [--no-snapshots] [--timings FILE]
+// fuselab paper [--out DIR] [--jobs N] [--reps N] [--seed S] [--shard I/N] [--force | --resume] [--no-snapshots]
+//               [--snapshot-width PX] [--timings FILE]
 // fuselab run EXPERIMENT.yaml [--out DIR] [--jobs N] [--seed S] [--shard I/N] [--force | --resume] [--no-snapshots]
+//             [--snapshot-width PX]
 // fuselab merge DIR... --out DIR [--force]
 #include <unistd.h>
 
@@ -17,6 +19,7 @@
 #include "experiment/paper_report.h"
 #include "experiment/part_times.h"
 #include "experiment/sweep.h"
+#include "sim/scene_builder.h"
 
 namespace fuselab::app {
 
@@ -26,6 +29,7 @@ namespace {
 struct SweepCommand {
   std::string out, shard = "1/1";
   int jobs = 0;
+  int snapshot_width = kDefaultSnapshotWidth_px;
   bool force = false, no_snapshots = false, resume = false;
   RobotOptions ro;
 
@@ -35,11 +39,14 @@ struct SweepCommand {
     cmd.add_flag("--force", force, "replace the contents of a non-empty --out");
     cmd.add_flag("--resume", resume, "continue the run in --out that was interrupted: keep its finished units, run the rest");
     cmd.add_flag("--no-snapshots", no_snapshots, "skip the overhead snapshots");
+    cmd.add_option("--snapshot-width", snapshot_width,
+                   "width of the overhead snapshots in pixels, 100..4096 (default " + std::to_string(kDefaultSnapshotWidth_px) + ")");
     ro.add_to(cmd);
   }
   int resolved_jobs() const { return jobs > 0 ? jobs : default_jobs(); }
   void check() const {
     if (jobs < 0 || jobs > 256) throw InputError("--jobs", 0, "must be between 1 and 256");
+    check_snapshot_width(snapshot_width);
     int si, sn;
     parse_shard(shard, si, sn);
   }
@@ -49,7 +56,9 @@ struct SweepCommand {
     return sn > 1;
   }
   std::vector<LoadedExperiment> load(const std::vector<std::string>& paths) const {
-    return load_experiments(paths, ro.robot_config, ro.robot, resolved_jobs(), !no_snapshots);
+    std::vector<LoadedExperiment> xs = load_experiments(paths, ro.robot_config, ro.robot, resolved_jobs(), !no_snapshots);
+    for (auto& x : xs) x.snapshot_width_px = snapshot_width;
+    return xs;
   }
   // Runs the sweep into `dir`, with a progress line on a terminal.
   void run(const std::string& dir, const std::vector<LoadedExperiment>& xs, const std::string& kind) const {

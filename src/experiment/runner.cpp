@@ -190,7 +190,8 @@ DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, 
   if (snapshot) {
     SimulationScene scene(x.world);
     r.snapshot = overhead_snapshot_of(sim, scene, thread_renderer(),
-                                      e.name + " demonstration " + d.name + " rep " + std::to_string(rep + 1), 40.0);
+                                      e.name + " demonstration " + d.name + " rep " + std::to_string(rep + 1),
+                                      overhead_px_per_m_to_fit(x.world, x.snapshot_width_px, 0));
   }
   return r;
 }
@@ -272,7 +273,8 @@ ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart
   v.outcome = sim.outcome();
   if (snapshot) {
     SimulationScene scene(x.validation_world);
-    v.snapshot = overhead_snapshot_of(sim, scene, thread_renderer(), e.name + " validation from " + start.name, 40.0);
+    v.snapshot = overhead_snapshot_of(sim, scene, thread_renderer(), e.name + " validation from " + start.name,
+                                      overhead_px_per_m_to_fit(x.validation_world, x.snapshot_width_px, 0));
   }
   return v;
 }

@@ -18,6 +18,7 @@
 #include "render/image.h"
 #include "robot/robot_model.h"
 #include "sim/robot_config.h"
+#include "sim/scene_builder.h"
 #include "sim/simulation.h"
 #include "world/world_desc.h"
 
@@ -31,6 +32,9 @@ struct LoadedExperiment {
   RobotConfig robot_config;
   RobotModel robot;
   std::vector<std::string> files;  ///< every input file, for provenance
+  /// Width of the run's overhead snapshots, the world's bounds and margin across (`--snapshot-width`)
+  /// (unit: pixels).
+  int snapshot_width_px = kDefaultSnapshotWidth_px;
 };
 LoadedExperiment load_experiment_inputs(const std::string& path, const std::string& robot_config_override = "",
                                         const std::string& robot_override = "");

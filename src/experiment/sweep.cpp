@@ -362,6 +362,7 @@ nlohmann::json run_fingerprint(const std::vector<LoadedExperiment>& xs, const Sw
       settings.add_u64(static_cast<std::uint64_t>(v));
     f["experiments"].push_back({{"name", e.name}, {"seed", e.seed}, {"repetitions", e.repetitions}, {"methods", method_names(e.methods)},
                                 {"inputs_hash", provenance(x.files, e.seed)["inputs_hash"]}, {"settings_hash", settings.hex()}});
+    if (o.snapshots) f["experiments"].back()["snapshot_width_px"] = x.snapshot_width_px;  // a resume draws them alike
   }
   return f;
 }

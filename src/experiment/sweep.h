@@ -41,7 +41,7 @@ std::vector<LoadedExperiment> load_experiments(const std::vector<std::string>& p
                                                const std::string& robot, int jobs, bool snapshots);
 
 /// What decides whether a folder may be resumed: the command (paper or run), the shard, snapshots on
-/// or off, per experiment its name, seed, repetitions, methods and the hash of its input files' names
+/// or off, per experiment its name, its snapshots' width (when on), seed, repetitions, methods and the hash of its input files' names
 /// and bytes, and the binary's model (FuseLab's version and commit, and a hash of the physics, command
 /// mapping, outcome and learner settings in effect). --jobs is not in it: it changes no byte.
 nlohmann::json run_fingerprint(const std::vector<LoadedExperiment>& xs, const SweepOptions& options);

@@ -32,22 +32,25 @@ void check_film_options(const FilmOptions& o) {
   if (!o.video.empty() && !VideoWriter::ffmpeg_available())
     throw InputError("--video", 0, "ffmpeg is not installed: install it (apt-get install ffmpeg) or drop --video");
   if (!(o.fps > 0.0 && o.fps <= 120.0)) throw InputError("--fps", 0, "must be in (0, 120]");
+  check_snapshot_width(o.snapshot_width_px);
 }
 
 OverheadFilm::OverheadFilm(const WorldDesc& world, FilmOptions options) : o_(std::move(options)), scene_(world) {
   check_film_options(o_);
+  snapshot_px_per_m_ = overhead_px_per_m_to_fit(world, o_.snapshot_width_px, 0);
   if (o_.snapshot_every_s > 0.0) std::filesystem::create_directories(o_.snapshot_dir);
 }
 
 void OverheadFilm::snapshot(Simulation& sim) {
-  const Image img = overhead_snapshot_of(sim, scene_, renderer_, "t = " + format_double(sim.time_s()) + " s");
+  const Image img = overhead_snapshot_of(sim, scene_, renderer_, "t = " + format_double(sim.time_s()) + " s", snapshot_px_per_m_);
   char name[64];
   std::snprintf(name, sizeof name, "/t%08.2f.png", sim.time_s());
   write_png(o_.snapshot_dir + name, img);
 }
 
 void OverheadFilm::frame(Simulation& sim) {
-  const Image img = even_sides(overhead_snapshot_of(sim, scene_, renderer_, "t = " + format_double(sim.time_s()) + " s"));
+  const Image img =
+      even_sides(overhead_snapshot_of(sim, scene_, renderer_, "t = " + format_double(sim.time_s()) + " s", snapshot_px_per_m_));
   if (!video_) video_ = std::make_unique<VideoWriter>(o_.video, img.width, img.height, o_.fps);
   video_->write(img);
   ++next_frame_;

@@ -18,11 +18,14 @@ struct FilmOptions {
   std::string snapshot_dir;       ///< where the snapshots go (t%08.2f.png), made when needed
   std::string video;              ///< MP4 path; empty: no video
   double fps = 2.0;               ///< video frames per (simulated and played) second, > 0
+  /// Width of the PNG snapshots and the video's frames (`--snapshot-width`; the video's cut to even sides)
+  /// (unit: pixels).
+  int snapshot_width_px = kDefaultSnapshotWidth_px;
 };
 
 /// The checks of OverheadFilm's constructor, for a command to make before it prepares its outputs:
 /// InputError("--video", …) when a video is asked for and ffmpeg is not installed, InputError("--fps", …)
-/// for a frame rate outside (0, 120].
+/// for a frame rate outside (0, 120], what check_snapshot_width throws for the snapshots' width.
 void check_film_options(const FilmOptions& options);
 
 class OverheadFilm {
@@ -42,6 +45,7 @@ class OverheadFilm {
   FilmOptions o_;
   Renderer renderer_;
   SimulationScene scene_;
+  double snapshot_px_per_m_;
   std::unique_ptr<VideoWriter> video_;
   double next_snapshot_s_ = 0.0;
   long next_frame_ = 0;

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "core/error.h"
 
 namespace fuselab {
 
@@ -96,6 +99,11 @@ Image overhead_snapshot_of(Simulation& sim, SimulationScene& scene, Renderer& re
   opt.x_max_m = b.max.x() + kOverheadMargin_m;
   opt.y_max_m = b.max.y() + kOverheadMargin_m;
   return overhead_snapshot(renderer, scene.update(sim), opt, o);
+}
+
+void check_snapshot_width(int width_px) {
+  if (width_px < 100 || width_px > kMaxImageSize)
+    throw InputError("--snapshot-width", 0, "must be between 100 and " + std::to_string(kMaxImageSize) + " pixels, got " + std::to_string(width_px));
 }
 
 double overhead_px_per_m_to_fit(const WorldDesc& world, int width, int height) {

@@ -35,6 +35,13 @@ class SimulationScene {
 Image overhead_snapshot_of(Simulation& sim, SimulationScene& scene, Renderer& renderer, const std::string& title,
                            double px_per_m = 40.0);
 
+/// Width of the overhead snapshots of `paper`, `run`, `demo` and `drive --snapshot-every` unless
+/// `--snapshot-width` says otherwise (unit: pixels).
+inline constexpr int kDefaultSnapshotWidth_px = 1000;
+
+/// InputError("--snapshot-width", 0, …) unless 100 ≤ width_px ≤ 4096 (kMaxImageSize).
+void check_snapshot_width(int width_px);
+
 /// The largest resolution at which overhead_snapshot_of's view of `world` fits width × height pixels;
 /// a size ≤ 0 does not constrain (both ≤ 0: 40) (unit: pixels/m).
 double overhead_px_per_m_to_fit(const WorldDesc& world, int width, int height);

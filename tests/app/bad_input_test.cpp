@@ -207,6 +207,17 @@ const std::vector<BadCase>& cases() {
        "--weights: 'wander' is on the grid"},
       {"cli_map_weight_missing", map({"--weights-grid", "wander=1:2:2"}), "--weights: give the weight of 'attract'"},
       {"cli_world_fork_block_word", {"world", "fork", "--block-width", "wide", "--out", "w.sdf"}, "--block-width"},
+      {"cli_paper_snapshot_width_zero", {"paper", "--snapshot-width", "0", "--out", "out"},
+       "--snapshot-width: must be between 100 and 4096 pixels, got 0"},
+      {"cli_run_snapshot_width_huge", {"run", "@src/config/scenario2.yaml", "--snapshot-width", "100000", "--out", "out"},
+       "--snapshot-width: must be between 100 and 4096 pixels, got 100000"},
+      {"cli_run_snapshot_width_word", {"run", "@src/config/scenario2.yaml", "--snapshot-width", "wide", "--out", "out"},
+       "--snapshot-width"},
+      {"cli_drive_snapshot_width_zero", drive_ok({"--snapshot-every", "1", "--snapshot-width", "0"}),
+       "--snapshot-width: must be between 100 and 4096 pixels, got 0"},
+      {"cli_drive_snapshot_width_fraction", drive_ok({"--snapshot-every", "1", "--snapshot-width", "1000.5"}), "--snapshot-width"},
+      {"cli_demo_snapshot_width_huge", {"demo", "@src/config/scenario2.yaml", "--demo", "traverse", "--snapshot-width", "100000", "--out", "out"},
+       "--snapshot-width: must be between 100 and 4096 pixels, got 100000"},
   };
   return c;
 }

@@ -66,10 +66,28 @@ TEST(Video, DriveWritesTheFramesTheRunAskedForAtTheSnapshotsSize) {
   EXPECT_NEAR(std::stod(v.at("duration")), 3.1, 1e-6);
   // the overhead view's size, cut to even sides for yuv420p: the PNG snapshots of the same run
   const auto [w, h] = png_size(tmp.path() / "out/snapshots/t00000.00.png");
+  EXPECT_EQ(w, 1000);  // the default --snapshot-width
   EXPECT_EQ(std::stoi(v.at("width")), w - w % 2);
   EXPECT_EQ(std::stoi(v.at("height")), h - h % 2);
   EXPECT_TRUE(fs::exists(tmp.path() / "out/snapshots/t00003.00.png"));  // snapshots every 1 s and at the end
   for (const auto& e : fs::directory_iterator(tmp.path())) EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
+}
+
+TEST(Video, SnapshotWidthSetsTheSnapshotsAndTheFramesWidth) {
+  TempDir tmp;
+  const fs::path mp4 = tmp.path() / "run.mp4";
+  const auto r = run_fuselab({"drive", kSource + "/worlds/scenario2.sdf", "--start", "-3,0,0", "--cmd", "0.3,0", "--duration", "1",
+                              "--fps", "2", "--video", mp4.string(), "--snapshot-every", "1", "--snapshot-width", "701", "--out",
+                              (tmp.path() / "out").string()},
+                             tmp.path(), tmp.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // the world's bounds and margin 701 px across; the video the same drawing with its odd column dropped
+  const auto [w, h] = png_size(tmp.path() / "out/snapshots/t00000.00.png");
+  EXPECT_EQ(w, 701);
+  const auto v = probe(mp4);
+  ASSERT_EQ(v.count("error"), 0u) << v.at("error");
+  EXPECT_EQ(std::stoi(v.at("width")), 700);  // cut to even sides
+  EXPECT_EQ(std::stoi(v.at("height")), h - h % 2);
 }
 
 TEST(Video, DemoFilmsTheWholeDemonstration) {
