@@ -27,11 +27,20 @@ class SimulationScene {
   std::vector<SceneItem> all_;
 };
 
-/// An overhead snapshot of `sim` now: the world (its bounds and a 0.5 m margin), the robot, its
-/// trajectory so far, its latest laser scan and behavior vectors (and the fused one), with `title` at
-/// the top.
+/// An overhead snapshot of `sim` now (render/snapshot.h): the world (its bounds and a 0.5 m margin,
+/// `px_per_m`, the longer side at most 4096 px), the robot in its URDF's colours with its outline left
+/// clear, its trajectory so far with start and end rings, the goal set_goal gave, its latest laser
+/// scan and behavior vectors (and the fused one), a scale bar, `title` at the top, and in camera mode
+/// the PTZ's view wedge and its last frame as an inset in the top-right corner.
 Image overhead_snapshot_of(Simulation& sim, SimulationScene& scene, Renderer& renderer, const std::string& title,
                            double px_per_m = 40.0);
+
+/// Width of the overhead snapshots of `paper`, `run`, `demo` and `drive --snapshot-every` unless
+/// `--snapshot-width` says otherwise (unit: pixels).
+inline constexpr int kDefaultSnapshotWidth_px = 1000;
+
+/// InputError("--snapshot-width", 0, …) unless 100 ≤ width_px ≤ 4096 (kMaxImageSize).
+void check_snapshot_width(int width_px);
 
 /// The largest resolution at which overhead_snapshot_of's view of `world` fits width × height pixels;
 /// a size ≤ 0 does not constrain (both ≤ 0: 40) (unit: pixels/m).
