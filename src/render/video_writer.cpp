@@ -1,5 +1,8 @@
 #include "render/video_writer.h"
 
+#include <pthread.h>
+#include <signal.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <cstdint>
@@ -17,6 +20,28 @@ std::string shell_quote(const std::string& s) {
   for (char c : s) out += (c == '\'') ? std::string("'\\''") : std::string(1, c);
   return out + "'";
 }
+
+// SIGPIPE blocked in this thread while it lives: an ffmpeg that died (on a full disk, say) makes a write
+// to its pipe fail with EPIPE instead of killing FuseLab; a signal left pending is taken back.
+class SigpipeBlocked {
+ public:
+  SigpipeBlocked() {
+    sigemptyset(&pipe_);
+    sigaddset(&pipe_, SIGPIPE);
+    pthread_sigmask(SIG_BLOCK, &pipe_, &old_);
+  }
+  ~SigpipeBlocked() {
+    const timespec zero{0, 0};
+    while (sigtimedwait(&pipe_, nullptr, &zero) > 0) {
+    }
+    pthread_sigmask(SIG_SETMASK, &old_, nullptr);
+  }
+  SigpipeBlocked(const SigpipeBlocked&) = delete;
+  SigpipeBlocked& operator=(const SigpipeBlocked&) = delete;
+
+ private:
+  sigset_t pipe_, old_;
+};
 
 }  // namespace
 
@@ -66,14 +91,25 @@ void VideoWriter::write(const Image& frame) {
   if (frame.width != width_ || frame.height != height_)
     throw InputError("--video", 0, "frame size " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
                                        " differs from the video's " + std::to_string(width_) + "x" + std::to_string(height_));
-  if (std::fwrite(frame.rgb.data(), 1, frame.rgb.size(), pipe_) != frame.rgb.size())
-    throw RunError("ffmpeg stopped accepting frames");
+  bool written;
+  {
+    const SigpipeBlocked blocked;
+    written = std::fwrite(frame.rgb.data(), 1, frame.rgb.size(), pipe_) == frame.rgb.size() && std::fflush(pipe_) == 0;
+  }
+  if (!written) {
+    close();  // throws with ffmpeg's own reason when it failed
+    throw RunError("ffmpeg stopped accepting frames for " + path_.string());
+  }
   ++frames_;
 }
 
 void VideoWriter::close() {
   if (!pipe_) return;
-  const int status = ::pclose(pipe_);
+  int status;
+  {
+    const SigpipeBlocked blocked;  // pclose flushes what is buffered
+    status = ::pclose(pipe_);
+  }
   pipe_ = nullptr;
   std::error_code ec;
   std::string first;  // ffmpeg's first message: the cause (later ones tell what it could then not do)
