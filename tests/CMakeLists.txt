@@ -62,3 +62,10 @@ add_test(NAME sweep_parallel COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tools/swe
 set_tests_properties(sweep_parallel PROPERTIES FIXTURES_REQUIRED sweep_packages TIMEOUT 1200)
 set_tests_properties(sweep_parallel PROPERTIES LABELS "parallel;sweep" ENVIRONMENT "${sweep_env}")
 set_tests_properties(sweep_packages PROPERTIES LABELS "sweep" ENVIRONMENT "${sweep_env}")
+
+# GCC and Clang give the same bytes (docs/reliability.md, "The same bytes from GCC and Clang"): builds the
+# clang-release preset's fuselab and sim tests, then compares `fuselab paper --jobs 2` of both builds and
+# the golden state hash. About 10 min on 2 cores, so only when asked for: `ctest --preset release -L compilers`
+# (tools/test and tools/asan leave the label out).
+add_test(NAME compare_compilers COMMAND "${PROJECT_SOURCE_DIR}/tools/compare-compilers" "${CMAKE_CURRENT_BINARY_DIR}/compare_compilers")
+set_tests_properties(compare_compilers PROPERTIES LABELS "compilers" TIMEOUT 3600)

@@ -384,11 +384,13 @@ std::vector<ReportFigure> report_figures(const std::vector<ExperimentSummary>& s
       if (!c.lines.empty()) panels.push_back(std::move(c));
     }
     if (panels.empty()) continue;
+    // counted before the call: its arguments' order of evaluation is the compiler's (GCC and Clang differ)
+    const int columns = panels.size() <= 2 ? 1 : 2;
     out.push_back({"paths_" + s.name() + ".png", s.name() + ": the default method's validation paths",
                    std::string("Every validation run of the default method (") + method_name(s.experiment.default_method) +
                        ", all repetitions) from its start (black disc) over the world's walls: green as expected, red not; "
                        "look where the red paths stop or turn back.",
-                   figure_of(std::move(panels), panels.size() <= 2 ? 1 : 2)});
+                   figure_of(std::move(panels), columns)});
   }
   return out;
 }

@@ -33,6 +33,10 @@ void check_film_options(const FilmOptions& o) {
     throw InputError("--video", 0, "ffmpeg is not installed: install it (apt-get install ffmpeg) or drop --video");
   if (!(o.fps > 0.0 && o.fps <= 120.0)) throw InputError("--fps", 0, "must be in (0, 120]");
   check_snapshot_width(o.snapshot_width_px);
+  // The width is the one asked for; the height follows from the world's shape and is cut to even.
+  if (!o.video.empty() && o.snapshot_width_px % 2 != 0)
+    throw InputError("--snapshot-width", 0,
+                     "a video needs an even width (H.264 in yuv420p), got " + std::to_string(o.snapshot_width_px));
 }
 
 OverheadFilm::OverheadFilm(const WorldDesc& world, FilmOptions options) : o_(std::move(options)), scene_(world) {

@@ -215,6 +215,8 @@ const std::vector<BadCase>& cases() {
        "--snapshot-width"},
       {"cli_drive_snapshot_width_zero", drive_ok({"--snapshot-every", "1", "--snapshot-width", "0"}),
        "--snapshot-width: must be between 100 and 4096 pixels, got 0"},
+      {"cli_drive_video_odd_width", drive_ok({"--video", "v.mp4", "--snapshot-width", "701"}),
+       "--snapshot-width: a video needs an even width"},
       {"cli_drive_snapshot_width_fraction", drive_ok({"--snapshot-every", "1", "--snapshot-width", "1000.5"}), "--snapshot-width"},
       {"cli_demo_snapshot_width_huge", {"demo", "@src/config/scenario2.yaml", "--demo", "traverse", "--snapshot-width", "100000", "--out", "out"},
        "--snapshot-width: must be between 100 and 4096 pixels, got 100000"},

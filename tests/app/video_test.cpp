@@ -77,16 +77,16 @@ TEST(Video, SnapshotWidthSetsTheSnapshotsAndTheFramesWidth) {
   TempDir tmp;
   const fs::path mp4 = tmp.path() / "run.mp4";
   const auto r = run_fuselab({"drive", kSource + "/worlds/scenario2.sdf", "--start", "-3,0,0", "--cmd", "0.3,0", "--duration", "1",
-                              "--fps", "2", "--video", mp4.string(), "--snapshot-every", "1", "--snapshot-width", "701", "--out",
+                              "--fps", "2", "--video", mp4.string(), "--snapshot-every", "1", "--snapshot-width", "702", "--out",
                               (tmp.path() / "out").string()},
                              tmp.path(), tmp.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  // the world's bounds and margin 701 px across; the video the same drawing with its odd column dropped
+  // the world's bounds and margin 702 px across; the video the same drawing, an odd last row dropped
   const auto [w, h] = png_size(tmp.path() / "out/snapshots/t00000.00.png");
-  EXPECT_EQ(w, 701);
+  EXPECT_EQ(w, 702);
   const auto v = probe(mp4);
   ASSERT_EQ(v.count("error"), 0u) << v.at("error");
-  EXPECT_EQ(std::stoi(v.at("width")), 700);  // cut to even sides
+  EXPECT_EQ(std::stoi(v.at("width")), 702);
   EXPECT_EQ(std::stoi(v.at("height")), h - h % 2);
 }
 

@@ -97,6 +97,20 @@ TEST(WriteFileAtomic, AFailedWriteLeavesTheOldAndNoTemporary) {
   EXPECT_FALSE(has_temp(d.path));
 }
 
+TEST(CopyFileAtomic, CopiesEveryByteAndAMissingSourceWritesNothing) {
+  TempDir d;
+  std::string bytes;
+  for (int i = 0; i < 70000; ++i) bytes += static_cast<char>(i * 37 % 256);  // every byte value, 70 kB
+  write_file_atomic(d.path / "from.bin", bytes);
+  copy_file_atomic(d.path / "from.bin", d.path / "to.bin");
+  EXPECT_TRUE(bytes_of(d.path / "to.bin") == bytes);
+  copy_file_atomic(d.path / "from.bin", d.path / "to.bin");  // over an existing copy
+  EXPECT_TRUE(bytes_of(d.path / "to.bin") == bytes);
+  EXPECT_THROW(copy_file_atomic(d.path / "none.bin", d.path / "none_copy.bin"), InputError);
+  EXPECT_FALSE(fs::exists(d.path / "none_copy.bin"));
+  EXPECT_FALSE(has_temp(d.path));
+}
+
 TEST(ReadFile, MissingAndFolderAreInputErrors) {
   TempDir d;
   const fs::path missing = d.path / "nope.yaml";
