@@ -94,6 +94,24 @@ std::optional<double> width_of(const ExperimentDescriptor& d, const std::string&
   return std::nullopt;
 }
 
+// One method's learned weights as points: every repetition of the i-th demonstration at x_of(i); each
+// weight also goes into `all` (the axis range).
+template <class XOf>
+plot::Points method_points(const ExperimentSummary& s, Method m, const XOf& x_of, std::vector<double>& all) {
+  const ExperimentDescriptor& d = s.experiment;
+  plot::Points p;
+  p.label = std::string(method_name(m)) + (m == d.default_method ? " (default)" : "");
+  p.color = method_color(m);
+  const auto w = weights_of(s, m);
+  for (std::size_t i = 0; i < w.size(); ++i)
+    for (double y : w[i]) {
+      p.x.push_back(x_of(i));
+      p.y.push_back(y);
+      all.push_back(y);
+    }
+  return p;
+}
+
 Chart weights_chart(const ExperimentSummary& s, const std::map<std::string, std::vector<double>>& paper) {
   Chart c;
   const auto& d = s.experiment;
@@ -109,19 +127,9 @@ Chart weights_chart(const ExperimentSummary& s, const std::map<std::string, std:
   std::vector<double> all;
   const bool with_paper = std::any_of(d.demos.begin(), d.demos.end(), [&](const std::string& n) { return paper.count(n) > 0; });
   const std::size_t slots = d.methods.size() + (with_paper ? 1 : 0);
-  for (std::size_t m = 0; m < d.methods.size(); ++m) {
-    plot::Points p;
-    p.label = std::string(method_name(d.methods[m])) + (d.methods[m] == d.default_method ? " (default)" : "");
-    p.color = method_color(d.methods[m]);
-    const auto w = weights_of(s, d.methods[m]);
-    for (std::size_t i = 0; i < w.size(); ++i)
-      for (double y : w[i]) {
-        p.x.push_back(static_cast<double>(i) + slot_offset(m, slots, 0.7));
-        p.y.push_back(y);
-        all.push_back(y);
-      }
-    c.points.push_back(std::move(p));
-  }
+  for (std::size_t m = 0; m < d.methods.size(); ++m)
+    c.points.push_back(method_points(
+        s, d.methods[m], [&](std::size_t i) { return static_cast<double>(i) + slot_offset(m, slots, 0.7); }, all));
   if (with_paper) {
     plot::Points p;
     p.label = "the paper's Table 1";
@@ -185,19 +193,9 @@ Chart corridor_threshold_chart(const ExperimentSummary& s) {
   }
   plot::Line threshold = threshold_line(Passage::Kind::kCorridor);
   plot::Points measured{"", threshold.x, threshold.y, kBlack, 5.0};
-  for (std::size_t m = 0; m < d.methods.size(); ++m) {
-    plot::Points p;
-    p.label = std::string(method_name(d.methods[m])) + (d.methods[m] == d.default_method ? " (default)" : "");
-    p.color = method_color(d.methods[m]);
-    const auto w = weights_of(s, d.methods[m]);
-    for (std::size_t i = 0; i < w.size(); ++i)
-      for (double y : w[i]) {
-        p.x.push_back(widths[i] + slot_offset(m, d.methods.size(), 0.12));
-        p.y.push_back(y);
-        all.push_back(y);
-      }
-    c.points.push_back(std::move(p));
-  }
+  for (std::size_t m = 0; m < d.methods.size(); ++m)
+    c.points.push_back(method_points(
+        s, d.methods[m], [&](std::size_t i) { return widths[i] + slot_offset(m, d.methods.size(), 0.12); }, all));
   for (double y : threshold.y) all.push_back(y);
   for (double w : widths) all.push_back(static_balance(w));
   log_range(all, c);

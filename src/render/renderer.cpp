@@ -426,21 +426,7 @@ struct Renderer::Impl {
   }
 
   void build_program() {
-    const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-    program = gl.glCreateProgram();
-    gl.glAttachShader(program, vs);
-    gl.glAttachShader(program, fs);
-    gl.glLinkProgram(program);
-    GLint ok = 0;
-    gl.glGetProgramiv(program, GL_LINK_STATUS, &ok);
-    gl.glDeleteShader(vs);
-    gl.glDeleteShader(fs);
-    if (!ok) {
-      char log[2048];
-      gl.glGetProgramInfoLog(program, sizeof log, nullptr, log);
-      throw RunError(std::string("OSMesa: shader link failed: ") + log);
-    }
+    program = link(kFragmentShader);
     u_view_proj = gl.glGetUniformLocation(program, "u_view_proj");
     u_eye = gl.glGetUniformLocation(program, "u_eye_W");
     u_view_dir = gl.glGetUniformLocation(program, "u_view_dir_W");
