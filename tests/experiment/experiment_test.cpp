@@ -46,7 +46,7 @@ TEST(LoadExperiment, Scenario1) {
   EXPECT_EQ(e.repetitions, 3);
   EXPECT_EQ(e.behaviors, (std::vector<std::string>{"avoid", "wander"}));
   EXPECT_EQ(method_names(e.methods), (std::vector<std::string>{"paper", "median", "lsq", "knee"}));
-  EXPECT_EQ(method_name(e.default_method), "knee");
+  EXPECT_STREQ(method_name(e.default_method), "knee");
   EXPECT_EQ(e.learning.outlier_bound, 1000.0);
   EXPECT_EQ(e.learning.bootstrap_resamples, 200);
   EXPECT_EQ(e.validation_duration_s, 60.0);
@@ -95,7 +95,7 @@ TEST(LoadExperiment, Scenario2) {
   EXPECT_EQ(e.seed, 2u);
   EXPECT_EQ(e.repetitions, 3);
   EXPECT_EQ(e.behaviors, (std::vector<std::string>{"avoid", "attract"}));
-  EXPECT_EQ(method_name(e.default_method), "knee");
+  EXPECT_STREQ(method_name(e.default_method), "knee");
   ASSERT_EQ(e.demonstrations.size(), 2u);
   EXPECT_EQ(e.demonstrations[0].name, "traverse");
   EXPECT_EQ(e.demonstrations[1].name, "avoid");
@@ -229,7 +229,7 @@ TEST(LoadExperiment, Scenario3ViaStarts) {
   EXPECT_EQ(e.repetitions, 3);
   EXPECT_EQ(e.behaviors, (std::vector<std::string>{"avoid", "wander", "attract"}));
   EXPECT_EQ(method_names(e.methods), (std::vector<std::string>{"knee", "lsq"}));
-  EXPECT_EQ(method_name(e.default_method), "lsq");
+  EXPECT_STREQ(method_name(e.default_method), "lsq");
   ASSERT_EQ(e.demonstrations.size(), 2u);
   EXPECT_EQ(e.demonstrations[0].name, "direct");
   EXPECT_EQ(e.demonstrations[1].name, "detour");
