@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <ios>
+#include <sstream>
 #include <system_error>
 
 namespace fuselab {
@@ -39,6 +41,14 @@ bool parse_int(std::string_view text, long long& out) {
   if (text.front() == '+') text.remove_prefix(1);
   const auto r = std::from_chars(text.data(), text.data() + text.size(), out);
   return r.ec == std::errc() && r.ptr == text.data() + text.size();
+}
+
+std::string format_fixed(double v, int digits) {
+  std::ostringstream ss;
+  ss.setf(std::ios::fixed);
+  ss.precision(digits);
+  ss << v;
+  return ss.str();
 }
 
 }  // namespace fuselab

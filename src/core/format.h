@@ -7,6 +7,8 @@ namespace fuselab {
 
 /// Shortest decimal text that reads back to exactly the same double ("1.5", "0.1", "-3e-05").
 std::string format_double(double v);
+/// v with exactly `digits` digits after the point, rounded as printf's "%.*f" (for reports: "3.14", "1000").
+std::string format_fixed(double v, int digits);
 /// Appends format_double(v) to out (no allocation beyond the string's growth).
 void append_double(std::string& out, double v);
 /// Parses a whole string as a finite double; returns false on any trailing text, NaN or Inf.

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "core/error.h"
 #include "core/format.h"
@@ -124,28 +123,18 @@ Calibration calibrate(const LoadedExperiment& corridor_base, const LoadedExperim
   return c;
 }
 
-namespace {
-std::string fixed(double v, int digits) {
-  std::ostringstream ss;
-  ss.setf(std::ios::fixed);
-  ss.precision(digits);
-  ss << v;
-  return ss.str();
-}
-}  // namespace
-
 std::string calibration_text(const Calibration& c) {
   std::string t = "passage | start (x,y,yaw_deg) | threshold bracket | drives | raw knee per seed | ratio threshold/knee per seed\n";
   for (const auto& p : c.passages) {
     std::string knees, ratios;
     for (std::size_t i = 0; i < p.knees.size(); ++i) {
-      knees += (i ? " " : "") + fixed(p.knees[i], 3);
-      ratios += (i ? " " : "") + fixed(p.ratios[i], 3);
+      knees += (i ? " " : "") + format_fixed(p.knees[i], 3);
+      ratios += (i ? " " : "") + format_fixed(p.ratios[i], 3);
     }
-    t += p.passage.name() + " | " + p.start + " | " + fixed(p.threshold.lo, 3) + "–" + fixed(p.threshold.hi, 3) + " | " +
-         std::to_string(p.threshold.drives) + " | " + knees + " | " + ratios + " (max " + fixed(p.max_ratio, 3) + ")\n";
+    t += p.passage.name() + " | " + p.start + " | " + format_fixed(p.threshold.lo, 3) + "–" + format_fixed(p.threshold.hi, 3) + " | " +
+         std::to_string(p.threshold.drives) + " | " + knees + " | " + ratios + " (max " + format_fixed(p.max_ratio, 3) + ")\n";
   }
-  t += "largest ratio " + fixed(c.max_ratio, 3) + " × headroom " + fixed(c.headroom, 2) + " = margin " + fixed(c.margin, 3) + "\n";
+  t += "largest ratio " + format_fixed(c.max_ratio, 3) + " × headroom " + format_fixed(c.headroom, 2) + " = margin " + format_fixed(c.margin, 3) + "\n";
   return t;
 }
 

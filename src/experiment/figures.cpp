@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 #include "core/error.h"
+#include "core/format.h"
 #include "experiment/calibration.h"
 #include "learning/learner_config.h"
 #include "world/sdf_loader.h"
@@ -28,14 +28,6 @@ Rgb method_color(Method m) {
     case Method::kKnee: return {20, 100, 210};
   }
   return kBlack;
-}
-
-std::string fmt(double v, int digits) {
-  std::ostringstream ss;
-  ss.setf(std::ios::fixed);
-  ss.precision(digits);
-  ss << v;
-  return ss.str();
 }
 
 plot::Figure figure_of(std::vector<plot::Panel> panels, int columns) {
@@ -122,7 +114,7 @@ Chart weights_chart(const ExperimentSummary& s, const std::map<std::string, std:
   c.x_max = static_cast<double>(d.demos.size()) - 0.5;
   for (const auto& n : d.demos) {
     const auto w = width_of(d, n);
-    c.x_categories.push_back(w ? n + " (" + fmt(*w, 2) + " m)" : n);
+    c.x_categories.push_back(w ? n + " (" + format_fixed(*w, 2) + " m)" : n);
   }
   std::vector<double> all;
   const bool with_paper = std::any_of(d.demos.begin(), d.demos.end(), [&](const std::string& n) { return paper.count(n) > 0; });
@@ -223,11 +215,11 @@ std::optional<Chart> gap_threshold_chart(const ExperimentSummary& s) {
     }
   if (!at) return std::nullopt;
   Chart c = weights_chart(s, {});
-  c.title = s.name() + ": learned " + d.behaviors[1] + " weight against the " + fmt(gap, 2) + " m gap's threshold";
+  c.title = s.name() + ": learned " + d.behaviors[1] + " weight against the " + format_fixed(gap, 2) + " m gap's threshold";
   std::vector<double> all{*at};
   for (const auto& p : c.points) all.insert(all.end(), p.y.begin(), p.y.end());
   log_range(all, c);
-  c.lines.push_back({"threshold at " + fmt(gap, 2) + " m", {c.x_min, c.x_max}, {*at, *at}, kBlack, 2.5, false});
+  c.lines.push_back({"threshold at " + format_fixed(gap, 2) + " m", {c.x_min, c.x_max}, {*at, *at}, kBlack, 2.5, false});
   return c;
 }
 

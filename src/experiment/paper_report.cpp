@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <map>
 #include <regex>
-#include <sstream>
 
 #include "core/provenance.h"
 #include "core/error.h"
@@ -24,16 +23,8 @@ const std::map<std::string, std::vector<double>> kPaper = {
     {"narrow", {7.8, 14.4, 8.4}}, {"medium", {3.8, 3.2, 3.3}}, {"wide", {0.4, 0.6, 0.4}},
     {"traverse", {195.5, 215.2, 195.6}}, {"avoid", {124.0, 131.9, 118.7}}};
 
-std::string fmt(double v, int digits = 2) {
-  std::ostringstream ss;
-  ss.setf(std::ios::fixed);
-  ss.precision(digits);
-  ss << v;
-  return ss.str();
-}
-
 // "no estimate" for a weight that has none.
-std::string weight_text(const std::optional<double>& x) { return x ? fmt(*x, 2) : "no estimate"; }
+std::string weight_text(const std::optional<double>& x) { return x ? format_fixed(*x, 2) : "no estimate"; }
 
 // The mean of the numbers of a list (a repetition without an estimate is null); NaN when none.
 double mean(const nlohmann::json& a) {
@@ -95,7 +86,7 @@ std::string order_sentence(const std::vector<std::string>& names, const std::vec
       all_equal = all_equal && a == b;
       if (a != b) group = i;
     }
-    list += names[i] + " " + fmt(means[i], 2);
+    list += names[i] + " " + format_fixed(means[i], 2);
     const bool group_ends = i + 1 == names.size() || !(shown[i] == shown[i + 1]);
     if (group_ends && i > group) {
       std::string members;
@@ -234,40 +225,40 @@ void finish_outputs(const std::string& dir, const std::vector<RunManifest>& mani
       for (int r = 0; r < reps + 1 + (paper ? 1 : 0); ++r) md += "---|";
       md += "\n";
       for (const auto& d : s.experiment.demos) {
-        const std::string width = widths.contains(d) ? fmt(widths[d].get<double>(), 2)
-                                  : widths.contains(s.name()) ? fmt(widths[s.name()].get<double>(), 2)
+        const std::string width = widths.contains(d) ? format_fixed(widths[d].get<double>(), 2)
+                                  : widths.contains(s.name()) ? format_fixed(widths[s.name()].get<double>(), 2)
                                                               : "";
         md += "| " + d + " | " + width + " |";
         for (const auto& v : w[method][d]) {
-          if (v.is_number()) md += " " + fmt(v.get<double>(), 1) + " |";
+          if (v.is_number()) md += " " + format_fixed(v.get<double>(), 1) + " |";
           else if (v.is_object()) {  // several free weights: each but the reference's
             std::string cell;
             for (std::size_t b = 1; b < behaviors.size(); ++b) {
               const auto& x = v[behaviors[b]];
-              cell += (cell.empty() ? "" : ", ") + behaviors[b] + " " + (x.is_number() ? fmt(x.get<double>(), 2) : "no estimate");
+              cell += (cell.empty() ? "" : ", ") + behaviors[b] + " " + (x.is_number() ? format_fixed(x.get<double>(), 2) : "no estimate");
             }
             md += " " + cell + " |";
           } else {
             md += " no estimate |";
           }
         }
-        md += behaviors.size() == 2 ? " " + fmt(mean(w[method][d]), 1) + " |" : " |";
+        md += behaviors.size() == 2 ? " " + format_fixed(mean(w[method][d]), 1) + " |" : " |";
         if (paper && kPaper.count(d)) {
           const auto& p = kPaper.at(d);
-          md += " " + fmt(p[0], 1) + " / " + fmt(p[1], 1) + " / " + fmt(p[2], 1) + " |";
+          md += " " + format_fixed(p[0], 1) + " / " + format_fixed(p[1], 1) + " / " + format_fixed(p[2], 1) + " |";
         } else if (paper) {
           md += " |";
         }
         md += "\n";
       }
-      md += "\nValidation (" + method + "): " + fmt(100 * s.success_rate(m), 0) + " % of " +
+      md += "\nValidation (" + method + "): " + format_fixed(100 * s.success_rate(m), 0) + " % of " +
             std::to_string(s.validation_rows(m)) + " runs as expected (" + s.success_count(m).text() +
             ", Wilson score interval).\n\n" + outcome_matrix_md(s, m) + "\n";
     }
     if (gen.count(s.name())) {
       const GeneralizationSettings& g = gen.at(s.name());
       md += "## " + s.name() + ": generalisation, method " + method_name(g.method) +
-            " (traversed / runs per corridor width; ✓ as expected, ✗ not, ~ within " + fmt(g.band_m, 2) +
+            " (traversed / runs per corridor width; ✓ as expected, ✗ not, ~ within " + format_fixed(g.band_m, 2) +
             " m below the demonstrated width: not judged)\n\n" + generalization_md(s, g) + "\nJudged runs as expected: " +
             generalization_count(s).text() + ".\n\n";
     }
@@ -303,7 +294,7 @@ void finish_outputs(const std::string& dir, const std::vector<RunManifest>& mani
   for (const auto& s : sums)
     for (const Method m : s.experiment.methods)
       r += "| " + s.name() + " | " + method_name(m) + (m == s.experiment.default_method ? " (default)" : "") + " | " +
-           fmt(100 * s.success_rate(m), 0) + " % of " + std::to_string(s.validation_rows(m)) + " | " + s.success_count(m).text() + " |\n";
+           format_fixed(100 * s.success_rate(m), 0) + " % of " + std::to_string(s.validation_rows(m)) + " | " + s.success_count(m).text() + " |\n";
   for (const auto& s : sums)
     if (gen.count(s.name()))
       r += "\nGeneralisation (" + s.name() + ", method " + method_name(gen.at(s.name()).method) +
@@ -319,8 +310,8 @@ void finish_outputs(const std::string& dir, const std::vector<RunManifest>& mani
     for (const auto& f : figures) r += "![" + f.title + "](" + f.file + ")\n\n" + f.look_at + "\n\n";
   }
   r += "\n## Closed-loop reproduction\n\nEach demonstration's default-method controller started every " +
-       fmt(kReproductionEvery_s, 0) + " s of the recording from the teacher's pose and speed, for " + fmt(kReproductionHorizon_s, 0) +
-       " s: a start succeeds when it gets at least " + fmt(100 * kReproductionShare, 0) +
+       format_fixed(kReproductionEvery_s, 0) + " s of the recording from the teacher's pose and speed, for " + format_fixed(kReproductionHorizon_s, 0) +
+       " s: a start succeeds when it gets at least " + format_fixed(100 * kReproductionShare, 0) +
        " % as far along the teacher's path as the teacher did, without a collision (docs/learning.md). Per repetition: the "
        "learned weights, and the starts that succeeded.\n\n";
   for (const auto& s : sums) {

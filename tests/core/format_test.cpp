@@ -151,6 +151,22 @@ TEST(FormatDouble, AppendAppends) {
   EXPECT_EQ(out, "x=0.25,-3e-05");
 }
 
+TEST(FormatFixed, DigitsAfterThePointRoundedAsPrintf) {
+  EXPECT_EQ(format_fixed(3.14159, 2), "3.14");
+  EXPECT_EQ(format_fixed(1000.0, 0), "1000");
+  EXPECT_EQ(format_fixed(0.5, 0), "0");  // ties to even, as printf
+  EXPECT_EQ(format_fixed(1.5, 0), "2");
+  EXPECT_EQ(format_fixed(-0.004, 2), "-0.00");
+  EXPECT_EQ(format_fixed(1.145, 3), "1.145");
+  EXPECT_EQ(format_fixed(0.1 + 0.2, 17), "0.30000000000000004");
+  for (const double v : {0.0, 2.675, 1e-7, 123456.789, -7.25, 1e15 + 0.3})
+    for (int digits = 0; digits <= 6; ++digits) {
+      char want[64];
+      std::snprintf(want, sizeof want, "%.*f", digits, v);
+      EXPECT_EQ(format_fixed(v, digits), want) << v << " with " << digits;
+    }
+}
+
 TEST(ParseDouble, AcceptsWhatFormatWritesAndRejectsTheRest) {
   double v = 0.0;
   EXPECT_TRUE(parse_double("  1.5\t", v));
