@@ -256,7 +256,7 @@ Reproduction reproduce(const LoadedExperiment& x, const DemoResult& d, const std
 }
 
 ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart& start, const std::vector<double>& weights,
-                                std::uint64_t seed, bool snapshot) {
+                                std::uint64_t seed, bool snapshot, bool keep_path) {
   const Experiment& e = x.experiment;
   ValidationResult v;
   v.start = start.name;
@@ -271,11 +271,13 @@ ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart
   if (sim.end_reason() == EndReason::kTippedOver)
     throw RunError(e.name + " validation from '" + start.name + "': " + sim.end_message());
   v.outcome = sim.outcome();
-  const auto& tr = sim.trajectory();
-  const auto round = [](double a) { return std::round(100.0 * a) / 100.0; };  // to the centimetre
-  v.path_m.emplace();
-  for (std::size_t i = 0; i < tr.size(); ++i)
-    if (i % kValidationPathEvery == 0 || i + 1 == tr.size()) v.path_m->push_back(Vec2{round(tr[i].X_WR.x), round(tr[i].X_WR.y)});
+  if (keep_path) {
+    const auto& tr = sim.trajectory();
+    const auto round = [](double a) { return std::round(100.0 * a) / 100.0; };  // to the centimetre
+    v.path_m.emplace();
+    for (std::size_t i = 0; i < tr.size(); ++i)
+      if (i % kValidationPathEvery == 0 || i + 1 == tr.size()) v.path_m->push_back(Vec2{round(tr[i].X_WR.x), round(tr[i].X_WR.y)});
+  }
   if (snapshot) {
     SimulationScene scene(x.validation_world);
     v.snapshot = overhead_snapshot_of(sim, scene, thread_renderer(), e.name + " validation from " + start.name,
@@ -296,9 +298,10 @@ ValidationResult run_unit_validation(const LoadedExperiment& x, const std::strin
   const PartTimer timer(Part::kValidation);
   // A method that gave no estimate (knee: J flat) has no controller to run: the validation fails.
   const bool estimated = std::all_of(weights.begin(), weights.end(), [](double w) { return std::isfinite(w); });
+  const bool keep_path = e.methods[m] == e.default_method;  // the report's trajectory figures
   ValidationResult v;
   if (estimated) {
-    v = run_validation(x, vs, weights, demo_seed + 1000 * (m + 1) + s, snapshot);
+    v = run_validation(x, vs, weights, demo_seed + 1000 * (m + 1) + s, snapshot, keep_path);
   } else {
     v.start = vs.name;
     v.weights = weights;
@@ -307,11 +310,7 @@ ValidationResult run_unit_validation(const LoadedExperiment& x, const std::strin
   v.demo = demo;
   v.rep = rep;
   v.method = e.methods[m];
-  if (v.method == e.default_method) {
-    if (!v.path_m) v.path_m.emplace();
-  } else {
-    v.path_m.reset();
-  }
+  if (keep_path && !v.path_m) v.path_m.emplace();  // no estimate: an empty path
   v.expected = vs.expected(v.demo);
   v.success = v.expected && *v.expected == v.observed;
   return v;

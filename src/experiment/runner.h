@@ -135,8 +135,9 @@ Reproduction reproduce(const LoadedExperiment& x, const DemoResult& d, const std
 
 /// One validation run of weights from `start`, judged by judge_run (experiment/judge.h). A run that
 /// leaves the world ends there, observed left_world (never expected); one that tips over throws RunError.
+/// With `keep_path` the result holds the robot's path (ValidationResult::path_m).
 ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart& start, const std::vector<double>& weights,
-                                std::uint64_t seed, bool snapshot);
+                                std::uint64_t seed, bool snapshot, bool keep_path = false);
 /// Validation `k` of a unit whose demonstration gave `demo`: method k / starts with its weights
 /// `weights` (demo.learned[method].weights), from start k % starts. Its result depends only on the
 /// unit (demonstration, repetition, seed), k and the weights, so it may run anywhere once they are known.

@@ -137,7 +137,7 @@ TEST(Scenario3ViaJudge, TheGoalThroughNoRegionIsReachedGoal) {
 // kValidationPathEvery ticks and the last one, to the centimetre, ending at the outcome's final pose.
 TEST(ValidationPath, StartsAtTheStartEndsAtTheFinalPoseAndIsRoundedToTheCentimetre) {
   const ValidationStart s = start_named("fork");
-  const ValidationResult v = run_validation(scenario3(), s, {1.0, 1.0, 100.0}, 3, false);
+  const ValidationResult v = run_validation(scenario3(), s, {1.0, 1.0, 100.0}, 3, false, /*keep_path=*/true);
   ASSERT_TRUE(v.path_m.has_value());
   const std::vector<Vec2>& p = *v.path_m;
   const std::size_t ticks = static_cast<std::size_t>(std::lround(v.outcome.duration_s / 0.1)) + 1;  // samples, 10 Hz
