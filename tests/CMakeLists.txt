@@ -3,6 +3,14 @@ include(GoogleTest)
 # One test executable per src/ module: tests/MODULE/*_test.cpp, linked against that module only,
 # so a module's tests build without the rest. End-to-end tests live in tests/e2e.
 set(FUSELAB_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+# The tests that need the machine's powers (mount and user namespaces, signals, child processes, ffmpeg,
+# the temp dir) carry a label of their own (below): .ci/run runs them again as an unprivileged user and in a
+# chroot (docs/reliability.md, "Where the tests run"). MACHINE_TESTS is their gtest filter per module; their
+# label is MODULE_machine (one label: gtest_discover_tests passes no list), matched by -L machine and -L MODULE.
+set(MACHINE_TESTS_app "OutputFailure*:Outputs/OutputFailure*:OutputFailureResume*:MountNamespaceSkip*:Signals*:Video*")
+set(MACHINE_TESTS_demo "LiveJoystick*")
+# Not labelled: tests/e2e's Resume (kills and resumes paper runs, its own children only; ~6 min at -j2),
+# checked as a normal user and in a chroot with the whole suite (docs/reliability.md, "Where the tests run").
 function(fuselab_tests module)
   file(GLOB srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp")
   if(NOT srcs)
@@ -23,7 +31,14 @@ function(fuselab_tests module)
   if(module STREQUAL "e2e")
     set(cost 1000)
   endif()
-  gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DISPLAY=" LABELS ${module} COST ${cost})
+  if(DEFINED MACHINE_TESTS_${module})
+    gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${MACHINE_TESTS_${module}}"
+      PROPERTIES ENVIRONMENT "DISPLAY=" LABELS ${module} COST ${cost})
+    gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 TEST_FILTER "${MACHINE_TESTS_${module}}"
+      PROPERTIES ENVIRONMENT "DISPLAY=" LABELS "${module}_machine" COST ${cost})
+  else()
+    gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DISPLAY=" LABELS ${module} COST ${cost})
+  endif()
 endfunction()
 foreach(m core parallel world robot render sensors behaviors learning demo sim experiment)
   fuselab_tests(${m} fuselab_${m})

@@ -7,12 +7,16 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <dlfcn.h>
+#include <pwd.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <mutex>
+#include <string>
 
 #include "core/error.h"
 #include "world/fiducial_code.h"
@@ -69,6 +73,26 @@ OsMesaApi open_osmesa(const std::string& library) {
   return api;
 }
 
+// Whether Mesa can keep its shader disk cache where it looks for it by default: MESA_SHADER_CACHE_DIR,
+// else $XDG_CACHE_HOME/mesa_shader_cache, else ~/.cache/mesa_shader_cache with ~ the passwd home of
+// getuid() (not $HOME). Made here as Mesa would make it; false where that fails.
+bool mesa_cache_writable() {
+  namespace fs = std::filesystem;
+  fs::path dir;
+  if (const char* d = std::getenv("MESA_SHADER_CACHE_DIR"); d && *d) {
+    dir = d;
+  } else if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) {
+    dir = fs::path(x) / "mesa_shader_cache";
+  } else {
+    const passwd* pw = ::getpwuid(::getuid());
+    if (!pw || !pw->pw_dir) return false;
+    dir = fs::path(pw->pw_dir) / ".cache" / "mesa_shader_cache";
+  }
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  return !ec && ::access(dir.c_str(), W_OK | X_OK) == 0;
+}
+
 // The process's OSMesa, loaded at the first call and kept for the process's lifetime (Mesa is never
 // unloaded). A failed load throws and is tried again at the next call.
 const OsMesaApi& osmesa() {
@@ -81,6 +105,9 @@ const OsMesaApi& osmesa() {
     // 0.5 s and waking the sleeping threads costs more than they save (320x240 in a run: 1.10-1.14 ms
     // a frame with 2 threads, 0.96 on the calling thread; docs in renderer.h). Set only when unset.
     if (!std::getenv("LP_NUM_THREADS")) setenv("LP_NUM_THREADS", "0", 0);
+    // Where Mesa cannot create its shader cache (a read-only home, or root's home seen from a user
+    // namespace), it prints a line on stderr, which would break the one-line error: it goes without.
+    if (!std::getenv("MESA_SHADER_CACHE_DISABLE") && !mesa_cache_writable()) setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
     api = open_osmesa(osmesa_library());
   }
   return api;

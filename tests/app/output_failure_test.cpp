@@ -3,8 +3,9 @@
 // 1 with one line naming the file it could not write, leaves no temporary (*.tmp.*) and nothing
 // half-written (every file it did leave is byte for byte the file an unhindered run writes). A paper
 // run that fills its disk half way is resumed after the space is freed and ends with the unhindered
-// run's bytes. Where the mount namespace cannot be made (not root, no CAP_SYS_ADMIN), the tests fail:
-// they do not skip.
+// run's bytes. As root the namespace is the process's own; as any other user it comes with a user
+// namespace (support/mount_namespace.h). They skip, naming the kernel feature, only where the kernel
+// refuses both (unprivileged user namespaces disabled, or a chroot entered by a non-root user).
 #include <gtest/gtest.h>
 #include <sched.h>
 #include <sys/mount.h>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "fuselab_process.h"
+#include "support/mount_namespace.h"
 
 namespace fs = std::filesystem;
 using namespace fuselab::test;
@@ -26,17 +28,22 @@ namespace {
 const std::string kSrc = FUSELAB_SOURCE_DIR "/";
 const std::string kBad = FUSELAB_TEST_DATA_DIR "/bad/";
 
-// This process (and the fuselab processes it starts) in a mount namespace of its own, whose mounts
-// propagate nowhere: what the tests mount is gone when the process ends. Empty when that worked.
-std::string enter_mount_namespace() {
-  static const std::string error = [] {
-    if (::unshare(CLONE_NEWNS) != 0) return std::string("unshare(CLONE_NEWNS): ") + std::strerror(errno);
-    if (::mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0)
-      return std::string("mount --make-rprivate /: ") + std::strerror(errno);
-    return std::string();
-  }();
-  return error;
-}
+// The test's own folder `dir`, in this process's mount namespace (support/mount_namespace.h), with
+// nothing mounted below it seen outside: "" when ready; the test skips with the missing kernel feature
+// where no namespace can be made here, and fails on any other error.
+#define ENTER_PRIVATE_SCOPE(dir)                                                          \
+  do {                                                                                    \
+    const MountNamespace& ns = enter_mount_namespace();                                   \
+    if (!ns.skip.empty()) GTEST_SKIP() << "no mount namespace: " << ns.skip;              \
+    ASSERT_EQ(ns.error, "") << "the test could not make its own mount namespace";         \
+    ASSERT_EQ(private_scope(dir), "");                                                    \
+  } while (false)
+
+// Undoes the scope's bind mount, if one was needed, before the folder is removed.
+struct ScopeGuard {
+  fs::path dir;
+  ~ScopeGuard() { unbind_scope(dir); }
+};
 
 std::string mount_tmpfs(const fs::path& at, std::size_t bytes) {
   fs::create_directories(at);
@@ -60,7 +67,7 @@ std::string fill(const fs::path& dir) {
 std::string mount_read_only(const fs::path& at) {
   fs::create_directories(at);
   if (::mount(at.c_str(), at.c_str(), nullptr, MS_BIND, nullptr) != 0) return std::string("bind mount: ") + std::strerror(errno);
-  if (::mount(nullptr, at.c_str(), nullptr, MS_BIND | MS_REMOUNT | MS_RDONLY, nullptr) != 0)
+  if (::mount(nullptr, at.c_str(), nullptr, MS_BIND | MS_REMOUNT | MS_RDONLY | kept_mount_flags(at), nullptr) != 0)
     return std::string("remount read-only: ") + std::strerror(errno);
   return "";
 }
@@ -135,8 +142,8 @@ void expect_no_temporaries(const fs::path& dir) {
 class OutputFailure : public ::testing::TestWithParam<OutputCase> {
  protected:
   void SetUp() override {
-    const std::string ns = enter_mount_namespace();
-    ASSERT_EQ(ns, "") << "the test needs its own mount namespace (root or CAP_SYS_ADMIN)";
+    ENTER_PRIVATE_SCOPE(tmp_.path());
+    scoped_ = true;
     const OutputCase& c = GetParam();
     fs::create_directories(tmp_.path() / "cwd");
     fs::create_directories(tmp_.path() / "capture");
@@ -155,8 +162,12 @@ class OutputFailure : public ::testing::TestWithParam<OutputCase> {
   fs::path cwd() const { return tmp_.path() / "cwd"; }
   fs::path capture() const { return tmp_.path() / "capture"; }
   fs::path pre() const { return tmp_.path() / "pre"; }
+  void TearDown() override {
+    if (scoped_) unbind_scope(tmp_.path());
+  }
 
   TempDir tmp_;
+  bool scoped_ = false;
   std::map<std::string, std::string> reference_;
 };
 
@@ -195,8 +206,9 @@ INSTANTIATE_TEST_SUITE_P(Outputs, OutputFailure, ::testing::ValuesIn(cases()),
 // A paper run whose disk fills half way fails with one line and keeps what it finished; once space is
 // freed (the tmpfs grown), --resume completes it with the bytes of a run that never ran short.
 TEST(OutputFailureResume, APaperRunThatFilledItsDiskResumesOnceSpaceIsFreed) {
-  ASSERT_EQ(enter_mount_namespace(), "") << "the test needs its own mount namespace (root or CAP_SYS_ADMIN)";
   TempDir tmp;
+  ENTER_PRIVATE_SCOPE(tmp.path());
+  const ScopeGuard unbind{tmp.path()};
   // one process: its units are finished one after the other, so a disk that fills half way has some
   const std::vector<std::string> paper = {"paper", "--jobs", "1", "--reps", "2", "--no-snapshots", "--out"};
   auto args = [&](const fs::path& out, const std::vector<std::string>& more = {}) {
@@ -245,3 +257,73 @@ TEST(OutputFailureResume, APaperRunThatFilledItsDiskResumesOnceSpaceIsFreed) {
 }
 
 }  // namespace
+
+namespace {
+
+// Runs this test binary with `filter` in a user namespace of its own (this user mapped to root) whose
+// user.max_user_namespaces is 0: a machine whose administrator disabled user namespaces, made for the
+// child alone. FUSELAB_TEST_USER_NAMESPACE=1 has the child take the path of a user that is not root
+// (support/mount_namespace.h), which it would otherwise not, being root in its namespace.
+Result run_without_user_namespaces(const fs::path& dir, const std::string& filter) {
+  const fs::path out = dir / "out.txt";
+  const uid_t uid = ::geteuid();
+  const gid_t gid = ::getegid();
+  int ready[2], unshared[2];
+  if (::pipe(ready) != 0 || ::pipe(unshared) != 0) return {};
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(ready[1]);
+    ::close(unshared[0]);
+    if (::unshare(CLONE_NEWUSER) != 0) ::_exit(120);
+    if (::write(unshared[1], "u", 1) != 1) ::_exit(125);  // the maps can be written now, not before
+    char go;
+    if (::read(ready[0], &go, 1) != 1) ::_exit(121);  // the parent has written the maps
+    {
+      std::ofstream limit("/proc/sys/user/max_user_namespaces");
+      limit << "0\n";
+      limit.close();
+      if (!limit) ::_exit(122);
+    }
+    const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (o < 0) ::_exit(124);
+    ::dup2(o, 1);
+    ::dup2(o, 2);
+    ::setenv("FUSELAB_TEST_USER_NAMESPACE", "1", 1);
+    const std::string f = "--gtest_filter=" + filter;
+    ::execl("/proc/self/exe", "test_app", f.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::close(ready[0]);
+  ::close(unshared[1]);
+  char u;
+  const bool in_namespace = ::read(unshared[0], &u, 1) == 1;
+  ::close(unshared[0]);
+  const std::string proc = "/proc/" + std::to_string(pid);
+  const bool mapped = in_namespace && static_cast<bool>(std::ofstream(proc + "/setgroups") << "deny") &&
+                      static_cast<bool>(std::ofstream(proc + "/uid_map") << "0 " << uid << " 1\n") &&
+                      static_cast<bool>(std::ofstream(proc + "/gid_map") << "0 " << gid << " 1\n");
+  if (mapped) (void)!::write(ready[1], "x", 1);
+  ::close(ready[1]);
+  int st = 0;
+  ::waitpid(pid, &st, 0);
+  Result r;
+  if (WIFEXITED(st)) r.exit_code = WEXITSTATUS(st);
+  r.out = slurp(out);
+  return r;
+}
+
+}  // namespace
+
+// Where the kernel gives no user namespace, a normal user's output-failure test skips, with the
+// feature named in its output, and gtest counts it as skipped: it neither passes nor fails.
+TEST(MountNamespaceSkip, WithoutUserNamespacesANormalUsersTestSkipsNamingTheSysctl) {
+  TempDir tmp;
+  const Result r = run_without_user_namespaces(tmp.path(), "Outputs/OutputFailure.OnAReadOnlyMount*/world");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("[  SKIPPED ] Outputs/OutputFailure.OnAReadOnlyMountExitsOneNamingTheFileAndWritesNothing/world"),
+            std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no mount namespace: user namespaces are disabled (sysctl user.max_user_namespaces = 0)"),
+            std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[  SKIPPED ] 1 test"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("[  FAILED  ]"), std::string::npos) << r.out;
+}

@@ -31,6 +31,20 @@ TEST(RenderCli, CameraViewHasTheRequestedSize) {
   EXPECT_EQ(png_size(slurp(dir.path() / "cam.png")), std::make_pair(160, 120));
 }
 
+// Where Mesa's shader cache cannot be made (here under /proc, which takes no folder even from root),
+// the render still succeeds and says nothing on stderr: Mesa's "Failed to create … for shader cache"
+// line would otherwise stand before FuseLab's own one-line messages.
+TEST(RenderCli, AnUnwritableShaderCacheFolderPrintsNothing) {
+  TempDir dir;
+  ::setenv("XDG_CACHE_HOME", "/proc/fuselab-no-cache", 1);
+  const Result r = run_fuselab({"render", kWorld, "--pose", "0.5,-3,0", "--width", "160", "--height", "120", "--out", "cam.png"},
+                               dir.path(), dir.path());
+  ::unsetenv("XDG_CACHE_HOME");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(png_size(slurp(dir.path() / "cam.png")), std::make_pair(160, 120));
+}
+
 TEST(RenderCli, OverheadViewFitsTheRequestedWidthAtTheWorldsAspect) {
   TempDir dir;
   const Result r = run_fuselab({"render", kWorld, "--pose", "0.5,-3,0", "--overhead", "--width", "400", "--out", "top.png"},
