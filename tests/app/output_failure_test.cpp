@@ -7,6 +7,7 @@
 // namespace (support/mount_namespace.h). They skip, naming the kernel feature, only where the kernel
 // refuses both (unprivileged user namespaces disabled, or a chroot entered by a non-root user).
 #include <gtest/gtest.h>
+#include <grp.h>
 #include <sched.h>
 #include <sys/mount.h>
 
@@ -260,12 +261,21 @@ TEST(OutputFailureResume, APaperRunThatFilledItsDiskResumesOnceSpaceIsFreed) {
 
 namespace {
 
-// Runs this test binary with `filter` in a user namespace of its own (this user mapped to root) whose
-// user.max_user_namespaces is 0: a machine whose administrator disabled user namespaces, made for the
-// child alone. FUSELAB_TEST_USER_NAMESPACE=1 has the child take the path of a user that is not root
-// (support/mount_namespace.h), which it would otherwise not, being root in its namespace.
-Result run_without_user_namespaces(const fs::path& dir, const std::string& filter) {
+// What a normal user's test does where the kernel refuses it a user namespace, and which refusal it met.
+struct Refused {
+  Result result;
+  std::string expected_skip;  ///< the skip line's reason that refusal must give
+};
+
+// Runs this test binary with `filter` as a normal user whom the kernel refuses a user namespace:
+// - where this process can make one, in a user namespace of its own (this user mapped to root) whose
+//   user.max_user_namespaces is 0: a machine whose administrator disabled them, made for the child
+//   alone. FUSELAB_TEST_USER_NAMESPACE=1 has the child take the path of a user that is not root
+//   (support/mount_namespace.h), which it would otherwise not, being root in its namespace;
+// - in a chroot, where the kernel refuses CLONE_NEWUSER (EPERM), as user nobody (65534) there.
+Refused run_without_user_namespaces(const fs::path& dir, const std::string& filter) {
   const fs::path out = dir / "out.txt";
+  fs::permissions(dir, fs::perms::all);  // nobody writes out.txt in the chroot case
   const uid_t uid = ::geteuid();
   const gid_t gid = ::getegid();
   int ready[2], unshared[2];
@@ -274,41 +284,48 @@ Result run_without_user_namespaces(const fs::path& dir, const std::string& filte
   if (pid == 0) {
     ::close(ready[1]);
     ::close(unshared[0]);
-    if (::unshare(CLONE_NEWUSER) != 0) ::_exit(120);
-    if (::write(unshared[1], "u", 1) != 1) ::_exit(125);  // the maps can be written now, not before
-    char go;
-    if (::read(ready[0], &go, 1) != 1) ::_exit(121);  // the parent has written the maps
-    {
+    if (::unshare(CLONE_NEWUSER) == 0) {
+      if (::write(unshared[1], "u", 1) != 1) ::_exit(125);  // the maps can be written now, not before
+      char go;
+      if (::read(ready[0], &go, 1) != 1) ::_exit(121);  // the parent has written the maps
       std::ofstream limit("/proc/sys/user/max_user_namespaces");
       limit << "0\n";
       limit.close();
       if (!limit) ::_exit(122);
+      ::setenv("FUSELAB_TEST_USER_NAMESPACE", "1", 1);
+    } else {
+      if (errno != EPERM || ::write(unshared[1], "c", 1) != 1) ::_exit(120);
+      if (::geteuid() == 0 && (::setgroups(0, nullptr) != 0 || ::setgid(65534) != 0 || ::setuid(65534) != 0)) ::_exit(123);
     }
     const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (o < 0) ::_exit(124);
     ::dup2(o, 1);
     ::dup2(o, 2);
-    ::setenv("FUSELAB_TEST_USER_NAMESPACE", "1", 1);
     const std::string f = "--gtest_filter=" + filter;
     ::execl("/proc/self/exe", "test_app", f.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   ::close(ready[0]);
   ::close(unshared[1]);
-  char u;
-  const bool in_namespace = ::read(unshared[0], &u, 1) == 1;
+  char way = 0;
+  (void)!::read(unshared[0], &way, 1);
   ::close(unshared[0]);
-  const std::string proc = "/proc/" + std::to_string(pid);
-  const bool mapped = in_namespace && static_cast<bool>(std::ofstream(proc + "/setgroups") << "deny") &&
-                      static_cast<bool>(std::ofstream(proc + "/uid_map") << "0 " << uid << " 1\n") &&
-                      static_cast<bool>(std::ofstream(proc + "/gid_map") << "0 " << gid << " 1\n");
-  if (mapped) (void)!::write(ready[1], "x", 1);
+  Refused r;
+  if (way == 'u') {
+    const std::string proc = "/proc/" + std::to_string(pid);
+    const bool mapped = static_cast<bool>(std::ofstream(proc + "/setgroups") << "deny") &&
+                        static_cast<bool>(std::ofstream(proc + "/uid_map") << "0 " << uid << " 1\n") &&
+                        static_cast<bool>(std::ofstream(proc + "/gid_map") << "0 " << gid << " 1\n");
+    if (mapped) (void)!::write(ready[1], "x", 1);
+    r.expected_skip = "user namespaces are disabled (sysctl user.max_user_namespaces = 0)";
+  } else {
+    r.expected_skip = "the kernel gives no user namespace inside a chroot (CLONE_NEWUSER: EPERM), and the test is not root";
+  }
   ::close(ready[1]);
   int st = 0;
   ::waitpid(pid, &st, 0);
-  Result r;
-  if (WIFEXITED(st)) r.exit_code = WEXITSTATUS(st);
-  r.out = slurp(out);
+  if (WIFEXITED(st)) r.result.exit_code = WEXITSTATUS(st);
+  r.result.out = slurp(out);
   return r;
 }
 
@@ -316,14 +333,14 @@ Result run_without_user_namespaces(const fs::path& dir, const std::string& filte
 
 // Where the kernel gives no user namespace, a normal user's output-failure test skips, with the
 // feature named in its output, and gtest counts it as skipped: it neither passes nor fails.
-TEST(MountNamespaceSkip, WithoutUserNamespacesANormalUsersTestSkipsNamingTheSysctl) {
+TEST(MountNamespaceSkip, WhereTheKernelRefusesUserNamespacesANormalUsersTestSkipsNamingWhy) {
   TempDir tmp;
-  const Result r = run_without_user_namespaces(tmp.path(), "Outputs/OutputFailure.OnAReadOnlyMount*/world");
+  const Refused refused = run_without_user_namespaces(tmp.path(), "Outputs/OutputFailure.OnAReadOnlyMount*/world");
+  const Result& r = refused.result;
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("[  SKIPPED ] Outputs/OutputFailure.OnAReadOnlyMountExitsOneNamingTheFileAndWritesNothing/world"),
             std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("no mount namespace: user namespaces are disabled (sysctl user.max_user_namespaces = 0)"),
-            std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no mount namespace: " + refused.expected_skip), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("[  SKIPPED ] 1 test"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("[  FAILED  ]"), std::string::npos) << r.out;
 }

@@ -59,12 +59,14 @@ chroot)
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends debootstrap >/dev/null
   }
   root="$(mktemp -d "${FUSELAB_CHROOT_DIR:-/var/tmp}/fuselab-chroot.XXXXXX")"
-  trap 'rm -rf --one-file-system "$root"' EXIT
-  # the Debian packages of every shared library the labelled tests' binaries load, and ffmpeg (the video
+  chmod 755 "$root"  # a system's / (mktemp made it 0700: no user but root could reach a file)
+  trap 'rm -rf --one-file-system "$root" "$root.log"' EXIT
+  # the Debian packages of every shared library the labelled tests' binaries link, the two that FuseLab
+  # loads at run time (libOSMesa by dlopen, PLplot's pngcairo driver as a plug-in), ffmpeg (the video
   # tests' encoder and ffprobe) and cmake (ctest), installed into the chroot by its own apt
   mapfile -t libs < <(ldd "$build/fuselab" "$build"/tests/test_app "$build"/tests/test_demo |
     awk '/=> \// {print $3}' | sort -u)
-  packages=(ffmpeg cmake)
+  packages=(libosmesa6 plplot-driver-cairo ffmpeg cmake)
   for l in "${libs[@]}"; do
     p="$( { dpkg -S "$(realpath "$l")" 2>/dev/null || dpkg -S "${l#/usr}" 2>/dev/null || dpkg -S "$l" 2>/dev/null || true; } | head -1)"
     [ -n "$p" ] && packages+=("${p%%:*}")
@@ -92,7 +94,6 @@ chroot)
     chroot "$root" /usr/bin/env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HOME=/root LANG=C.UTF-8 \
       ctest --test-dir "$build" -L machine -j 2 --output-on-failure --no-tests=error
   ' bash "$root" "$src" "$build" "${packages[@]}"
-  rm -f "$root.log"
   ;;
 *)
   echo "machine_tests.sh: unknown mode '$mode' (user or chroot)" >&2
