@@ -4,7 +4,7 @@
 // ArrowRight/D the angular axis toward +0.25 / −0.25 (left = counter-clockwise = positive). With
 // Shift held the key values are ±0.5. An axis reaches its key value linearly in RAMP_S seconds
 // (0.5 units/s for ±0.25, 1.0 units/s for ±0.5) and returns to 0 the same way when the key is
-// released; Space sets both axes to 0 at once. The ramp is a function of time, not of frames: the
+// released; Space sets both axes to 0 at once (a key held through it counts again when pressed again). The ramp is a function of time, not of frames: the
 // value at time t is exact whatever the frame rate (value(t) = value0 moved toward target by
 // rate · (t − t0)).
 //
@@ -56,7 +56,7 @@ export class StickInput {
     this.touch = null;         // {linear, angular} while a pointer holds the on-screen stick
     this.pad = null;           // {linear, angular} of the gamepad, when off centre
     this.source = 'keys';
-    this.lastKeyTime = null;   // performance.now() of the last key change (for latency measurements)
+    this.lastKeyTime = null;   // performance.now() when a key last changed a target (or Space zeroed)
     keyTarget.addEventListener('keydown', (e) => this.onKey(e, true));
     keyTarget.addEventListener('keyup', (e) => this.onKey(e, false));
     keyTarget.addEventListener('blur', () => this.releaseAll());
@@ -70,12 +70,13 @@ export class StickInput {
     if (!this.enabled) return;
     const t = performance.now();
     if (e.key === 'Shift') {
-      if (this.shift !== down) { this.shift = down; this.lastKeyTime = t; this.retarget(t); }
+      if (this.shift !== down) { this.shift = down; this.retarget(t); }
       return;
     }
     if (e.code === 'Space' || e.key === ' ') {
       e.preventDefault();
-      if (down && !e.repeat) { this.lin.zero(t); this.ang.zero(t); this.lastKeyTime = t; }
+      // both axes to 0 at once; keys still held count again only when pressed again
+      if (down && !e.repeat) { this.held.clear(); this.lin.zero(t); this.ang.zero(t); this.lastKeyTime = t; }
       return;
     }
     const k = this.keyName(e);
@@ -84,7 +85,6 @@ export class StickInput {
     if (e.repeat) return;
     if (down) this.held.add(k); else this.held.delete(k);
     this.shift = e.shiftKey;
-    this.lastKeyTime = t;
     this.retarget(t);
   }
 
@@ -92,8 +92,10 @@ export class StickInput {
     const kv = this.shift ? KEY_VALUE_SHIFT : KEY_VALUE;
     const lin = (this.held.has('up') ? kv : 0) - (this.held.has('down') ? kv : 0);
     const ang = (this.held.has('left') ? kv : 0) - (this.held.has('right') ? kv : 0);
-    if (lin !== this.lin.target || (lin !== 0 && this.lin.rate !== kv / RAMP_S)) this.lin.setTarget(lin, t, kv);
-    if (ang !== this.ang.target || (ang !== 0 && this.ang.rate !== kv / RAMP_S)) this.ang.setTarget(ang, t, kv);
+    let changed = false;
+    if (lin !== this.lin.target || (lin !== 0 && this.lin.rate !== kv / RAMP_S)) { this.lin.setTarget(lin, t, kv); changed = true; }
+    if (ang !== this.ang.target || (ang !== 0 && this.ang.rate !== kv / RAMP_S)) { this.ang.setTarget(ang, t, kv); changed = true; }
+    if (changed) this.lastKeyTime = t;   // the time the stick's targets last changed
   }
 
   releaseAll() {

@@ -1,0 +1,185 @@
+#!/usr/bin/python3
+"""The teach page's behaviour in headless Chromium against a real `fuselab teach`.
+
+Usage: page_test.py FUSELAB_BINARY SOURCE_DIR
+
+- the keys ramp the stick: 0.5 units/s toward ±0.25 (read window.fuselab.stick 0.25 s and 0.5 s
+  after the key went down, and after it came up), ±0.5 at 1.0 units/s with Shift, W A S D like the
+  arrows, Space to 0 at once (and a key held through Space does not count until pressed again);
+- the server applies the page's stick: after Start the state messages echo it;
+- a second browser is a read-only watcher: role watcher, every button disabled, its keys move
+  nothing and send nothing, and it follows the driver's state and ticks;
+- a page with a wrong token shows the error state.
+"""
+import json
+import os
+import shutil
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import browser as B  # noqa: E402
+
+BUTTONS = ["start", "finish", "discard", "again", "quit"]
+
+
+def enabled_buttons(d):
+    return d.execute_script(f"return {json.dumps(BUTTONS)}.filter(b => !document.getElementById(b).disabled)")
+
+
+def stick_at(d):
+    """The stick and the page's own time since the last key change (s)."""
+    r = d.execute_script(
+        "const s = window.fuselab.stick; return [s.linear, s.angular, (performance.now() - window.fuselab.lastKeyTime) / 1000]")
+    return r[0], r[1], r[2]
+
+
+def ramp_checks(d, keys_down, axis, sign, key_value, rate, what):
+    """Holds keys (ActionChains), checks the axis at ~0.25 s and ≥ 0.5 s, releases, checks the way back."""
+    from selenium.webdriver.common.action_chains import ActionChains
+    idx = 0 if axis == "linear" else 1
+    a = ActionChains(d)
+    for k in keys_down:
+        a.key_down(k)
+    t0 = time.monotonic()
+    a.perform()
+    time.sleep(0.25)
+    vals = stick_at(d)
+    t_test = time.monotonic() - t0
+    v, since = vals[idx], vals[2]
+    B.check(0.2 <= since <= t_test + 0.05, f"{what}: the page saw the key {since:.3f} s ago (test: {t_test:.3f} s)")
+    expect = sign * min(key_value, rate * since)
+    B.check(abs(v - expect) <= 0.01 and abs(v) < key_value,
+            f"{what}: {axis} {v:.4f} after {since:.3f} s, on the ramp of {rate} units/s (expected {expect:.4f})")
+    other = vals[1 - idx]
+    B.check(other == 0, f"{what}: the other axis stays 0 ({other})")
+    time.sleep(max(0.0, 0.55 - (time.monotonic() - t0)))
+    v = stick_at(d)[idx]
+    B.check(v == sign * key_value, f"{what}: {axis} reaches {sign * key_value} in 0.5 s and stays ({v})")
+    time.sleep(0.3)
+    v = stick_at(d)[idx]
+    B.check(v == sign * key_value, f"{what}: {axis} still {sign * key_value} 0.85 s after the key went down ({v})")
+    a = ActionChains(d)
+    for k in reversed(keys_down):
+        a.key_up(k)
+    a.perform()
+    time.sleep(0.25)
+    vals = stick_at(d)
+    v, since = vals[idx], vals[2]
+    expect = sign * max(0.0, key_value - rate * since)
+    B.check(abs(v - expect) <= 0.01 and 0 < abs(v) < key_value,
+            f"{what}: on release {axis} {v:.4f} after {since:.3f} s, back toward 0 at {rate} units/s (expected {expect:.4f})")
+    time.sleep(0.35)
+    v = stick_at(d)[idx]
+    B.check(v == 0, f"{what}: {axis} back at 0 0.5 s after the release ({v})")
+
+
+def main(argv):
+    if len(argv) < 2:
+        raise B.Failure("usage: page_test.py FUSELAB_BINARY SOURCE_DIR")
+    binary, src = argv[0], argv[1]
+    B.require_browser()
+    B.in_own_netns()
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.keys import Keys
+
+    tmp = tempfile.mkdtemp(prefix="fuselab-page-test-")
+    server = driver = watcher = bad = None
+    try:
+        server = B.Server(binary, ["config/scenario1.yaml", "--demo", "medium", "--port", "0", "--out",
+                                   os.path.join(tmp, "out")], cwd=src)
+        print(f"server pid {server.pid}: {server.url}", flush=True)
+        driver = B.chromium(os.path.join(tmp, "profile-driver"))
+        driver.get(server.url)
+        B.wait_state(driver, "ready", 60)
+        B.check(driver.execute_script("return document.body.dataset.role") == "driver", "the first page is the driver")
+        B.check(enabled_buttons(driver) == ["start", "quit"], f"ready: Start and Quit enabled ({enabled_buttons(driver)})")
+        B.wait_for(driver, "window.fuselab.geometry && window.fuselab.geometry.walls.length > 0", 10, "the geometry")
+
+        # the ramps, before Start (the page steers in every state; the server ignores it until driving)
+        ramp_checks(driver, [Keys.ARROW_UP], "linear", +1, 0.25, 0.5, "ArrowUp")
+        ramp_checks(driver, [Keys.ARROW_DOWN], "linear", -1, 0.25, 0.5, "ArrowDown")
+        ramp_checks(driver, [Keys.ARROW_LEFT], "angular", +1, 0.25, 0.5, "ArrowLeft (left = counter-clockwise, positive)")
+        ramp_checks(driver, [Keys.ARROW_RIGHT], "angular", -1, 0.25, 0.5, "ArrowRight")
+        ramp_checks(driver, ["w"], "linear", +1, 0.25, 0.5, "W")
+        ramp_checks(driver, ["d"], "angular", -1, 0.25, 0.5, "D")
+        ramp_checks(driver, [Keys.SHIFT, Keys.ARROW_LEFT], "angular", +1, 0.5, 1.0, "Shift+ArrowLeft")
+
+        # Space: both axes to 0 at once, and the key held through it does not count again
+        ActionChains(driver).key_down(Keys.ARROW_UP).key_down(Keys.ARROW_LEFT).perform()
+        time.sleep(0.6)
+        lin, ang, _ = stick_at(driver)
+        B.check(lin == 0.25 and ang == 0.25, f"ArrowUp+ArrowLeft: both axes at 0.25 ({lin}, {ang})")
+        ActionChains(driver).key_down(Keys.SPACE).perform()
+        lin, ang, _ = stick_at(driver)
+        B.check(lin == 0 and ang == 0, f"Space: both axes 0 at once ({lin}, {ang})")
+        time.sleep(0.3)
+        lin, ang, _ = stick_at(driver)
+        B.check(lin == 0 and ang == 0, f"Space: still 0 with the arrows held ({lin}, {ang})")
+        ActionChains(driver).key_up(Keys.SPACE).key_up(Keys.ARROW_LEFT).key_up(Keys.ARROW_UP).perform()
+        time.sleep(0.1)
+
+        # a second browser: the watcher
+        watcher = B.chromium(os.path.join(tmp, "profile-watcher"))
+        watcher.get(server.url)
+        B.wait_state(watcher, "ready", 30)
+        B.check(watcher.execute_script("return document.body.dataset.role") == "watcher", "the second page is a watcher")
+        B.check(enabled_buttons(watcher) == [], f"watcher: every button disabled ({enabled_buttons(watcher)})")
+        ActionChains(watcher).key_down(Keys.ARROW_UP).perform()
+        time.sleep(0.4)
+        s = watcher.execute_script("return [window.fuselab.stick.linear, window.fuselab.sentCount]")
+        ActionChains(watcher).key_up(Keys.ARROW_UP).perform()
+        B.check(s == [0, 0], f"watcher: its keys move no stick and send nothing (stick, sent = {s})")
+        B.check(driver.execute_script("return document.body.dataset.role") == "driver", "the driver stays the driver")
+
+        # Start: the server applies the driver's stick, the watcher follows
+        driver.find_element("id", "start").click()
+        B.wait_state(driver, "driving", 30)
+        B.wait_state(watcher, "driving", 10)
+        B.check(set(enabled_buttons(driver)) >= {"finish", "quit"} and "start" not in enabled_buttons(driver),
+                f"driving: Finish and Quit enabled, Start not ({enabled_buttons(driver)})")
+        B.check(enabled_buttons(watcher) == [], "watcher while driving: every button disabled")
+        ActionChains(driver).key_down("w").perform()
+        time.sleep(0.7)
+        B.wait_for(driver, "window.fuselab.lastState && window.fuselab.lastState.stick[0] === 0.25", 3,
+                   "a state message applying the page's stick 0.25")
+        ActionChains(driver).key_up("w").perform()
+        B.wait_for(driver, "window.fuselab.lastState && window.fuselab.lastState.stick[0] === 0", 3,
+                   "a state message applying the stick back at 0")
+        t_driver = driver.execute_script("return window.fuselab.lastState.tick")
+        B.wait_for(watcher, f"window.fuselab.lastState && window.fuselab.lastState.tick >= {t_driver}", 3,
+                   "the watcher receiving the same ticks")
+        wp = watcher.execute_script("return window.fuselab.lastState.pose")
+        B.check(wp[0] > -3.0 + 0.01, f"the watcher sees the robot moved forward (x = {wp[0]:.3f})")
+        errs = B.page_errors(driver) + B.page_errors(watcher)
+        errs = [e for e in errs if "favicon" not in e]
+        B.check(not errs, f"no errors in the pages' consoles ({errs})")
+
+        # a wrong token: the page says so
+        bad = B.chromium(os.path.join(tmp, "profile-bad"))
+        bad.get(server.url.split("?token=")[0] + "?token=not-the-token")
+        state = B.wait_for(bad, "['error', 'ready'].includes(document.body.dataset.state) && document.body.dataset.state",
+                           20, "the wrong-token page settling")
+        B.check(state == "error", f"a wrong token: data-state error ({state})")
+        msg = bad.execute_script("return document.getElementById('error').hidden ? '' : document.getElementById('error').textContent")
+        B.check(bool(msg), f"a wrong token: an error is shown ({msg!r})")
+        B.check(driver.execute_script("return document.body.dataset.state") == "driving", "the driver is still driving")
+    finally:
+        for d in (bad, watcher, driver):
+            if d:
+                try:
+                    d.quit()
+                except Exception:
+                    pass
+        if server:
+            rc = server.stop()
+            print(f"server stopped (exit {rc})", flush=True)
+            if os.environ.get("FUSELAB_BROWSER_KEEP"):
+                print(f"kept {tmp}; server log {server.log_path}")
+        if not os.environ.get("FUSELAB_BROWSER_KEEP"):
+            shutil.rmtree(tmp, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    B.run_main(main)
