@@ -6,14 +6,15 @@ import { View, lerpPose } from './view.js';
 
 const $ = (id) => document.getElementById(id);
 const STATES = ['connecting', 'ready', 'driving', 'finished', 'validating', 'done', 'error'];
-// which buttons a driver may press in each state
+// which buttons a driver may press in each state (docs/teach.md: discard drops the drive under way;
+// again leaves a finished try, its validation or an error for a new drive)
 const ENABLED = {
   connecting: [],
   ready: ['start', 'quit'],
   driving: ['finish', 'discard', 'quit'],
-  finished: ['discard', 'quit'],
-  validating: ['quit'],
-  done: ['again', 'discard', 'quit'],
+  finished: ['again', 'quit'],
+  validating: ['again', 'quit'],
+  done: ['again', 'quit'],
   error: ['again', 'quit'],
 };
 const BUTTONS = ['start', 'finish', 'discard', 'again', 'quit'];
@@ -22,7 +23,8 @@ const TRAIL_MAX = 20000;
 const app = {
   ws: null,
   hello: null,
-  geometry: null,
+  geometry: null,      // the world drawn now
+  demoGeometry: null,  // the demonstration's world (geometry messages without "world": "validation")
   state: 'connecting',
   role: null,
   prev: null,          // the state message before the last, {msg, at}
@@ -49,8 +51,12 @@ function setState(s, message) {
   document.body.dataset.state = s;
   $('state-label').textContent = s;
   if (message !== undefined) $('message').textContent = message || '';
-  if (s === 'driving' && was !== 'driving') { app.trail = []; app.pastRuns = []; app.prev = app.last = null; }
-  if (s === 'ready' && was !== 'ready') { app.trail = []; app.pastRuns = []; }
+  if ((s === 'driving' || s === 'ready') && s !== was) {
+    app.trail = []; app.pastRuns = []; app.prev = app.last = null; app.validation = null;
+    $('run-label').hidden = true;
+    if (app.demoGeometry) app.geometry = app.demoGeometry;
+  }
+  if (s === 'ready' && was !== 'ready' && was !== 'connecting') clearResults();
   updateButtons();
 }
 
@@ -93,7 +99,10 @@ const handlers = {
     $('camera').hidden = !m.camera;
     setState(m.state || 'ready');
   },
-  geometry(m) { app.geometry = m; },
+  geometry(m) {
+    app.geometry = m;
+    if (m.world !== 'validation') app.demoGeometry = m;
+  },
   state(m) {
     const at = performance.now();
     if (m.validation !== undefined && (!app.validation || app.validation.start !== m.validation)) {
@@ -134,8 +143,7 @@ const handlers = {
 
 function beginRun(m) {
   if (app.validation && app.trail.length) app.pastRuns.push({ start: app.validation.start, points: app.trail, success: null });
-  if (!app.validation && app.trail.length && !app.pastRuns.length) app.demoTrail = app.trail;
-  app.validation = { start: m.start, expected: m.expected, pose: m.pose };
+  app.validation = { start: m.start, expected: m.expected, pose: m.pose, goal: m.goal || null };
   app.trail = [];
   app.prev = app.last = null;
   const lbl = $('run-label');
@@ -143,6 +151,14 @@ function beginRun(m) {
   lbl.textContent = `validation from ${m.start}` + (m.expected !== undefined ? `: expected ${m.expected}` : '');
   const prior = app.validations[m.start] || {};
   showValidationRow({ ...prior, start: m.start, expected: m.expected ?? prior.expected, current: true });
+}
+
+function clearResults() {
+  app.result = null;
+  app.validations = {};
+  $('weights').tHead.innerHTML = '';
+  $('weights').tBodies[0].innerHTML = '';
+  $('validation').tBodies[0].innerHTML = '';
 }
 
 function showStatus(m) {
@@ -267,7 +283,9 @@ function frame(now) {
 
   let pose = null;
   if (app.last) {
-    const period = ((app.hello && app.hello.control_period_s) || 0.1) * 1000;
+    // the interval the last two states came in (validation runs go faster than the drive)
+    const nominal = ((app.hello && app.hello.control_period_s) || 0.1) * 1000 / ((app.hello && app.hello.speed) || 1);
+    const period = app.prev ? Math.min(4 * nominal, Math.max(5, app.last.at - app.prev.at)) : nominal;
     const alpha = app.prev ? Math.min(1, Math.max(0, (now - app.last.at) / period)) : 1;
     pose = lerpPose(app.prev && app.prev.msg.pose, app.last.msg.pose, alpha);
   } else if (app.validation && app.validation.pose) {
@@ -279,7 +297,7 @@ function frame(now) {
   view.resize();
   view.draw({
     geometry: app.geometry,
-    goal: app.geometry && app.geometry.goal,
+    goal: app.validation ? app.validation.goal : app.geometry && app.geometry.goal,
     pose,
     state: app.last && app.last.msg,
     trail: app.trail,
