@@ -52,6 +52,10 @@ def require_browser():
         import selenium  # noqa: F401
     except ImportError:
         missing.append("python3-selenium")
+    try:
+        import yaml  # noqa: F401
+    except ImportError:
+        missing.append("python3-yaml")
     if missing:
         print(f"FAILED: the browser tests need the Debian packages {' '.join(missing)} (tools/setup installs them)",
               file=sys.stderr, flush=True)
@@ -163,6 +167,57 @@ def browser_log(driver):
 def page_errors(driver):
     """Console errors and uncaught exceptions of the page (a page that throws fails the test)."""
     return [m for m in browser_log(driver) if "SEVERE" in m or "Uncaught" in m]
+
+
+def decode_png(data):
+    """8-bit RGB or RGBA PNG bytes (what Chromium's screenshots are) → (width, height, rows of [r, g, b])."""
+    import struct
+    import zlib
+    if data[:8] != b"\x89PNG\r\n\x1a\n":
+        raise Failure("not a PNG")
+    pos, idat, w = 8, b"", None
+    while pos < len(data):
+        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + n]
+        pos += 12 + n
+        if kind == b"IHDR":
+            w, h, depth, ctype, _, _, interlace = struct.unpack(">IIBBBBB", body)
+            if depth != 8 or ctype not in (2, 6) or interlace:
+                raise Failure(f"PNG kind not decoded here (depth {depth}, colour type {ctype}, interlace {interlace})")
+            bpp = 3 if ctype == 2 else 4
+        elif kind == b"IDAT":
+            idat += body
+        elif kind == b"IEND":
+            break
+    raw = zlib.decompress(idat)
+    stride = w * bpp
+    rows, prev = [], bytearray(stride)
+    for y in range(h):
+        f = raw[y * (stride + 1)]
+        line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b = prev[i]
+            c = prev[i - bpp] if i >= bpp else 0
+            if f == 1:
+                line[i] = (line[i] + a) & 255
+            elif f == 2:
+                line[i] = (line[i] + b) & 255
+            elif f == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else (b if pb <= pc else c))) & 255
+        rows.append(bytes(line))
+        prev = line
+    return w, h, [[row[x * bpp:x * bpp + 3] for x in range(w)] for row in rows]
+
+
+def hex_rgb(colour):
+    """'#rrggbb' → (r, g, b)."""
+    c = colour.lstrip("#")
+    return tuple(int(c[i:i + 2], 16) for i in (0, 2, 4))
 
 
 def run_main(main):
