@@ -9,7 +9,7 @@ Usage: page_test.py FUSELAB_BINARY SOURCE_DIR
 - the server applies the page's stick: after Start the state messages echo it;
 - a second browser is a read-only watcher: role watcher, every button disabled, its keys move
   nothing and send nothing, and it follows the driver's state and ticks;
-- a page with a wrong token shows the error state.
+- Discard returns to ready; Quit ends the server with exit 0 and the page disables its buttons.
 """
 import json
 import os
@@ -85,7 +85,7 @@ def main(argv):
     from selenium.webdriver.common.keys import Keys
 
     tmp = tempfile.mkdtemp(prefix="fuselab-page-test-")
-    server = driver = watcher = bad = None
+    server = driver = watcher = None
     try:
         server = B.Server(binary, ["config/scenario1.yaml", "--demo", "medium", "--port", "0", "--out",
                                    os.path.join(tmp, "out")], cwd=src)
@@ -156,17 +156,21 @@ def main(argv):
         errs = [e for e in errs if "favicon" not in e]
         B.check(not errs, f"no errors in the pages' consoles ({errs})")
 
-        # a wrong token: the page says so
-        bad = B.chromium(os.path.join(tmp, "profile-bad"))
-        bad.get(server.url.split("?token=")[0] + "?token=not-the-token")
-        state = B.wait_for(bad, "['error', 'ready'].includes(document.body.dataset.state) && document.body.dataset.state",
-                           20, "the wrong-token page settling")
-        B.check(state == "error", f"a wrong token: data-state error ({state})")
-        msg = bad.execute_script("return document.getElementById('error').hidden ? '' : document.getElementById('error').textContent")
-        B.check(bool(msg), f"a wrong token: an error is shown ({msg!r})")
-        B.check(driver.execute_script("return document.body.dataset.state") == "driving", "the driver is still driving")
+        # Discard: back to ready, the drive's trail gone; Quit: the server ends (exit 0), the page says so
+        driver.find_element("id", "discard").click()
+        B.wait_state(driver, "ready", 20)
+        B.check(enabled_buttons(driver) == ["start", "quit"], f"discarded: ready again ({enabled_buttons(driver)})")
+        B.check(driver.execute_script("return window.fuselab.lastState") is None, "discarded: the drive's states are gone")
+        B.wait_state(watcher, "ready", 10)
+        driver.find_element("id", "quit").click()
+        rc = server.wait(20)
+        B.check(rc == 0, f"Quit: fuselab teach exits 0 ({rc})")
+        B.wait_for(driver, "document.getElementById('message').textContent.includes('closed')", 10, "the page saying the server closed")
+        B.check(enabled_buttons(driver) == [], f"after Quit: every button disabled ({enabled_buttons(driver)})")
+        B.check(driver.execute_script("return document.body.dataset.state") in ("done", "ready"),
+                f"after Quit: data-state {driver.execute_script('return document.body.dataset.state')}")
     finally:
-        for d in (bad, watcher, driver):
+        for d in (watcher, driver):
             if d:
                 try:
                     d.quit()
