@@ -30,15 +30,28 @@ def check(cond, what):
     print(f"ok: {what}", flush=True)
 
 
+def loopback_up():
+    """Sets the namespace's loopback interface up (SIOCGIFFLAGS / SIOCSIFFLAGS: no iproute2 needed)."""
+    import fcntl
+    import socket
+    import struct
+    SIOCGIFFLAGS, SIOCSIFFLAGS, IFF_UP = 0x8913, 0x8914, 0x1
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        req = struct.pack("16sH14s", b"lo", 0, b"")
+        flags = struct.unpack("16sH14s", fcntl.ioctl(s.fileno(), SIOCGIFFLAGS, req))[1]
+        fcntl.ioctl(s.fileno(), SIOCSIFFLAGS, struct.pack("16sH14s", b"lo", flags | IFF_UP, b""))
+
+
 def in_own_netns():
-    """Re-executes this script under `unshare --net` with loopback up, once."""
+    """Re-executes this script under `unshare --net` (a network namespace with only loopback), once,
+    and sets loopback up there."""
     if os.environ.get("FUSELAB_BROWSER_NETNS") == "1":
+        loopback_up()
         return
     if not shutil.which("unshare"):
         sys.exit("fuselab browser test: unshare (util-linux) is needed to run the server in a network namespace")
     env = dict(os.environ, FUSELAB_BROWSER_NETNS="1")
-    cmd = ["unshare", "--net", "sh", "-c", 'ip link set lo up && exec "$0" "$@"', sys.executable, *sys.argv]
-    os.execvpe("unshare", cmd, env)
+    os.execvpe("unshare", ["unshare", "--net", sys.executable, *sys.argv], env)
 
 
 def require_browser():
