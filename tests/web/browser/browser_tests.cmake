@@ -18,7 +18,8 @@ endfunction()
 # Start, 8 s of ArrowUp and 1 s of ArrowLeft, Finish: the try's files, its distance, learn, replay,
 # the weights and validation tables, the robot's colour where its pose is drawn
 fuselab_browser_test(browser_teach teach_test.py 900)
-# the key ramps, Shift, Space, W A S D, the stick the server applies, a watcher, Discard, Quit
+# the key ramps, Shift, Space, W A S D, the on-screen stick, a gamepad, the stick the server applies,
+# a watcher, Discard, Quit
 fuselab_browser_test(browser_page page_test.py 300)
 # A person-like teacher (pure pursuit by key events) teaches scenario 1's narrow and wide and
 # scenario 2's traverse and avoid; every validation as the experiment expects. About 10 min.

@@ -6,6 +6,9 @@ Usage: page_test.py FUSELAB_BINARY SOURCE_DIR
 - the keys ramp the stick: 0.5 units/s toward ±0.25 (read window.fuselab.stick 0.25 s and 0.5 s
   after the key went down, and after it came up), ±0.5 at 1.0 units/s with Shift, W A S D like the
   arrows, Space to 0 at once (and a key held through Space does not count until pressed again);
+- the on-screen stick follows a held pointer and returns to 0 when let go; a gamepad's left stick
+  (navigator.getGamepads faked) gives up = +linear, right = −angular, and within its dead zone the
+  keys stay in charge;
 - the server applies the page's stick: after Start the state messages echo it;
 - a second browser is a read-only watcher: role watcher, every button disabled, its keys move
   nothing and send nothing, and it follows the driver's state and ticks;
@@ -119,6 +122,34 @@ def main(argv):
         B.check(lin == 0 and ang == 0, f"Space: still 0 with the arrows held ({lin}, {ang})")
         ActionChains(driver).key_up(Keys.SPACE).key_up(Keys.ARROW_LEFT).key_up(Keys.ARROW_UP).perform()
         time.sleep(0.1)
+
+        # the on-screen stick: a pointer held half a radius up and a quarter left of the pad's centre
+        pad = driver.find_element("id", "touch")
+        r = pad.size["width"] / 2
+        ActionChains(driver).move_to_element(pad).move_by_offset(-r / 4, -r / 2).click_and_hold().perform()
+        time.sleep(0.1)
+        s = driver.execute_script("return window.fuselab.stick")
+        B.check(s["source"] == "touch" and abs(s["linear"] - 0.5) < 0.03 and abs(s["angular"] - 0.25) < 0.03,
+                f"on-screen stick up and left: linear 0.5, angular 0.25 ({s})")
+        ActionChains(driver).release().perform()
+        time.sleep(0.1)
+        s = driver.execute_script("return window.fuselab.stick")
+        B.check(s["source"] == "keys" and s["linear"] == 0 and s["angular"] == 0, f"on-screen stick let go: 0 ({s})")
+
+        # a gamepad (the Gamepad API, faked): the left stick pushed forward and right
+        driver.execute_script(
+            "Object.defineProperty(navigator, 'getGamepads', {configurable: true, value: () => "
+            "[{connected: true, axes: [0.4, -0.6, 0, 0], buttons: []}]})")
+        time.sleep(0.1)
+        s = driver.execute_script("return window.fuselab.stick")
+        B.check(s["source"] == "gamepad" and s["linear"] == 0.6 and s["angular"] == -0.4,
+                f"gamepad axes (0.4, -0.6): linear 0.6 (up = forward), angular -0.4 (right = clockwise) ({s})")
+        driver.execute_script(
+            "Object.defineProperty(navigator, 'getGamepads', {configurable: true, value: () => "
+            "[{connected: true, axes: [0.03, -0.05, 0, 0], buttons: []}]})")
+        time.sleep(0.1)
+        s = driver.execute_script("return window.fuselab.stick")
+        B.check(s["source"] == "keys" and s["linear"] == 0, f"a gamepad within its dead zone leaves the keys in charge ({s})")
 
         # a second browser: the watcher
         watcher = B.chromium(os.path.join(tmp, "profile-watcher"))
