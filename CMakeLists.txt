@@ -127,6 +127,11 @@ fuselab_module(experiment fuselab_sim fuselab_parallel fuselab_plot Threads::Thr
 # fuselab_bench_module: fuselab_bench is the Google Benchmark program (bench/CMakeLists.txt).
 fuselab_module(bench TARGET fuselab_bench_module fuselab_sim fuselab_parallel)
 
+# `fuselab teach`: the HTTP + WebSocket server (Boost.Beast, header-only) and the live session; on the
+# top floor beside app (docs/architecture.md): it uses experiment, sim and render, nothing uses it.
+find_package(Boost 1.74 REQUIRED)
+fuselab_module(web fuselab_experiment Boost::headers Threads::Threads)
+
 # The whole library as one target, for the executable and for users' find_package(fuselab).
 add_library(fuselab_all INTERFACE)
 add_library(fuselab::fuselab ALIAS fuselab_all)
@@ -162,6 +167,8 @@ install(TARGETS ${FUSELAB_MODULES} fuselab_all EXPORT fuselabTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fuselab FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY models worlds config DESTINATION ${FUSELAB_INSTALL_DATA_DIR})
+# the page `fuselab teach` serves: share/fuselab/web (web/teach.h default_page_dir)
+install(DIRECTORY src/web/page/ DESTINATION ${FUSELAB_INSTALL_DATA_DIR}/web OPTIONAL)
 include(CMakePackageConfigHelpers)
 install(EXPORT fuselabTargets NAMESPACE fuselab:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fuselab)
 configure_package_config_file(cmake/fuselabConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/fuselabConfig.cmake

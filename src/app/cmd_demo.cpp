@@ -7,12 +7,10 @@
 #include "app/commands.h"
 #include "app/common.h"
 #include "core/error.h"
-#include "core/csv.h"
 #include "core/files.h"
+#include "experiment/demo_output.h"
 #include "experiment/runner.h"
-#include "render/image.h"
 #include "sim/overhead_film.h"
-#include "sim/outcome_json.h"
 
 namespace fuselab::app {
 
@@ -32,14 +30,7 @@ struct DemoOptions {
 int demo(const DemoOptions& o) {
   LoadedExperiment x = load_experiment_inputs(o.experiment, o.ro.robot_config, o.ro.robot);
   if (o.seed_given) x.experiment.seed = o.ro.seed;
-  std::size_t index = x.experiment.demonstrations.size();
-  for (std::size_t i = 0; i < x.experiment.demonstrations.size(); ++i)
-    if (x.experiment.demonstrations[i].name == o.demo) index = i;
-  if (index == x.experiment.demonstrations.size()) {
-    std::string names;
-    for (const auto& d : x.experiment.demonstrations) names += (names.empty() ? "" : ", ") + d.name;
-    throw InputError("--demo", 0, "no demonstration '" + o.demo + "' in " + o.experiment + " (it has " + names + ")");
-  }
+  const std::size_t index = demonstration_index(x.experiment, o.demo, o.experiment);
   if (o.rep < 1 || o.rep > 1000000) throw InputError("--rep", 0, "must be >= 1");
   check_film_options(FilmOptions{0.0, "", o.video, o.fps, o.snapshot_width});
   x.snapshot_width_px = o.snapshot_width;
@@ -55,29 +46,7 @@ int demo(const DemoOptions& o) {
   const DemoResult r = run_demonstration(x, index, o.rep - 1, true, true,
                                          film ? std::function<void(Simulation&)>(filming) : std::function<void(Simulation&)>());
   set_stage("writing the outputs");
-  const auto prov = provenance(x.files, r.seed);
-  write_file_atomic(dir + "/recording.csv", r.recording_csv);
-  write_json(dir + "/recording.json", {{"provenance", prov}, {"behaviors", x.experiment.behaviors}});
-  write_file_atomic(dir + "/joystick.csv", r.joystick_csv);
-  write_file_atomic(dir + "/perception.csv", r.perception_csv);
-  write_file_atomic(dir + "/perception.json", r.perception_json);
-  write_json(dir + "/joystick.json", {{"provenance", prov}});
-  // trajectory from the recording's pose columns is the same data; write it in the drive format too
-  std::string traj = "t_s,x_m,y_m,yaw_rad,v_mps,omega_radps\n";
-  {
-    const CsvTable t = parse_csv(r.recording_csv, dir + "/recording.csv");
-    const int c0 = t.column("t_s"), cx = t.column("x_m"), cy = t.column("y_m"), cyaw = t.column("yaw_rad"),
-              cv = t.column("meas_v_mps"), cw = t.column("meas_omega_radps");
-    for (const auto& row : t.rows)
-      traj += row[c0] + "," + row[cx] + "," + row[cy] + "," + row[cyaw] + "," + row[cv] + "," + row[cw] + "\n";
-  }
-  write_file_atomic(dir + "/trajectory.csv", traj);
-  nlohmann::json outcome = to_json(r.outcome);
-  outcome["arrived"] = r.arrived;
-  outcome["provenance"] = prov;
-  for (const auto& l : r.learned) outcome["learned"][method_name(l.method)] = learn_json(l);
-  write_json(dir + "/outcome.json", outcome);
-  if (!r.snapshot.rgb.empty()) write_png(dir + "/snapshot.png", r.snapshot);
+  write_demonstration(dir, x, r, demonstration_outcome_json(x, r));
   if (!r.arrived) throw RunError("the teacher did not reach the end of route '" + o.demo + "' (outputs written to " + dir + ")");
   return 0;
 }

@@ -17,5 +17,6 @@ void register_experiment(CLI::App& app, Action& action);  // paper, run, merge
 void register_bench(CLI::App& app, Action& action);
 void register_calibrate(CLI::App& app, Action& action);
 void register_map(CLI::App& app, Action& action);
+void register_teach(CLI::App& app, Action& action);
 
 }  // namespace fuselab::app

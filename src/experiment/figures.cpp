@@ -296,13 +296,17 @@ Chart paths_chart(const ExperimentSummary& s, const std::string& demo, const std
 }  // namespace
 
 std::vector<plot::Polygon> world_outline(const std::string& world_path) {
-  std::vector<plot::Polygon> out;
   WorldDesc w;
   try {
     w = load_sdf_world(world_path);
   } catch (const InputError&) {
-    return out;
+    return {};
   }
+  return world_outline(w);
+}
+
+std::vector<plot::Polygon> world_outline(const WorldDesc& w) {
+  std::vector<plot::Polygon> out;
   for (const auto& m : w.models) {
     if (m.is_ground()) continue;
     for (const auto& l : m.links)

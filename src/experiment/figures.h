@@ -41,5 +41,7 @@ void write_report_figures(const std::string& dir, const std::vector<ReportFigure
 /// but the ground (cylinders as 24-gons). Empty when the file cannot be loaded (a merged folder on
 /// another machine: the paths are drawn without it).
 std::vector<plot::Polygon> world_outline(const std::string& world_path);
+/// The same of a loaded world.
+std::vector<plot::Polygon> world_outline(const WorldDesc& world);
 
 }  // namespace fuselab

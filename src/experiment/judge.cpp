@@ -2,9 +2,11 @@
 
 namespace fuselab {
 
-CorridorEnd run_corridor(Simulation& sim, const Region& exit, const std::optional<Region>& back_out) {
+CorridorEnd run_corridor(Simulation& sim, const Region& exit, const std::optional<Region>& back_out,
+                         const std::function<void(Simulation&)>& after_step) {
   while (sim.end_reason() == EndReason::kRunning) {
     sim.step();
+    if (after_step) after_step(sim);
     const Vec2 p = sim.pose().position();
     if (exit.contains(p)) return CorridorEnd::kTraversed;
     if (back_out && back_out->contains(p)) return CorridorEnd::kBackedOut;
@@ -14,16 +16,28 @@ CorridorEnd run_corridor(Simulation& sim, const Region& exit, const std::optiona
 
 namespace {
 
-ValidationOutcome judge_unchecked(Simulation& sim, const ValidationStart& start) {
+// Steps to the end of the run, as Simulation::run does, calling `after_step` after each step.
+void run_to_end(Simulation& sim, const std::function<void(Simulation&)>& after_step) {
+  if (!after_step) {
+    sim.run();
+    return;
+  }
+  while (sim.end_reason() == EndReason::kRunning) {
+    sim.step();
+    after_step(sim);
+  }
+}
+
+ValidationOutcome judge_unchecked(Simulation& sim, const ValidationStart& start, const std::function<void(Simulation&)>& after_step) {
   switch (start.judge) {
     case Judge::kCorridor:
       // traversed: the robot reached the exit region; refused: it did not before the duration or a
       // stall ended the run, or it backed out first
-      return run_corridor(sim, start.exit, start.back_out) == CorridorEnd::kTraversed ? OutcomeKind::kTraversed
+      return run_corridor(sim, start.exit, start.back_out, after_step) == CorridorEnd::kTraversed ? OutcomeKind::kTraversed
                                                                                        : OutcomeKind::kRefused;
     case Judge::kGoal:
       sim.set_goal(start.goal);
-      sim.run();
+      run_to_end(sim, after_step);
       return sim.outcome().reached_goal ? OutcomeKind::kReachedGoal : OutcomeKind::kStopped;
     case Judge::kVia:
       break;
@@ -43,6 +57,7 @@ ValidationOutcome judge_unchecked(Simulation& sim, const ValidationStart& start)
   look();
   while (sim.end_reason() == EndReason::kRunning) {
     sim.step();
+    if (after_step) after_step(sim);
     look();
   }
   if (!sim.outcome().reached_goal) return OutcomeKind::kStopped;
@@ -51,8 +66,8 @@ ValidationOutcome judge_unchecked(Simulation& sim, const ValidationStart& start)
 
 }  // namespace
 
-ValidationOutcome judge_run(Simulation& sim, const ValidationStart& start) {
-  const ValidationOutcome o = judge_unchecked(sim, start);
+ValidationOutcome judge_run(Simulation& sim, const ValidationStart& start, const std::function<void(Simulation&)>& after_step) {
+  const ValidationOutcome o = judge_unchecked(sim, start, after_step);
   // leaving the world is an outcome no start expects
   return sim.end_reason() == EndReason::kLeftWorld ? ValidationOutcome(OutcomeKind::kLeftWorld) : o;
 }

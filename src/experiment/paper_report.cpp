@@ -23,6 +23,12 @@ const std::map<std::string, std::vector<double>> kPaper = {
     {"narrow", {7.8, 14.4, 8.4}}, {"medium", {3.8, 3.2, 3.3}}, {"wide", {0.4, 0.6, 0.4}},
     {"traverse", {195.5, 215.2, 195.6}}, {"avoid", {124.0, 131.9, 118.7}}};
 
+}  // namespace
+
+const std::map<std::string, std::vector<double>>& paper_table1() { return kPaper; }
+
+namespace {
+
 // "no estimate" for a weight that has none.
 std::string weight_text(const std::optional<double>& x) { return x ? format_fixed(*x, 2) : "no estimate"; }
 

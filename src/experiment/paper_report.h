@@ -1,6 +1,7 @@
 #pragma once
 /// \file The final outputs of `paper`, `run` and `merge`: table1.json / results.json, table1.md /
 /// results.md, validation.csv and report.md, built from the units' JSON.
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -22,6 +23,10 @@ std::string report_path(const std::string& path, const std::string& experiment_f
 ///   "narrow 1000.00 = medium 1000.00 = wide 1000.00: equal, the paper's order does NOT hold"
 /// ("<" where a mean rises, "?" beside a mean that is not a number).
 std::string order_sentence(const std::vector<std::string>& names, const std::vector<double>& means);
+
+/// The paper's Table 1: demonstration name (narrow, medium, wide, traverse, avoid) → the second
+/// behavior's weight in each of its three trials (the first, avoid, fixed at 1).
+const std::map<std::string, std::vector<double>>& paper_table1();
 
 /// The layout a generated world carries in its `fuselab-layout` comment (corridor widths, the gap).
 WorldLayout world_layout(const std::string& world_path);

@@ -139,8 +139,32 @@ void preload_snapshot_inputs(const LoadedExperiment& x) {
       for (const auto& l : m.links) load(l.visuals);
 }
 
-DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, int rep, bool snapshot, bool perception,
-                             const std::function<void(Simulation&)>& before_step) {
+std::size_t demonstration_index(const Experiment& e, const std::string& name, const std::string& path) {
+  for (std::size_t i = 0; i < e.demonstrations.size(); ++i)
+    if (e.demonstrations[i].name == name) return i;
+  std::string names;
+  for (const auto& d : e.demonstrations) names += (names.empty() ? "" : ", ") + d.name;
+  throw InputError("--demo", 0, "no demonstration '" + name + "' in " + path + " (it has " + names + ")");
+}
+
+std::unique_ptr<Simulation> demonstration_simulation(const LoadedExperiment& x, std::size_t demo_index, std::uint64_t seed,
+                                                     std::unique_ptr<JoystickSource> source, bool perception) {
+  const Experiment& e = x.experiment;
+  const Demonstration& d = e.demonstrations[demo_index];
+  auto sim = std::make_unique<Simulation>(x.world, x.robot, x.robot_config, d.start, seed);
+  add_behaviors(*sim, x, {});
+  sim->command_joystick(std::move(source));
+  sim->enable_recording();
+  if (perception) sim->enable_perception_log();
+  LearnerConfig lc = e.learning;
+  lc.seed = seed;
+  sim->enable_learning(lc);
+  sim->set_duration(d.max_duration_s);
+  return sim;
+}
+
+DemoResult demonstration_result(const LoadedExperiment& x, std::size_t demo_index, int rep, Simulation& sim, bool snapshot,
+                                bool perception) {
   const Experiment& e = x.experiment;
   const Demonstration& d = e.demonstrations[demo_index];
   std::optional<PartTimer> timer(std::in_place, Part::kDemonstration);
@@ -148,30 +172,6 @@ DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, 
   r.demo = d.name;
   r.rep = rep;
   r.seed = unit_seed(e.seed, demo_index, rep);
-  Simulation sim(x.world, x.robot, x.robot_config, d.start, r.seed);
-  add_behaviors(sim, x, {});
-  sim.command_joystick(std::make_unique<ScriptedTeacher>(d.route, d.teacher, x.robot_config.teleop,
-                                                         x.robot_config.physics.control_period_s, r.seed ^ 0x7eac4e5ull));
-  sim.enable_recording();
-  if (perception) sim.enable_perception_log();
-  LearnerConfig lc = e.learning;
-  lc.seed = r.seed;
-  sim.enable_learning(lc);
-  sim.set_duration(d.max_duration_s);
-  if (before_step) {
-    while (sim.end_reason() == EndReason::kRunning) {
-      before_step(sim);
-      sim.step();
-    }
-    before_step(sim);
-  } else {
-    sim.run();
-  }
-  kill_point("demo");  // tests of --resume: killed with a demonstration simulated, nothing of it written
-  // a teacher who drove the robot out of the world or over gave no demonstration to learn from
-  if (sim.end_reason() == EndReason::kLeftWorld || sim.end_reason() == EndReason::kTippedOver)
-    throw RunError(e.name + " demonstration '" + d.name + "' rep " + std::to_string(rep + 1) + ": " + sim.end_message() +
-                   " while the teacher drove route '" + d.name + "'");
   r.arrived = sim.end_reason() == EndReason::kSourceFinished;
   r.outcome = sim.outcome();
   r.trajectory = sim.trajectory();
@@ -194,6 +194,36 @@ DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, 
                                       overhead_px_per_m_to_fit(x.world, x.snapshot_width_px, 0));
   }
   return r;
+}
+
+DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, int rep, bool snapshot, bool perception,
+                             const std::function<void(Simulation&)>& before_step) {
+  const Experiment& e = x.experiment;
+  const Demonstration& d = e.demonstrations[demo_index];
+  std::optional<PartTimer> timer(std::in_place, Part::kDemonstration);
+  const std::uint64_t seed = unit_seed(e.seed, demo_index, rep);
+  const std::unique_ptr<Simulation> simulation = demonstration_simulation(
+      x, demo_index, seed,
+      std::make_unique<ScriptedTeacher>(d.route, d.teacher, x.robot_config.teleop, x.robot_config.physics.control_period_s,
+                                        seed ^ 0x7eac4e5ull),
+      perception);
+  Simulation& sim = *simulation;
+  if (before_step) {
+    while (sim.end_reason() == EndReason::kRunning) {
+      before_step(sim);
+      sim.step();
+    }
+    before_step(sim);
+  } else {
+    sim.run();
+  }
+  kill_point("demo");  // tests of --resume: killed with a demonstration simulated, nothing of it written
+  // a teacher who drove the robot out of the world or over gave no demonstration to learn from
+  if (sim.end_reason() == EndReason::kLeftWorld || sim.end_reason() == EndReason::kTippedOver)
+    throw RunError(e.name + " demonstration '" + d.name + "' rep " + std::to_string(rep + 1) + ": " + sim.end_message() +
+                   " while the teacher drove route '" + d.name + "'");
+  timer.reset();
+  return demonstration_result(x, demo_index, rep, sim, snapshot, perception);
 }
 
 int Reproduction::successes() const {
@@ -256,7 +286,8 @@ Reproduction reproduce(const LoadedExperiment& x, const DemoResult& d, const std
 }
 
 ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart& start, const std::vector<double>& weights,
-                                std::uint64_t seed, bool snapshot, bool keep_path) {
+                                std::uint64_t seed, bool snapshot, bool keep_path,
+                                const std::function<void(Simulation&)>& after_step) {
   const Experiment& e = x.experiment;
   ValidationResult v;
   v.start = start.name;
@@ -266,7 +297,7 @@ ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart
   sim.command_controller();
   sim.set_stop_when_stalled(true);
   sim.set_duration(e.validation_duration_s);
-  v.observed = judge_run(sim, start);
+  v.observed = judge_run(sim, start, after_step);
   // tipping over fails the run
   if (sim.end_reason() == EndReason::kTippedOver)
     throw RunError(e.name + " validation from '" + start.name + "': " + sim.end_message());
@@ -291,7 +322,8 @@ std::size_t validations_per_unit(const Experiment& e) { return e.methods.size() 
 std::size_t validation_method(const Experiment& e, std::size_t k) { return k / e.validation.size(); }
 
 ValidationResult run_unit_validation(const LoadedExperiment& x, const std::string& demo, int rep, std::uint64_t demo_seed,
-                                     std::size_t k, const std::vector<double>& weights, bool snapshot) {
+                                     std::size_t k, const std::vector<double>& weights, bool snapshot,
+                                     const std::function<void(Simulation&)>& after_step) {
   const Experiment& e = x.experiment;
   const std::size_t m = validation_method(e, k), s = k % e.validation.size();
   const ValidationStart& vs = e.validation[s];
@@ -301,7 +333,7 @@ ValidationResult run_unit_validation(const LoadedExperiment& x, const std::strin
   const bool keep_path = e.methods[m] == e.default_method;  // the report's trajectory figures
   ValidationResult v;
   if (estimated) {
-    v = run_validation(x, vs, weights, demo_seed + 1000 * (m + 1) + s, snapshot, keep_path);
+    v = run_validation(x, vs, weights, demo_seed + 1000 * (m + 1) + s, snapshot, keep_path, after_step);
   } else {
     v.start = vs.name;
     v.weights = weights;

@@ -123,12 +123,26 @@ void preload_snapshot_inputs(const LoadedExperiment& x);
 /// The seed of one demonstration repetition (a pure function of the experiment seed and indices).
 std::uint64_t unit_seed(std::uint64_t experiment_seed, std::size_t demo_index, int rep);
 
+/// The index of demonstration `name` of `e`; InputError("--demo", 0, …) naming the ones it has when
+/// there is none (`path`: the experiment's file, for the message).
+std::size_t demonstration_index(const Experiment& e, const std::string& name, const std::string& path);
+
 /// One demonstration: the scripted teacher drives, behaviors predict, the learner learns, all recorded.
 /// Throws RunError when the robot leaves the world or tips over during it.
 /// `before_step`, when given, is called with the simulation before each step and once after the last
 /// (`demo --video` films through it); it must not change the run.
 DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, int rep, bool snapshot,
                              bool perception = false, const std::function<void(Simulation&)>& before_step = {});
+/// The Simulation of demonstration `demo_index` as run_demonstration sets it up (its start, the
+/// experiment's behaviors predicting, recording, learning, the demonstration's max_duration_s), with
+/// `source` as the stick (run_demonstration: the scripted teacher; `fuselab teach`: the person's).
+std::unique_ptr<Simulation> demonstration_simulation(const LoadedExperiment& x, std::size_t demo_index, std::uint64_t seed,
+                                                     std::unique_ptr<JoystickSource> source, bool perception);
+/// What run_demonstration returns, from a demonstration's simulation that ended or was stopped:
+/// its outcome, recording, joystick log, perception log (when asked), every method's weights and the
+/// overhead snapshot (when asked). `arrived` is true when the source finished.
+DemoResult demonstration_result(const LoadedExperiment& x, std::size_t demo_index, int rep, Simulation& sim, bool snapshot,
+                                bool perception);
 /// The closed-loop reproduction of demonstration `d` by `weights` (Reproduction); the method's name
 /// is the caller's. No start when the weights are not finite (no estimate).
 Reproduction reproduce(const LoadedExperiment& x, const DemoResult& d, const std::vector<double>& weights);
@@ -136,15 +150,19 @@ Reproduction reproduce(const LoadedExperiment& x, const DemoResult& d, const std
 /// One validation run of weights from `start`, judged by judge_run (experiment/judge.h). A run that
 /// leaves the world ends there, observed left_world (never expected); one that tips over throws RunError.
 /// With `keep_path` the result holds the robot's path (ValidationResult::path_m).
+/// `after_step`, when given, is called with the simulation after each step (`fuselab teach` streams
+/// the run through it); it must not change the run.
 ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart& start, const std::vector<double>& weights,
-                                std::uint64_t seed, bool snapshot, bool keep_path = false);
+                                std::uint64_t seed, bool snapshot, bool keep_path = false,
+                                const std::function<void(Simulation&)>& after_step = {});
 /// Validation `k` of a unit whose demonstration gave `demo`: method k / starts with its weights
 /// `weights` (demo.learned[method].weights), from start k % starts. Its result depends only on the
 /// unit (demonstration, repetition, seed), k and the weights, so it may run anywhere once they are known.
 /// Weights that are not all finite (no estimate) are not run: observed no_estimate (never expected),
 /// success false.
 ValidationResult run_unit_validation(const LoadedExperiment& x, const std::string& demo, int rep, std::uint64_t demo_seed,
-                                     std::size_t k, const std::vector<double>& weights, bool snapshot);
+                                     std::size_t k, const std::vector<double>& weights, bool snapshot,
+                                     const std::function<void(Simulation&)>& after_step = {});
 /// Number of validations of each unit of `e`: methods × starts.
 std::size_t validations_per_unit(const Experiment& e);
 /// The method (index into e.methods) whose weights validation `k` of a unit runs.

@@ -35,8 +35,11 @@ const std::map<std::string, std::set<std::string>>& may_include() {
     g["experiment"].insert({"sim", "parallel", "plot"});
     g["bench"] = g["experiment"];
     g["bench"].insert("experiment");
+    // web (fuselab teach) sits on the top floor beside app: it uses experiment and what that uses
+    g["web"] = g["experiment"];
+    g["web"].insert("experiment");
     g["app"] = g["bench"];
-    g["app"].insert("bench");
+    g["app"].insert({"bench", "web"});
     return g;
   }();
   return m;
