@@ -31,6 +31,7 @@ const app = {
   last: null,          // the last state message, {msg, at} (at: performance.now() at receipt)
   trail: [],
   pastRuns: [],        // finished validation runs: {start, points, success}
+  demoTrail: null,     // the demonstration's trail, kept (faint) while its validation runs
   validation: null,    // {start, expected, pose} of the run being drawn
   result: null,
   validations: {},     // start → {start, expected, observed, success}
@@ -52,7 +53,7 @@ function setState(s, message) {
   $('state-label').textContent = s;
   if (message !== undefined) $('message').textContent = message || '';
   if ((s === 'driving' || s === 'ready') && s !== was) {
-    app.trail = []; app.pastRuns = []; app.prev = app.last = null; app.validation = null;
+    app.trail = []; app.pastRuns = []; app.demoTrail = null; app.prev = app.last = null; app.validation = null;
     $('run-label').hidden = true;
     if (app.demoGeometry) app.geometry = app.demoGeometry;
   }
@@ -142,6 +143,7 @@ const handlers = {
 };
 
 function beginRun(m) {
+  if (!app.validation && !app.pastRuns.length && app.trail.length) app.demoTrail = app.trail;
   if (app.validation && app.trail.length) app.pastRuns.push({ start: app.validation.start, points: app.trail, success: null });
   app.validation = { start: m.start, expected: m.expected, pose: m.pose, goal: m.goal || null };
   app.trail = [];
@@ -302,6 +304,7 @@ function frame(now) {
     state: app.last && app.last.msg,
     trail: app.trail,
     pastRuns: app.pastRuns,
+    demoTrail: app.geometry === app.demoGeometry ? app.demoTrail : null,
     colors: app.hello && app.hello.colors,
     behaviors: app.hello && app.hello.behaviors,
   });

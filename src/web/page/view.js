@@ -88,6 +88,7 @@ export class View {
     this.grid();
     this.walls(m.geometry.walls);
     if (m.goal) this.goal(m.goal);
+    if (m.demoTrail) this.path(m.demoTrail, '#1f5fbf', 2, 0.3);
     for (const run of m.pastRuns || []) this.path(run.points, run.success ? '#3a9a4a' : '#c0392b', 1.5, 0.7);
     this.path(m.trail, '#1f5fbf', 2.5, 1);
     const st = m.state;
@@ -204,32 +205,45 @@ export class View {
     }
   }
 
-  /** The footprint in the body colour; laser and camera colours as marks ahead of the axle. */
+  /**
+   * The footprint in the body colour, and the parts whose colours the geometry names, schematically
+   * (the protocol gives colours, not shapes): the chassis as the outline, the wheels at the sides, the
+   * caster at the back, the laser and the camera ahead of the axle. Nothing covers the axle midpoint
+   * (the pose), which shows the body colour.
+   */
   robot(pose, g) {
     const ctx = this.ctx, [x, y, yaw] = pose, cs = Math.cos(yaw), sn = Math.sin(yaw);
     const toW = (px, py) => this.px(x + cs * px - sn * py, y + sn * px + cs * py);
-    const poly = (pts, fill, stroke) => {
+    const path = (pts) => {
       ctx.beginPath();
       pts.forEach(([a, b], i) => { const [c, r] = toW(a, b); if (i) ctx.lineTo(c, r); else ctx.moveTo(c, r); });
       ctx.closePath();
+    };
+    const rect = (x0, x1, y0, y1, fill) => {
+      if (!fill || !(x1 > x0) || !(y1 > y0)) return;
+      path([[x1, y1], [x0, y1], [x0, y0], [x1, y0]]);
       ctx.fillStyle = fill;
       ctx.fill();
-      if (stroke) { ctx.strokeStyle = stroke; ctx.lineWidth = 1 * this.dpr; ctx.stroke(); }
     };
     const colors = g.robot_colors || {};
-    const fp = g.footprint && g.footprint.length ? g.footprint : [[0.25, 0.2], [-0.25, 0.2], [-0.25, -0.2], [0.25, -0.2]];
-    let xmax = -Infinity, ymax = -Infinity;
-    for (const [a, b] of fp) { xmax = Math.max(xmax, a); ymax = Math.max(ymax, Math.abs(b)); }
-    const body = colors.body || '#1a1a1a';
-    poly(fp, body, '#000');
-    // marks of the other parts: small, ahead of the axle, so the pixel at the pose stays body colour
-    const rest = Object.keys(colors).filter((k) => k !== 'body');
-    const front = xmax;
-    rest.forEach((k, i) => {
-      const w = 0.05, x1 = front - 0.01 - i * (w + 0.015), x0 = x1 - w, hy = Math.min(0.08, ymax * 0.45);
-      if (x0 < 0.05) return;
-      poly([[x1, hy], [x0, hy], [x0, -hy], [x1, -hy]], colors[k]);
-    });
+    const fp = g.footprint && g.footprint.length ? g.footprint : [[0.2, 0.19], [-0.26, 0.19], [-0.26, -0.19], [0.2, -0.19]];
+    let xmin = Infinity, xmax = -Infinity, ymax = 0;
+    for (const [a, b] of fp) { xmin = Math.min(xmin, a); xmax = Math.max(xmax, a); ymax = Math.max(ymax, Math.abs(b)); }
+    path(fp);
+    ctx.fillStyle = colors.body || '#1a1a1a';
+    ctx.fill();
+    const wheel = 0.05, clear = 0.06;  // wheel width; nothing nearer the axle midpoint than this
+    for (const [k, side] of [['left_wheel', 1], ['right_wheel', -1]]) {
+      if (colors[k]) rect(-0.1, 0.1, side > 0 ? ymax - wheel : -ymax, side > 0 ? ymax : -ymax + wheel, colors[k]);
+    }
+    if (colors.caster_wheel) rect(xmin + 0.03, Math.min(xmin + 0.09, -clear), -0.025, 0.025, colors.caster_wheel);
+    if (colors.laser) rect(Math.max(clear, xmax - 0.12), xmax - 0.01, -0.075, 0.075, colors.laser);
+    const cam = colors.ptz_tilt || colors.camera;
+    if (cam) rect(Math.max(clear + 0.02, xmax - 0.09), xmax - 0.04, -0.03, 0.03, cam);
+    path(fp);
+    ctx.strokeStyle = colors.chassis || '#000';
+    ctx.lineWidth = 2 * this.dpr;
+    ctx.stroke();
     // heading tick from the outline's edge
     const R = this.outlineRadius(g);
     const [a0, b0] = toW(R, 0), [a1, b1] = toW(R + 0.15, 0);
@@ -290,7 +304,7 @@ export class View {
     if (!colors) return;
     const ctx = this.ctx, d = this.dpr;
     const names = [...(behaviors || []), 'fused'];
-    let y = 44 * d;
+    let y = 76 * d;   // below the run label
     ctx.font = `${12 * d}px system-ui, sans-serif`;
     for (const n of names) {
       if (!colors[n]) continue;
