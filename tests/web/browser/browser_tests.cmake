@@ -9,18 +9,23 @@ if(NOT FUSELAB_BROWSER_PYTHON)
   set(FUSELAB_BROWSER_PYTHON /usr/bin/python3)
 endif()
 set(_fuselab_browser_dir "${CMAKE_CURRENT_LIST_DIR}")
-function(fuselab_browser_test name script timeout)
+function(fuselab_browser_test name script timeout label)
+  set(label_sep "")
+  if(label)
+    set(label_sep ";")
+  endif()
   add_test(NAME ${name}
     COMMAND "${FUSELAB_BROWSER_PYTHON}" "${_fuselab_browser_dir}/${script}" "$<TARGET_FILE:fuselab>" "${PROJECT_SOURCE_DIR}" ${ARGN})
-  set_tests_properties(${name} PROPERTIES LABELS "web;browser" TIMEOUT ${timeout}
+  set_tests_properties(${name} PROPERTIES LABELS "web;browser${label_sep}${label}" TIMEOUT ${timeout}
     ENVIRONMENT "DISPLAY=;PYTHONDONTWRITEBYTECODE=1" RUN_SERIAL TRUE)
 endfunction()
 # Start, 8 s of ArrowUp and 1 s of ArrowLeft, Finish: the try's files, its distance, learn, replay,
 # the weights and validation tables, the robot's colour where its pose is drawn
-fuselab_browser_test(browser_teach teach_test.py 900)
+fuselab_browser_test(browser_teach teach_test.py 900 "")
 # the key ramps, Shift, Space, W A S D, the on-screen stick, a gamepad, the stick the server applies,
 # a watcher, Discard, Quit
-fuselab_browser_test(browser_page page_test.py 300)
+fuselab_browser_test(browser_page page_test.py 300 "")
 # A person-like teacher (pure pursuit by key events) teaches scenario 1's narrow and wide and
-# scenario 2's traverse and avoid; every validation as the experiment expects. About 10 min.
-fuselab_browser_test(browser_teacher teacher_test.py 2400)
+# scenario 2's traverse and avoid; every validation as the experiment expects. About 6 min; also
+# labelled `teacher`, so `ctest -L browser -LE teacher` runs the two short ones.
+fuselab_browser_test(browser_teacher teacher_test.py 2400 teacher)

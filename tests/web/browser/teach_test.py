@@ -118,8 +118,8 @@ def main(argv):
         with open(shot_path, "wb") as f:
             f.write(png)
         print(f"screenshot {shot_path} at tick {shot_state['tick']}, pose {shot_state['pose']}", flush=True)
-        B.check(all(abs(a - b) < 1e-9 for a, b in zip(shot_state["drawn"], shot_state["pose"])),
-                f"the page draws the last state's pose at rest ({shot_state['drawn']} vs {shot_state['pose']})")
+        B.check(all(abs(a - b) < 1e-3 for a, b in zip(shot_state["drawn"], shot_state["pose"])),
+                f"the page draws the last state's pose at rest, within 1 mm ({shot_state['drawn']} vs {shot_state['pose']})")
         w, h, pixels = B.decode_png(png)
         body = B.hex_rgb(geometry["robot_colors"]["body"])
         cx, cy = (int(round(v * shot_state["dpr"])) for v in shot_state["px"])

@@ -8,9 +8,10 @@ For each demonstration, `fuselab teach EXPERIMENT --demo DEMO --port 0` and one 
 the teacher reads window.fuselab.lastState about 20 times a second and follows the demonstration's
 route from the experiment YAML by pure pursuit (the current segment's line, a carrot 0.6 m ahead of
 the robot's projection on it, the next segment once past a segment's end, as the scripted teacher
-does), holding ArrowUp to cruise (0.25: 0.3 m/s), ArrowLeft/ArrowRight while the heading error
-exceeds a dead band, letting go of ArrowUp to turn in place beyond 45°, and of everything within the
-arrival radius of the last waypoint (less the stopping distance). Once the robot is at rest there it
+does), holding ArrowUp to cruise (0.25: 0.3 m/s) and tapping ArrowLeft/ArrowRight so that the
+page's angular axis follows the turn rate it wants (2/s times the heading error, at most 60°/s),
+letting go of ArrowUp to turn in place beyond 45°, and of everything within the arrival radius of
+the last waypoint (less the stopping distance). Once the robot is at rest there it
 presses Finish. Every validation start must then come out as the experiment expects for that
 demonstration (#validation's data-observed against the experiment's `expect`), and the try must be
 written.
@@ -29,7 +30,10 @@ import browser as B  # noqa: E402
 DEFAULT = ["config/scenario1.yaml:narrow", "config/scenario1.yaml:wide",
            "config/scenario2.yaml:traverse", "config/scenario2.yaml:avoid"]
 LOOKAHEAD_M = 0.6
-DEAD_BAND_RAD = math.radians(6)
+TURN_GAIN = 2.0             # ω wanted per radian of heading error (1/s), as the scripted teacher's
+MAX_TURN_RADPS = math.radians(60)
+OMEGA_MAX_RADPS = math.radians(300)   # config/pioneer3dx.yaml teleop.omega_max_deg_s: stick 1
+STICK_BAND = 0.015          # the angular stick this close to the wanted one: let go
 TURN_IN_PLACE_RAD = math.radians(45)
 STOP_MARGIN_M = 0.15        # the distance 0.3 m/s takes to stop at 0.3 m/s²
 
@@ -58,24 +62,27 @@ class PursuitTeacher:
                 s = min(s, L)   # the last segment: the carrot stops at the end
             return ax + dx / L * s, ay + dy / L * s
 
-    def keys(self, pose):
-        """The keys to hold: a subset of {'up', 'left', 'right'}, and whether the route is done."""
+    def wanted(self, pose):
+        """(hold ArrowUp?, the angular stick wanted, done?) at this pose."""
         x, y, yaw = pose
         gx, gy = self.points[-1]
-        dist_end = math.hypot(gx - x, gy - y)
         last = self.seg + 2 == len(self.points)
-        if last and dist_end < max(0.05, self.arrival - STOP_MARGIN_M):
-            return set(), True
+        if last and math.hypot(gx - x, gy - y) < max(0.05, self.arrival - STOP_MARGIN_M):
+            return False, 0.0, True
         cx, cy = self.carrot(x, y)
         err = wrap(math.atan2(cy - y, cx - x) - yaw)
-        held = set()
-        if err > DEAD_BAND_RAD:
-            held.add("left")
-        elif err < -DEAD_BAND_RAD:
-            held.add("right")
-        if abs(err) < TURN_IN_PLACE_RAD:
-            held.add("up")
-        return held, False
+        omega = max(-MAX_TURN_RADPS, min(MAX_TURN_RADPS, TURN_GAIN * err))
+        return abs(err) < TURN_IN_PLACE_RAD, omega / OMEGA_MAX_RADPS, False
+
+
+def angular_keys(stick, wanted):
+    """The turn key to hold so that the page's angular axis (ramping at 0.5 units/s toward the held
+    key's ±0.25, or toward 0 with none) moves to `wanted`: a person tapping the keys."""
+    if wanted > stick + STICK_BAND:
+        return {"left"}
+    if wanted < stick - STICK_BAND:
+        return {"right"}
+    return set()
 
 
 def teach_one(binary, src, exp_path, demo_name, tmp, yaml):
@@ -102,30 +109,32 @@ def teach_one(binary, src, exp_path, demo_name, tmp, yaml):
         done = False
         last_tick = -1
         while not done:
-            st = driver.execute_script("const s = window.fuselab.lastState; return s && [s.tick, s.t_s, s.pose, s.v_mps, s.outcome]")
+            st = driver.execute_script("const s = window.fuselab.lastState; "
+                                       "return s && [s.tick, s.t_s, s.pose, s.v_mps, s.outcome, window.fuselab.stick.angular]")
             if st is None or driver.execute_script("return document.body.dataset.state") != "driving":
                 raise B.Failure(f"{demo_name}: the drive ended before the teacher finished "
                                 f"(state {driver.execute_script('return document.body.dataset.state')})")
-            tick, t_s, pose, v, outcome = st
+            tick, t_s, pose, v, outcome, stick_ang = st
             if t_s > limit:
                 raise B.Failure(f"{demo_name}: not arrived after {t_s} s (at {pose})")
             if tick != last_tick:
-                want, arrived = teacher.keys(pose)
+                up, ang_wanted, arrived = teacher.wanted(pose)
                 last_tick = tick
-                if want != held:
-                    a = ActionChains(driver)
-                    for k in held - want:
-                        a.key_up(KEYS[k])
-                    for k in want - held:
-                        a.key_down(KEYS[k])
-                    a.perform()
-                    held = want
-                if arrived and not held:
-                    B.wait_for(driver, "(() => { const s = window.fuselab.lastState; return s && s.stick[0] === 0 && "
-                               "s.stick[1] === 0 && Math.abs(s.v_mps) < 1e-3 && Math.abs(s.omega_radps) < 2e-2; })()",
-                               20, "the robot at rest at the end of the route")
-                    done = True
-            time.sleep(0.03)
+            want = ({"up"} if up else set()) | angular_keys(stick_ang, ang_wanted)
+            if want != held:
+                a = ActionChains(driver)
+                for k in held - want:
+                    a.key_up(KEYS[k])
+                for k in want - held:
+                    a.key_down(KEYS[k])
+                a.perform()
+                held = want
+            if arrived and not held:
+                B.wait_for(driver, "(() => { const s = window.fuselab.lastState; return s && s.stick[0] === 0 && "
+                           "s.stick[1] === 0 && Math.abs(s.v_mps) < 1e-3 && Math.abs(s.omega_radps) < 2e-2; })()",
+                           20, "the robot at rest at the end of the route")
+                done = True
+            time.sleep(0.02)
         pose = driver.execute_script("return window.fuselab.lastState.pose")
         print(f"{exp['name']}/{demo_name}: arrived at ({pose[0]:.2f}, {pose[1]:.2f}) after "
               f"{driver.execute_script('return window.fuselab.lastState.t_s'):.1f} s", flush=True)
@@ -148,6 +157,10 @@ def teach_one(binary, src, exp_path, demo_name, tmp, yaml):
                 failures.append(f"{start}: observed {observed}, expected {want}")
         B.check(not failures, f"{exp['name']}/{demo_name}: every validation as the experiment expects "
                 f"({'; '.join(failures) or 'all ' + str(len(rows))})")
+    except B.Failure:
+        if driver:
+            driver.save_screenshot(os.path.join(tmp, f"{exp['name']}-{demo_name}-failed.png"))
+        raise
     finally:
         if driver:
             try:
