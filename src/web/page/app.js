@@ -54,6 +54,7 @@ function setState(s, message) {
   if (message !== undefined) $('message').textContent = message || '';
   if ((s === 'driving' || s === 'ready') && s !== was) {
     app.trail = []; app.pastRuns = []; app.demoTrail = null; app.prev = app.last = null; app.validation = null;
+    app.runGoal = undefined;
     $('run-label').hidden = true;
     if (app.demoGeometry) app.geometry = app.demoGeometry;
   }
@@ -146,6 +147,7 @@ function beginRun(m) {
   if (!app.validation && !app.pastRuns.length && app.trail.length) app.demoTrail = app.trail;
   if (app.validation && app.trail.length) app.pastRuns.push({ start: app.validation.start, points: app.trail, success: null });
   app.validation = { start: m.start, expected: m.expected, pose: m.pose, goal: m.goal || null };
+  app.runGoal = app.validation.goal;   // drawn until the next run or a new drive
   app.trail = [];
   app.prev = app.last = null;
   const lbl = $('run-label');
@@ -299,7 +301,7 @@ function frame(now) {
   view.resize();
   view.draw({
     geometry: app.geometry,
-    goal: app.validation ? app.validation.goal : app.geometry && app.geometry.goal,
+    goal: app.runGoal !== undefined ? app.runGoal : app.geometry && app.geometry.goal,
     pose,
     state: app.last && app.last.msg,
     trail: app.trail,
