@@ -38,10 +38,31 @@ def stick_at(d):
     return r[0], r[1], r[2]
 
 
+class Late(Exception):
+    """The test read the stick too late to see it on its ramp (a loaded machine): press again."""
+
+
 def ramp_checks(d, keys_down, axis, sign, key_value, rate, what):
     """Holds keys (ActionChains), checks the axis at ~0.25 s and ≥ 0.5 s, releases, checks the way back."""
+    for attempt in range(3):
+        try:
+            return ramp_once(d, keys_down, axis, sign, key_value, rate, what)
+        except Late as e:
+            print(f"{what}: {e}; again", flush=True)
+            time.sleep(0.6)
+    raise B.Failure(f"{what}: the stick could not be read on its ramp in three tries (the machine is too slow)")
+
+
+def ramp_once(d, keys_down, axis, sign, key_value, rate, what):
     from selenium.webdriver.common.action_chains import ActionChains
     idx = 0 if axis == "linear" else 1
+
+    def release():
+        a = ActionChains(d)
+        for k in reversed(keys_down):
+            a.key_up(k)
+        a.perform()
+
     a = ActionChains(d)
     for k in keys_down:
         a.key_down(k)
@@ -51,6 +72,9 @@ def ramp_checks(d, keys_down, axis, sign, key_value, rate, what):
     vals = stick_at(d)
     t_test = time.monotonic() - t0
     v, since = vals[idx], vals[2]
+    if since > 0.9 * key_value / rate:
+        release()
+        raise Late(f"read {since:.3f} s after the key")
     B.check(0.2 <= since <= t_test + 0.05, f"{what}: the page saw the key {since:.3f} s ago (test: {t_test:.3f} s)")
     expect = sign * min(key_value, rate * since)
     B.check(abs(v - expect) <= 0.01 and abs(v) < key_value,
@@ -63,13 +87,13 @@ def ramp_checks(d, keys_down, axis, sign, key_value, rate, what):
     time.sleep(0.3)
     v = stick_at(d)[idx]
     B.check(v == sign * key_value, f"{what}: {axis} still {sign * key_value} 0.85 s after the key went down ({v})")
-    a = ActionChains(d)
-    for k in reversed(keys_down):
-        a.key_up(k)
-    a.perform()
+    release()
     time.sleep(0.25)
     vals = stick_at(d)
     v, since = vals[idx], vals[2]
+    if since > 0.9 * key_value / rate:
+        time.sleep(0.6)
+        raise Late(f"read {since:.3f} s after the release")
     expect = sign * max(0.0, key_value - rate * since)
     B.check(abs(v - expect) <= 0.01 and 0 < abs(v) < key_value,
             f"{what}: on release {axis} {v:.4f} after {since:.3f} s, back toward 0 at {rate} units/s (expected {expect:.4f})")

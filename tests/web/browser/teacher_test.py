@@ -139,6 +139,10 @@ def teach_one(binary, src, exp_path, demo_name, tmp, yaml):
         print(f"{exp['name']}/{demo_name}: arrived at ({pose[0]:.2f}, {pose[1]:.2f}) after "
               f"{driver.execute_script('return window.fuselab.lastState.t_s'):.1f} s", flush=True)
         driver.find_element("id", "finish").click()
+        # a look at the first validation run, drawn live
+        B.wait_for(driver, "window.fuselab.lastState && window.fuselab.lastState.validation !== undefined && "
+                   "window.fuselab.lastState.tick > 40", 300, "a validation run under way")
+        driver.save_screenshot(os.path.join(tmp, f"{exp['name']}-{demo_name}-validating.png"))
         B.wait_state(driver, "done", 900)
         rows = driver.execute_script(
             "return [...document.querySelectorAll('#validation tbody tr')].map(tr => [tr.dataset.start, "
