@@ -164,7 +164,7 @@ std::unique_ptr<Simulation> demonstration_simulation(const LoadedExperiment& x, 
 }
 
 DemoResult demonstration_result(const LoadedExperiment& x, std::size_t demo_index, int rep, Simulation& sim, bool snapshot,
-                                bool perception) {
+                                bool perception, bool no_usable_is_no_estimate) {
   const Experiment& e = x.experiment;
   const Demonstration& d = e.demonstrations[demo_index];
   std::optional<PartTimer> timer(std::in_place, Part::kDemonstration);
@@ -184,7 +184,25 @@ DemoResult demonstration_result(const LoadedExperiment& x, std::size_t demo_inde
   timer.reset();
   {
     const PartTimer learning(Part::kLearning);
-    for (const Method m : e.methods) r.learned.push_back(sim.learner()->finish(m));
+    for (const Method m : e.methods) {
+      if (!no_usable_is_no_estimate) {
+        r.learned.push_back(sim.learner()->finish(m));
+        continue;
+      }
+      try {
+        r.learned.push_back(sim.learner()->finish(m));
+      } catch (const RunError& err) {
+        LearnResult none;
+        none.method = m;
+        none.names = e.behaviors;
+        none.weights.assign(e.behaviors.size(), std::numeric_limits<double>::quiet_NaN());
+        none.weights[0] = 1.0;
+        none.spread.assign(e.behaviors.size(), std::numeric_limits<double>::quiet_NaN());
+        none.estimated = false;
+        none.no_estimate = err.what();
+        r.learned.push_back(std::move(none));
+      }
+    }
   }
   timer.emplace(Part::kDemonstration);
   if (snapshot) {

@@ -140,9 +140,11 @@ std::unique_ptr<Simulation> demonstration_simulation(const LoadedExperiment& x, 
                                                      std::unique_ptr<JoystickSource> source, bool perception);
 /// What run_demonstration returns, from a demonstration's simulation that ended or was stopped:
 /// its outcome, recording, joystick log, perception log (when asked), every method's weights and the
-/// overhead snapshot (when asked). `arrived` is true when the source finished.
+/// overhead snapshot (when asked). `arrived` is true when the source finished. A method with no usable
+/// record throws RunError, unless `no_usable_is_no_estimate`: it then gives estimated = false, NaN
+/// weights for the free behaviors and the reason in no_estimate (a person's try is never a failure).
 DemoResult demonstration_result(const LoadedExperiment& x, std::size_t demo_index, int rep, Simulation& sim, bool snapshot,
-                                bool perception);
+                                bool perception, bool no_usable_is_no_estimate = false);
 /// The closed-loop reproduction of demonstration `d` by `weights` (Reproduction); the method's name
 /// is the caller's. No start when the weights are not finite (no estimate).
 Reproduction reproduce(const LoadedExperiment& x, const DemoResult& d, const std::vector<double>& weights);

@@ -326,10 +326,15 @@ nlohmann::json Teach::result_message(const DemoResult& r, int n, const std::stri
 
 bool Teach::end_try(const std::string& end, bool then_validate) {
   set_phase(Phase::kFinished, end);
-  const DemoResult r = demonstration_result(x_, demo_index_, 0, *sim_, true, true);
+  const DemoResult r = demonstration_result(x_, demo_index_, 0, *sim_, true, true, true);
   nlohmann::json outcome = demonstration_outcome_json(x_, r);
   outcome["end"] = end;
   outcome["teacher"] = o_.teacher;
+  for (const auto& l : r.learned)  // a method with no usable record: why (knee says so itself)
+    if (!l.estimated && l.method != Method::kKnee) {
+      outcome["learned"][method_name(l.method)]["estimated"] = false;
+      outcome["learned"][method_name(l.method)]["no_estimate"] = l.no_estimate;
+    }
   std::string dir;
   int n = 0;
   try {
@@ -467,8 +472,6 @@ int run_teach(const TeachOptions& o) {
   const std::string page = o.page_dir.empty() ? default_page_dir() : o.page_dir;
   std::error_code ec;
   if (fs::exists(o.out, ec) && !fs::is_directory(o.out, ec)) throw InputError("--out", 0, o.out + " is not a folder");
-  if (o.bind != "127.0.0.1")
-    log_line("warning: listening on " + o.bind + ", not 127.0.0.1: anyone who can reach it and has the token can drive");
   Teach teach(o, std::move(x), index, duration);
   ServerOptions so;
   so.bind_address = o.bind;
@@ -477,6 +480,8 @@ int run_teach(const TeachOptions& o) {
   so.page_dir = page;
   Server server(so, teach);
   teach.serve(server);
+  if (o.bind != "127.0.0.1")
+    log_line("warning: listening on " + o.bind + ", not 127.0.0.1: anyone who can reach it and has the token can drive");
   const std::string host = o.bind == "0.0.0.0" || o.bind == "::" ? "127.0.0.1" : o.bind;
   const std::string shown = host.find(':') != std::string::npos ? "[" + host + "]" : host;
   std::cout << "open http://" << shown << ":" << server.port() << "/?token=" << so.token << std::endl;
