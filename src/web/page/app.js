@@ -131,7 +131,9 @@ const handlers = {
       app.pastRuns.push({ start: m.start, points: app.trail, success: !!m.success });
       app.trail = [];
       app.validation = null;
-      $('run-label').hidden = true;
+      const lbl = $('run-label');  // the outcome against the expected one, until the next run
+      lbl.textContent = `validation from ${m.start}: expected ${m.expected ?? '–'}, observed ${m.observed} ${m.success ? '✓' : '✗'}`;
+      lbl.dataset.success = String(!!m.success);
     }
     showValidationRow(m);
   },
@@ -153,6 +155,7 @@ function beginRun(m) {
   const lbl = $('run-label');
   lbl.hidden = false;
   lbl.textContent = `validation from ${m.start}` + (m.expected !== undefined ? `: expected ${m.expected}` : '');
+  delete lbl.dataset.success;
   const prior = app.validations[m.start] || {};
   showValidationRow({ ...prior, start: m.start, expected: m.expected ?? prior.expected, current: true });
 }
@@ -265,7 +268,7 @@ for (const b of BUTTONS) {
 }
 function confirmQuit() { return true; }
 
-$('follow').addEventListener('change', (e) => { view.follow = e.target.checked; });
+$('follow').addEventListener('change', (e) => { view.follow = e.target.checked; e.target.blur(); });
 document.addEventListener('visibilitychange', () => {
   if (document.hidden && app.role === 'driver') { app.sent = { linear: 0, angular: 0 }; send({ type: 'stick', ...app.sent }); }
 });

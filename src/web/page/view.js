@@ -306,6 +306,10 @@ export class View {
     const names = [...(behaviors || []), 'fused'];
     let y = 76 * d;   // below the run label
     ctx.font = `${12 * d}px system-ui, sans-serif`;
+    const shown = names.filter((n) => colors[n]);
+    const wmax = Math.max(0, ...shown.map((n) => ctx.measureText(n).width));
+    ctx.fillStyle = 'rgba(255, 255, 255, 0.85)';
+    ctx.fillRect(6 * d, y - 14 * d, 36 * d + wmax + 6 * d, shown.length * 16 * d + 4 * d);
     for (const n of names) {
       if (!colors[n]) continue;
       ctx.fillStyle = colors[n];
