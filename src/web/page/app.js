@@ -40,6 +40,7 @@ const app = {
   stateLog: [],        // {tick, at, stick} of the last states (for latency measurements)
   frames: [],          // performance.now() of the recent animation frames
   closed: false,
+  camera: null,        // {t_s, width, height, count} of the last camera frame
 };
 
 const view = new View($('world'));
@@ -141,6 +142,8 @@ const handlers = {
     if (!m.png) return;
     $('camera').hidden = false;
     $('camera-img').src = 'data:image/png;base64,' + m.png;
+    app.camera = { t_s: m.t_s, width: m.width, height: m.height, count: (app.camera ? app.camera.count : 0) + 1 };
+    $('camera-caption').textContent = `PTZ CAMERA  ${fmt(m.t_s, 1, 's')}`;
   },
   error(m) { showError(m.message || 'error'); },
 };
@@ -334,6 +337,7 @@ const hooks = {
   get fps() { return app.frames.length; },
   get lastKeyTime() { return input.lastKeyTime; },
   get stateLog() { return app.stateLog.slice(); },
+  get camera() { return app.camera ? { ...app.camera } : null; },
   worldToPixel(x, y) { return view.px(x, y); },
   worldToClient(x, y) { return view.client(x, y); },
   get devicePixelRatio() { return view.dpr; },
