@@ -40,6 +40,7 @@ const app = {
   stateLog: [],        // {tick, at, stick} of the last states (for latency measurements)
   frames: [],          // performance.now() of the recent animation frames
   closed: false,
+  pending: false,      // a control was sent; the buttons wait for the server's answer
   camera: null,        // {t_s, width, height, count} of the last camera frame
 };
 
@@ -58,13 +59,15 @@ function setState(s, message) {
     app.runGoal = undefined;
     $('run-label').hidden = true;
     if (app.demoGeometry) app.geometry = app.demoGeometry;
+    $('error').hidden = true;
   }
   if (s === 'ready' && was !== 'ready' && was !== 'connecting') clearResults();
   updateButtons();
 }
 
 function updateButtons() {
-  const allowed = app.role === 'driver' ? ENABLED[app.state] || [] : [];
+  // a control sent and not answered yet (by a phase or an error): no second press
+  const allowed = app.role === 'driver' && !app.pending ? ENABLED[app.state] || [] : [];
   for (const b of BUTTONS) $(b).disabled = !allowed.includes(b) || app.closed;
 }
 
@@ -121,6 +124,7 @@ const handlers = {
     showStatus(m);
   },
   phase(m) {
+    app.pending = false;
     setState(m.state, m.message);
     if (m.state === 'error' && m.message) showError(m.message);
   },
@@ -145,7 +149,10 @@ const handlers = {
     app.camera = { t_s: m.t_s, width: m.width, height: m.height, count: (app.camera ? app.camera.count : 0) + 1 };
     $('camera-caption').textContent = `PTZ CAMERA  ${fmt(m.t_s, 1, 's')}`;
   },
-  error(m) { showError(m.message || 'error'); },
+  error(m) {
+    showError(m.message || 'error');
+    if (app.pending) { app.pending = false; updateButtons(); }
+  },
 };
 
 function beginRun(m) {
@@ -265,7 +272,9 @@ function connect() {
 for (const b of BUTTONS) {
   $(b).addEventListener('click', () => {
     if (b === 'quit' && !confirmQuit()) return;
-    send({ type: b });
+    if (!send({ type: b })) return;
+    app.pending = true;
+    updateButtons();
     $(b).blur();  // keys go on steering, not pressing the button again
   });
 }

@@ -12,6 +12,8 @@ Usage: page_test.py FUSELAB_BINARY SOURCE_DIR
 - the server applies the page's stick: after Start the state messages echo it;
 - a second browser is a read-only watcher: role watcher, every button disabled, its keys move
   nothing and send nothing, and it follows the driver's state and ticks;
+- a control waits for its answer with every button disabled; a try that cannot be written (a file
+  where the teacher's folder goes) shows the server's error and the state error, Try again leaves it;
 - Discard returns to ready; Quit ends the server with exit 0 and the page disables its buttons.
 """
 import json
@@ -210,6 +212,28 @@ def main(argv):
         errs = B.page_errors(driver) + B.page_errors(watcher)
         errs = [e for e in errs if "favicon" not in e]
         B.check(not errs, f"no errors in the pages' consoles ({errs})")
+
+        # a try that cannot be written: the server's error is shown, the page in state error, Try again
+        out = os.path.join(tmp, "out")
+        os.makedirs(out, exist_ok=True)
+        with open(os.path.join(out, "anonymous"), "w") as f:
+            f.write("a file where the teacher's folder goes\n")
+        # the click and the look at the buttons in one script: before any answer can arrive
+        right_after = driver.execute_script(
+            f"document.getElementById('finish').click(); return {json.dumps(BUTTONS)}.filter(b => !document.getElementById(b).disabled)")
+        B.check(right_after == [], f"a control sent: every button waits for the answer ({right_after})")
+        B.wait_state(driver, "error", 30)
+        msg = driver.execute_script("const e = document.getElementById('error'); return e.hidden ? null : e.textContent")
+        B.check(bool(msg) and "anonymous" in msg, f"the server's error is shown ({msg!r})")
+        B.check(enabled_buttons(driver) == ["again", "quit"], f"error: Try again and Quit enabled ({enabled_buttons(driver)})")
+        B.wait_state(watcher, "error", 10)
+        os.remove(os.path.join(out, "anonymous"))
+        driver.find_element("id", "again").click()
+        B.wait_state(driver, "ready", 20)
+        B.check(driver.execute_script("return document.getElementById('error').hidden"), "ready again: the error is cleared")
+        driver.find_element("id", "start").click()
+        B.wait_state(driver, "driving", 20)
+        B.wait_for(driver, "window.fuselab.lastState", 10, "the new drive's first state")
 
         # Discard: back to ready, the drive's trail gone; Quit: the server ends (exit 0), the page says so
         driver.find_element("id", "discard").click()
