@@ -146,6 +146,7 @@ const handlers = {
     if (!m.png) return;
     $('camera').hidden = false;
     $('camera-img').src = 'data:image/png;base64,' + m.png;
+    $('camera-img').hidden = false;
     app.camera = { t_s: m.t_s, width: m.width, height: m.height, count: (app.camera ? app.camera.count : 0) + 1 };
     $('camera-caption').textContent = `PTZ CAMERA  ${fmt(m.t_s, 1, 's')}`;
   },
