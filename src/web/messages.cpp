@@ -119,6 +119,30 @@ nlohmann::json state_message(const Simulation& sim, long tick, const StickAxes& 
   return j;
 }
 
+std::string base64(const std::string& bytes) {
+  static const char a[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16 | static_cast<unsigned char>(bytes[i + 1]) << 8 |
+                       static_cast<unsigned char>(bytes[i + 2]);
+    out += a[v >> 18];
+    out += a[(v >> 12) & 63];
+    out += a[(v >> 6) & 63];
+    out += a[v & 63];
+  }
+  if (i < bytes.size()) {
+    const bool two = i + 1 < bytes.size();
+    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16 | (two ? static_cast<unsigned char>(bytes[i + 1]) << 8 : 0u);
+    out += a[v >> 18];
+    out += a[(v >> 12) & 63];
+    out += two ? a[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
 nlohmann::json weights_json(const std::vector<std::string>& behaviors, const std::vector<double>& weights) {
   nlohmann::json j = nlohmann::json::object();
   for (std::size_t i = 0; i < behaviors.size(); ++i)

@@ -40,6 +40,9 @@ double current_clearance_m(const Simulation& sim, const Eigen::AlignedBox2d& foo
 /// tipped_over, source_finished.
 std::string run_state_name(EndReason end);
 
+/// Standard base64 (RFC 4648, with padding) of `bytes`.
+std::string base64(const std::string& bytes);
+
 /// {"<behavior>": weight or null, …} (non-finite weights null).
 nlohmann::json weights_json(const std::vector<std::string>& behaviors, const std::vector<double>& weights);
 

@@ -19,6 +19,9 @@
 #include "experiment/generalization.h"
 #include "experiment/paper_report.h"
 #include "experiment/runner.h"
+#include "render/image.h"
+#include "render/renderer.h"
+#include "sim/scene_builder.h"
 #include "web/http_guard.h"
 #include "web/messages.h"
 #include "web/server.h"
@@ -104,6 +107,8 @@ class Teach : public ServerHandler {
   void handle(const Control& c);
   void start();
   void tick();
+  /// --camera: the PTZ camera's view now, as a `camera` message, when a frame is due.
+  void camera_frame();
   /// Writes the drive as a try ending `end`; validates it when asked. False when it could not be written.
   bool end_try(const std::string& end, bool validate);
   void validate(const DemoResult& r);
@@ -130,6 +135,9 @@ class Teach : public ServerHandler {
   bool quit_ = false;
   int signal_ = 0;
   std::optional<std::optional<std::vector<double>>> teacher_weights_;
+  std::unique_ptr<Renderer> renderer_;       // --camera
+  std::unique_ptr<SimulationScene> scene_;   // --camera
+  double next_frame_s_ = 0.0;
 };
 
 void Teach::error_to(int client, const std::string& message) {
@@ -235,6 +243,7 @@ void Teach::start() {
   sim_->set_duration(duration_s_);
   tick_ = 0;
   collisions_ = 0;
+  next_frame_s_ = 0.0;
   set_phase(Phase::kDriving, "");
 }
 
@@ -244,8 +253,32 @@ void Teach::tick() {
   const StickAxes used = sim_->joystick_log()->rows().back().axes;
   server_->broadcast(state_message(*sim_, tick_, used, collisions_, footprint_).dump());
   collisions_ = sim_->outcome().collisions;
+  if (o_.camera) camera_frame();
   const EndReason end = sim_->end_reason();
   if (end != EndReason::kRunning) end_try(run_state_name(end), true);
+}
+
+void Teach::camera_frame() {
+  const PtzConfig& pc = x_.robot_config.camera;
+  // a frame at every multiple of the camera's period (at most one a tick: the camera cannot run faster
+  // than the control loop here)
+  const double period = 1.0 / pc.frame_rate_hz;
+  if (next_frame_s_ == 0.0) next_frame_s_ = period;
+  if (sim_->time_s() + 1e-9 < next_frame_s_) return;
+  while (next_frame_s_ <= sim_->time_s() + 1e-9) next_frame_s_ += period;
+  if (!renderer_) {
+    renderer_ = std::make_unique<Renderer>();
+    scene_ = std::make_unique<SimulationScene>(x_.world);
+  }
+  // the head's zoom in camera mode; at its initial zoom otherwise (the head does not move then)
+  const double hfov = sim_->ptz() ? sim_->ptz()->hfov_rad() : PtzCamera(pc).hfov_rad();
+  const Image img = renderer_->render(scene_->update(*sim_), CameraView::perspective(camera_pose(*sim_), hfov, pc.width, pc.height));
+  server_->broadcast(nlohmann::json{{"type", "camera"},
+                                    {"t_s", sim_->time_s()},
+                                    {"width", img.width},
+                                    {"height", img.height},
+                                    {"png", base64(encode_png(img))}}
+                         .dump());
 }
 
 int Teach::write_try(const DemoResult& r, nlohmann::json outcome, std::string& dir) {
@@ -390,7 +423,7 @@ void Teach::validate(const DemoResult& r) {
         server_->run_until(next);
         if (signal_) throw LeaveValidation{};
         for (auto it = controls_.begin(); it != controls_.end();) {
-          if (it->type == "quit" || it->type == "again" || it->type == "discard") throw LeaveValidation{};
+          if (it->type == "quit" || it->type == "again") throw LeaveValidation{};
           error_to(it->client, "'" + it->type + "' does not apply while validating");
           it = controls_.erase(it);
         }
@@ -405,7 +438,8 @@ void Teach::validate(const DemoResult& r) {
                              .dump());
     }
   } catch (const LeaveValidation&) {
-    return;  // the loop handles the control or the signal
+    if (!signal_) set_phase(Phase::kDone, "validation stopped");  // the loop handles the control (quit, again)
+    return;
   }
   set_phase(Phase::kDone, "");
 }

@@ -484,5 +484,57 @@ TEST_F(Teach, BadArgumentsExit2WithOneLine) {
   EXPECT_NE(r.err.find("--port"), std::string::npos) << r.err;
 }
 
+
+// Standard base64 decoding, for the camera test.
+std::string unbase64(const std::string& s) {
+  std::string out;
+  int bits = 0, n = 0;
+  for (const char ch : s) {
+    if (ch == '=') break;
+    const std::string a = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    const auto v = a.find(ch);
+    if (v == std::string::npos) return "";
+    bits = (bits << 6) | static_cast<int>(v);
+    n += 6;
+    if (n >= 8) {
+      n -= 8;
+      out += static_cast<char>((bits >> n) & 0xff);
+    }
+  }
+  return out;
+}
+
+TEST_F(Teach, WithCameraThePtzViewComesAsPngFramesAtTheCamerasRate) {
+  auto s = start({"--camera", "--duration", "1"});
+  ASSERT_TRUE(s->ok());
+  WsClient c(s->port(), ws(*s));
+  const nlohmann::json h = c.next();
+  EXPECT_EQ(h["camera"], true);
+  c.next();
+  c.send(nlohmann::json{{"type", "start"}});
+  const RobotConfig rc = load_robot_config(std::string(FUSELAB_SOURCE_DIR) + "/config/pioneer3dx.yaml");
+  std::vector<double> times;
+  for (nlohmann::json j = c.next(); j.is_object() && j.value("type", "") != "result"; j = c.next()) {
+    if (j.value("type", "") != "camera") continue;
+    times.push_back(j["t_s"]);
+    EXPECT_EQ(j["width"], rc.camera.width);
+    EXPECT_EQ(j["height"], rc.camera.height);
+    const std::string png = unbase64(j["png"]);
+    ASSERT_GT(png.size(), 24u);
+    EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+    const auto be32 = [&](std::size_t at) {
+      return (static_cast<unsigned char>(png[at]) << 24) | (static_cast<unsigned char>(png[at + 1]) << 16) |
+             (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
+    };
+    EXPECT_EQ(be32(16), rc.camera.width);  // IHDR
+    EXPECT_EQ(be32(20), rc.camera.height);
+  }
+  // one frame per 1 / frame_rate_hz of simulated time over the 1 s drive
+  const double period = 1.0 / rc.camera.frame_rate_hz;
+  ASSERT_GE(period, rc.physics.control_period_s);  // this test's arithmetic: at most one frame a tick
+  ASSERT_EQ(times.size(), static_cast<std::size_t>(std::floor(1.0 / period + 1e-9)));
+  for (std::size_t i = 0; i < times.size(); ++i) EXPECT_NEAR(times[i], period * static_cast<double>(i + 1), 1e-9);
+}
+
 }  // namespace
 }  // namespace fuselab::test
