@@ -259,12 +259,13 @@ function connect() {
     app.closed = true;
     updateButtons();
     input.disable();
-    if (app.state !== 'done') {
-      if (app.state === 'connecting') showError('could not connect to the FuseLab server' + (ev.reason ? `: ${ev.reason}` : ''));
-      else $('message').textContent = 'the server closed the connection' + (ev.reason ? `: ${ev.reason}` : '');
-      if (app.state === 'connecting') setState('error');
-    } else {
-      $('message').textContent = 'the server closed the connection';
+    const why = ev.reason ? `: ${ev.reason}` : '';
+    if (app.state === 'done') {
+      $('message').textContent = 'the server closed the connection' + why;
+    } else {  // the server went away without saying done (or never answered): nothing works any more
+      const text = app.state === 'connecting' ? 'could not connect to the FuseLab server' : 'the server closed the connection';
+      setState('error', text + why);
+      showError(text + why);
     }
   };
   ws.onerror = () => {};
