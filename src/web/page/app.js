@@ -83,7 +83,9 @@ function send(obj) {
 }
 
 function fmt(v, digits, unit) {
-  return typeof v === 'number' && Number.isFinite(v) ? v.toFixed(digits) + (unit ? ' ' + unit : '') : '–';
+  if (typeof v !== 'number' || !Number.isFinite(v)) return '–';
+  const t = v.toFixed(digits);
+  return (Number(t) === 0 ? (0).toFixed(digits) : t) + (unit ? ' ' + unit : '');   // no "-0"
 }
 
 /** A weight as the table shows it: four significant digits; the exact value is in data-value. */

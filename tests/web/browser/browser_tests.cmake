@@ -25,6 +25,8 @@ fuselab_browser_test(browser_teach teach_test.py 900 "")
 # the key ramps, Shift, Space, W A S D, the on-screen stick, a gamepad, the stick the server applies,
 # a watcher, Discard, Quit
 fuselab_browser_test(browser_page page_test.py 300 "")
+# fuselab teach --camera: the camera messages' PNG in the page's inset
+fuselab_browser_test(browser_camera camera_test.py 300 "")
 # A person-like teacher (pure pursuit by key events) teaches scenario 1's narrow and wide and
 # scenario 2's traverse and avoid; every validation as the experiment expects. About 6 min; also
 # labelled `teacher`, so `ctest -L browser -LE teacher` runs the two short ones.
