@@ -10,6 +10,7 @@ Usage: page_test.py FUSELAB_BINARY SOURCE_DIR
   (navigator.getGamepads faked) gives up = +linear, right = −angular, and within its dead zone the
   keys stay in charge;
 - the server applies the page's stick: after Start the state messages echo it;
+- "follow the robot" puts the drawn pose at the canvas's centre, unticked the world's bounds fit;
 - a second browser is a read-only watcher: role watcher, every button disabled, its keys move
   nothing and send nothing, and it follows the driver's state and ticks;
 - a control waits for its answer with every button disabled; a try that cannot be written (a file
@@ -209,6 +210,24 @@ def main(argv):
                    "the watcher receiving the same ticks")
         wp = watcher.execute_script("return window.fuselab.lastState.pose")
         B.check(wp[0] > -3.0 + 0.01, f"the watcher sees the robot moved forward (x = {wp[0]:.3f})")
+        # follow the robot: the drawn pose at the canvas's centre; unticked: the whole world in view
+        driver.find_element("id", "follow").click()
+        time.sleep(0.2)
+        f = driver.execute_script(
+            "const p = window.fuselab.drawnPose, c = window.fuselab.worldToClient(p[0], p[1]), "
+            "r = document.getElementById('world').getBoundingClientRect(); "
+            "return [window.fuselab.follow, c[0] - (r.left + r.width / 2), c[1] - (r.top + r.height / 2)]")
+        B.check(f[0] is True and abs(f[1]) < 1 and abs(f[2]) < 1, f"follow: the robot at the canvas's centre (offset {f[1:]})")
+        driver.find_element("id", "follow").click()
+        time.sleep(0.2)
+        corners = driver.execute_script(
+            "const b = window.fuselab.geometry.bounds, r = document.getElementById('world').getBoundingClientRect(); "
+            "return [window.fuselab.follow, r.left, r.top, r.right, r.bottom, ...window.fuselab.worldToClient(b[0], b[1]), "
+            "...window.fuselab.worldToClient(b[2], b[3])]")
+        fol, l, t, rr, bb, x0, y0, x1, y1 = corners
+        B.check(fol is False and l <= x0 < x1 <= rr and t <= y1 < y0 <= bb,
+                f"whole world: the bounds inside the canvas ({corners[5:]} in {corners[1:5]})")
+
         errs = B.page_errors(driver) + B.page_errors(watcher)
         errs = [e for e in errs if "favicon" not in e]
         B.check(not errs, f"no errors in the pages' consoles ({errs})")
