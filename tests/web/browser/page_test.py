@@ -9,7 +9,8 @@ Usage: page_test.py FUSELAB_BINARY SOURCE_DIR
 - the on-screen stick follows a held pointer and returns to 0 when let go; a gamepad's left stick
   (navigator.getGamepads faked) gives up = +linear, right = −angular, and within its dead zone the
   keys stay in charge;
-- the server applies the page's stick: after Start the state messages echo it;
+- nothing is sent while ready with the stick still, a stick message every animation frame while
+  driving; the server applies the page's stick: after Start the state messages echo it;
 - "follow the robot" puts the drawn pose at the canvas's centre, unticked the world's bounds fit;
 - a second browser is a read-only watcher: role watcher, every button disabled, its keys move
   nothing and send nothing, and it follows the driver's state and ticks;
@@ -178,6 +179,12 @@ def main(argv):
         s = driver.execute_script("return window.fuselab.stick")
         B.check(s["source"] == "keys" and s["linear"] == 0, f"a gamepad within its dead zone leaves the keys in charge ({s})")
 
+        # ready, the stick still: nothing sent
+        n0 = driver.execute_script("return window.fuselab.sentCount")
+        time.sleep(0.5)
+        n1 = driver.execute_script("return window.fuselab.sentCount")
+        B.check(n1 == n0, f"ready with the stick still: no stick messages ({n1 - n0} in 0.5 s)")
+
         # a second browser: the watcher
         watcher = B.chromium(os.path.join(tmp, "profile-watcher"))
         watcher.get(server.url)
@@ -198,6 +205,12 @@ def main(argv):
         B.check(set(enabled_buttons(driver)) >= {"finish", "quit"} and "start" not in enabled_buttons(driver),
                 f"driving: Finish and Quit enabled, Start not ({enabled_buttons(driver)})")
         B.check(enabled_buttons(watcher) == [], "watcher while driving: every button disabled")
+        n0, f0 = driver.execute_script("return [window.fuselab.sentCount, performance.now()]")
+        time.sleep(1.0)
+        n1, f1, fps = driver.execute_script("return [window.fuselab.sentCount, performance.now(), window.fuselab.fps]")
+        rate = (n1 - n0) / ((f1 - f0) / 1000)
+        B.check(rate >= 0.9 * fps - 2 and rate >= 20,
+                f"driving: a stick message every animation frame ({rate:.1f}/s at {fps} frames/s), the stick still")
         ActionChains(driver).key_down("w").perform()
         time.sleep(0.7)
         B.wait_for(driver, "window.fuselab.lastState && window.fuselab.lastState.stick[0] === 0.25", 3,
