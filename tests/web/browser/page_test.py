@@ -16,7 +16,9 @@ Usage: page_test.py FUSELAB_BINARY SOURCE_DIR
   nothing and send nothing, and it follows the driver's state and ticks;
 - a control waits for its answer with every button disabled; a try that cannot be written (a file
   where the teacher's folder goes) shows the server's error and the state error, Try again leaves it;
-- Discard returns to ready; Quit ends the server with exit 0 and the page disables its buttons.
+- Discard returns to ready; the driver's page closing mid-drive pauses it (the watcher is told, no
+  ticks), a new page becomes the driver and the drive resumes; Quit ends the server with exit 0 and
+  the page disables its buttons.
 """
 import json
 import os
@@ -273,6 +275,27 @@ def main(argv):
         B.check(enabled_buttons(driver) == ["start", "quit"], f"discarded: ready again ({enabled_buttons(driver)})")
         B.check(driver.execute_script("return window.fuselab.lastState") is None, "discarded: the drive's states are gone")
         B.wait_state(watcher, "ready", 10)
+
+        # the driver's page closes mid-drive: the watcher is told, a new page drives on where it stopped
+        driver.find_element("id", "start").click()
+        B.wait_state(driver, "driving", 20)
+        B.wait_for(driver, "window.fuselab.lastState && window.fuselab.lastState.tick >= 5", 10, "five ticks")
+        driver.quit()
+        driver = None
+        B.wait_for(watcher, "document.getElementById('message').textContent.includes('paused')", 10,
+                   "the watcher told the drive is paused")
+        paused_tick = watcher.execute_script("return window.fuselab.lastState.tick")
+        time.sleep(0.5)
+        B.check(watcher.execute_script("return window.fuselab.lastState.tick") == paused_tick,
+                f"paused: no ticks without a driver (tick {paused_tick})")
+        driver = B.chromium(os.path.join(tmp, "profile-driver-2"))
+        driver.get(server.url)
+        B.wait_state(driver, "driving", 30)
+        B.check(driver.execute_script("return document.body.dataset.role") == "driver", "a new page becomes the driver")
+        B.check(enabled_buttons(driver) == ["finish", "discard", "quit"], f"the new driver may finish ({enabled_buttons(driver)})")
+        t = B.wait_for(driver, "window.fuselab.lastState && window.fuselab.lastState.tick", 10, "the resumed drive's states")
+        B.check(t > paused_tick, f"the drive resumed where it stopped (tick {t} after {paused_tick})")
+        B.check(watcher.execute_script("return document.body.dataset.role") == "watcher", "the watcher stays a watcher")
         driver.find_element("id", "quit").click()
         rc = server.wait(20)
         B.check(rc == 0, f"Quit: fuselab teach exits 0 ({rc})")
