@@ -16,7 +16,6 @@ presses Finish. Every validation start must then come out as the experiment expe
 demonstration (#validation's data-observed against the experiment's `expect`), and the try must be
 written.
 """
-import json
 import math
 import os
 import shutil
