@@ -42,6 +42,8 @@ const app = {
   closed: false,
   pending: false,      // a control was sent; the buttons wait for the server's answer
   camera: null,        // {t_s, width, height, count} of the last camera frame
+  runOrder: [],        // the validation starts run so far, in order
+  runExpected: {},     // start → its expected outcome (validation_begin)
 };
 
 const view = new View($('world'));
@@ -57,6 +59,7 @@ function setState(s, message) {
   if ((s === 'driving' || s === 'ready') && s !== was) {
     app.trail = []; app.pastRuns = []; app.demoTrail = null; app.prev = app.last = null; app.validation = null;
     app.runGoal = undefined;
+    app.runOrder = []; app.runExpected = {};
     $('run-label').hidden = true;
     if (app.demoGeometry) app.geometry = app.demoGeometry;
     $('error').hidden = true;
@@ -138,10 +141,8 @@ const handlers = {
       app.pastRuns.push({ start: m.start, points: app.trail, success: !!m.success });
       app.trail = [];
       app.validation = null;
-      const lbl = $('run-label');  // the outcome against the expected one, until the next run
-      lbl.textContent = `validation from ${m.start}: expected ${m.expected ?? '–'}, observed ${m.observed} ${m.success ? '✓' : '✗'}`;
-      lbl.dataset.success = String(!!m.success);
     }
+    showRunLabel();
     showValidationRow(m);
   },
   camera(m) {
@@ -165,12 +166,28 @@ function beginRun(m) {
   app.runGoal = app.validation.goal;   // drawn until the next run or a new drive
   app.trail = [];
   app.prev = app.last = null;
-  const lbl = $('run-label');
-  lbl.hidden = false;
-  lbl.textContent = `validation from ${m.start}` + (m.expected !== undefined ? `: expected ${m.expected}` : '');
-  delete lbl.dataset.success;
+  if (!app.runOrder.includes(m.start)) app.runOrder.push(m.start);
+  app.runExpected[m.start] = m.expected;
+  showRunLabel();
   const prior = app.validations[m.start] || {};
   showValidationRow({ ...prior, start: m.start, expected: m.expected ?? prior.expected, current: true });
+}
+
+/** The run label: a line per validation run so far, its outcome against the expected one. */
+function showRunLabel() {
+  const lbl = $('run-label');
+  lbl.hidden = !app.runOrder.length;
+  lbl.innerHTML = '';
+  for (const start of app.runOrder) {
+    const v = app.validations[start];
+    const expected = v ? v.expected : app.runExpected[start];
+    const line = document.createElement('div');
+    line.dataset.start = start;
+    line.textContent = `validation from ${start}: expected ${expected ?? '–'}` +
+      (v ? `, observed ${v.observed} ${v.success ? '✓' : '✗'}` : ' …');
+    if (v) line.className = v.success ? 'ok' : 'bad';
+    lbl.appendChild(line);
+  }
 }
 
 function clearResults() {

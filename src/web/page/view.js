@@ -300,22 +300,23 @@ export class View {
     ctx.textAlign = 'start';
   }
 
+  /** The vectors' legend, bottom right above the scale bar (the run label and the camera take the top). */
   legend(colors, behaviors) {
     if (!colors) return;
-    const ctx = this.ctx, d = this.dpr;
-    const names = [...(behaviors || []), 'fused'];
-    let y = 76 * d;   // below the run label
+    const ctx = this.ctx, d = this.dpr, W = this.canvas.width, H = this.canvas.height;
+    const shown = [...(behaviors || []), 'fused'].filter((n) => colors[n]);
     ctx.font = `${12 * d}px system-ui, sans-serif`;
-    const shown = names.filter((n) => colors[n]);
     const wmax = Math.max(0, ...shown.map((n) => ctx.measureText(n).width));
+    const boxW = 36 * d + wmax + 6 * d, boxH = shown.length * 16 * d + 4 * d;
+    const x0 = W - 16 * d - boxW, y0 = H - 64 * d - boxH;
     ctx.fillStyle = 'rgba(255, 255, 255, 0.85)';
-    ctx.fillRect(6 * d, y - 14 * d, 36 * d + wmax + 6 * d, shown.length * 16 * d + 4 * d);
-    for (const n of names) {
-      if (!colors[n]) continue;
+    ctx.fillRect(x0, y0, boxW, boxH);
+    let y = y0 + 14 * d;
+    for (const n of shown) {
       ctx.fillStyle = colors[n];
-      ctx.fillRect(12 * d, y - 8 * d, 18 * d, 4 * d);
+      ctx.fillRect(x0 + 6 * d, y - 6 * d, 18 * d, 4 * d);
       ctx.fillStyle = '#222';
-      ctx.fillText(n, 36 * d, y - 2 * d);
+      ctx.fillText(n, x0 + 30 * d, y);
       y += 16 * d;
     }
   }

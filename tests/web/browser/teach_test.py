@@ -15,7 +15,9 @@ Start; ArrowUp held 8 s, then ArrowLeft 1 s, as real key events (WebDriver actio
 - `fuselab learn` on the recording exits 0 with weights, or 2 with its no-estimate line;
 - `fuselab drive WORLD --start START --joystick joystick.csv` replays the try to identical trajectory rows;
 - #weights shows outcome.json's learned weights (every method, the default first) and #validation
-  the validation outcomes the server reported, each row's expected one the experiment's;
+  the validation outcomes the server reported, each row's expected one the experiment's; the
+  validation runs were drawn live in the experiment's order, the run label naming each start's
+  expected outcome and then the observed one;
 - a screenshot taken with the robot at rest has the robot's body colour at the pixel
   window.fuselab.worldToClient gives for the pose of the trajectory's row of that tick, and the
   floor's colour 1 m beside it.
@@ -56,6 +58,10 @@ def expected_distance(v_max, accel, decel, hold_s, dt=1e-4):
         t += dt
         if t > hold_s and v <= 0.0:
             return d
+
+
+def document_state_done(driver):
+    return driver.execute_script("return document.body.dataset.state") == "done"
 
 
 def read_csv(path):
@@ -133,7 +139,25 @@ def main(argv):
 
         driver.find_element("id", "finish").click()
         B.wait_for(driver, "['finished', 'validating', 'done'].includes(document.body.dataset.state)", 30, "the try finished")
-        B.wait_state(driver, "done", 600)
+        # the validation runs drawn live, one after the other: what the page shows while they run
+        seen, labels, states = [], [], set()
+        deadline = time.monotonic() + 600
+        while time.monotonic() < deadline:
+            st, run, label, current = driver.execute_script(
+                "const s = window.fuselab.lastState, l = document.getElementById('run-label'), "
+                "c = document.querySelector('#validation tr.current'); "
+                "return [document.body.dataset.state, s && s.validation !== undefined ? s.validation : null, "
+                "l.hidden ? null : l.innerText, c ? c.dataset.start : null]")
+            states.add(st)
+            if run is not None and (not seen or seen[-1] != run):
+                seen.append(run)
+            if label and (not labels or labels[-1] != label):
+                labels.append(label)
+            if st == "done":
+                break
+            time.sleep(0.05)
+        B.check(document_state_done(driver), "the session reached done")
+        B.check("validating" in states, f"the page went through validating ({sorted(states)})")
         result = driver.execute_script("return window.fuselab.result")
         validations = driver.execute_script("return window.fuselab.validations")
         weights_rows = driver.execute_script(
@@ -230,6 +254,14 @@ def main(argv):
             experiment = yaml.safe_load(f)
         starts = [s["name"] for s in experiment["validation"]["starts"]]
         B.check([r["start"] for r in validation_rows] == starts, f"#validation: a row per validation start ({starts})")
+        B.check(seen == starts, f"the validation runs drawn live one after the other, in order ({seen})")
+        for name, s_ in zip(starts, experiment["validation"]["starts"]):
+            want = f"validation from {name}: expected {s_['expect']['medium']}"
+            B.check(any(lbl.split("\n")[-1].startswith(want) for lbl in labels),
+                    f"while {name} ran, the run label's last line said '{want}'")
+            obs = validations[name]["observed"]
+            B.check(f"{want}, observed {obs}" in labels[-1].split("\n")[[n for n in starts].index(name)],
+                    f"the run label gives {name}'s outcome {obs} against the expected one")
         file_validation = outcome.get("validation")
         for r, s in zip(validation_rows, experiment["validation"]["starts"]):
             v = validations.get(r["start"])
