@@ -353,6 +353,7 @@ function frame(now) {
 
 const hooks = {
   get lastState() { return app.last ? app.last.msg : null; },
+  get prevState() { return app.prev ? app.prev.msg : null; },
   get geometry() { return app.geometry; },
   get hello() { return app.hello; },
   get result() { return app.result; },

@@ -11,6 +11,8 @@ Usage: page_test.py FUSELAB_BINARY SOURCE_DIR
   keys stay in charge;
 - nothing is sent while ready with the stick still, a stick message every animation frame while
   driving; the server applies the page's stick: after Start the state messages echo it;
+- the pose drawn at each animation frame lies between the last two ticks' poses and changes from
+  frame to frame;
 - "follow the robot" puts the drawn pose at the canvas's centre, unticked the world's bounds fit;
 - a second browser is a read-only watcher: role watcher, every button disabled, its keys move
   nothing and send nothing, and it follows the driver's state and ticks;
@@ -217,6 +219,27 @@ def main(argv):
         time.sleep(0.7)
         B.wait_for(driver, "window.fuselab.lastState && window.fuselab.lastState.stick[0] === 0.25", 3,
                    "a state message applying the page's stick 0.25")
+        # the pose drawn between the last two ticks, moving smoothly within a tick
+        samples = driver.execute_async_script(
+            "const done = arguments[arguments.length - 1], out = []; "
+            "function f() { const a = window.fuselab.prevState, b = window.fuselab.lastState, p = window.fuselab.drawnPose; "
+            "if (a && b && p) out.push([a.tick, b.tick, a.pose, b.pose, p]); "
+            "if (out.length < 30) requestAnimationFrame(f); else done(out); } requestAnimationFrame(f);")
+        drawn_x = set()
+        for ta, tb, pa, pb, p in samples:
+            dx, dy = pb[0] - pa[0], pb[1] - pa[1]
+            n2 = dx * dx + dy * dy
+            if tb != ta + 1 or not n2 > 0:
+                raise B.Failure(f"interpolation between ticks {ta} and {tb}, poses {pa} and {pb}: not consecutive or not moving")
+            u = ((p[0] - pa[0]) * dx + (p[1] - pa[1]) * dy) / n2
+            off = abs((p[0] - pa[0]) * dy - (p[1] - pa[1]) * dx) / n2 ** 0.5
+            if not (-1e-9 <= u <= 1 + 1e-9 and off < 1e-6):
+                raise B.Failure(f"the drawn pose {p} is not between the ticks' poses {pa} and {pb} (u {u}, off {off})")
+            drawn_x.add(round(p[0], 9))
+        B.check(True, f"{len(samples)} frames: the drawn pose between the last two ticks' poses")
+        B.check(len(drawn_x) >= 0.6 * len({s[1] for s in samples}) * 3,
+                f"the drawn pose changes from frame to frame, not once a tick ({len(drawn_x)} poses in "
+                f"{len(samples)} frames over {len({s[1] for s in samples})} ticks)")
         ActionChains(driver).key_up("w").perform()
         B.wait_for(driver, "window.fuselab.lastState && window.fuselab.lastState.stick[0] === 0", 3,
                    "a state message applying the stick back at 0")
