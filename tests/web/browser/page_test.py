@@ -236,7 +236,7 @@ def main(argv):
             if not (-1e-9 <= u <= 1 + 1e-9 and off < 1e-6):
                 raise B.Failure(f"the drawn pose {p} is not between the ticks' poses {pa} and {pb} (u {u}, off {off})")
             drawn_x.add(round(p[0], 9))
-        B.check(True, f"{len(samples)} frames: the drawn pose between the last two ticks' poses")
+        print(f"ok: {len(samples)} frames: the drawn pose between the last two ticks' poses", flush=True)
         B.check(len(drawn_x) >= 0.6 * len({s[1] for s in samples}) * 3,
                 f"the drawn pose changes from frame to frame, not once a tick ({len(drawn_x)} poses in "
                 f"{len(samples)} frames over {len({s[1] for s in samples})} ticks)")
