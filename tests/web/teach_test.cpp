@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <regex>
 
 #include "sim/robot_config.h"
@@ -534,6 +535,48 @@ TEST_F(Teach, WithCameraThePtzViewComesAsPngFramesAtTheCamerasRate) {
   ASSERT_GE(period, rc.physics.control_period_s);  // this test's arithmetic: at most one frame a tick
   ASSERT_EQ(times.size(), static_cast<std::size_t>(std::floor(1.0 / period + 1e-9)));
   for (std::size_t i = 0; i < times.size(); ++i) EXPECT_NEAR(times[i], period * static_cast<double>(i + 1), 1e-9);
+}
+
+
+TEST_F(Teach, CompareLaysEveryTrySideBySide) {
+  // two teachers' tries into one folder; the validations the session streamed, counted here
+  std::map<std::string, int> streamed_successes;
+  for (const std::string teacher : {"ada", "bob"}) {
+    auto s = start({"--duration", "12", "--teacher", teacher});
+    ASSERT_TRUE(s->ok());
+    WsClient c(s->port(), ws(*s));
+    ASSERT_TRUE(greet(c));
+    ASSERT_EQ(drive_to_result(c, teacher == "ada" ? 0.3 : 0.25, 0.0)["try"], 1);
+    for (int k = 0; k < 3; ++k) streamed_successes[teacher] += c.next("validation")["success"].get<bool>();
+    c.send(nlohmann::json{{"type", "quit"}});
+    ASSERT_EQ(s->process().wait(std::chrono::seconds(60)).exit_code, 0);
+  }
+  const Result r = run_fuselab({"teach", "--compare", out().string()}, FUSELAB_SOURCE_DIR, tmp_.path(), std::chrono::seconds(300));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = csv_rows(out() / "teachers.csv");
+  ASSERT_EQ(rows.size(), 1u + 2 * 4 * 2);  // header, 2 tries × 4 methods × 2 behaviors
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"teacher", "demo", "try", "method", "behavior", "weight", "validation_successes",
+                                                "validation_runs"}));
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto& row = rows[i];
+    EXPECT_EQ(row[0], i <= 8 ? "ada" : "bob");
+    EXPECT_EQ(row[1], "medium");
+    EXPECT_EQ(row[2], "1");
+    const nlohmann::json o = nlohmann::json::parse(slurp(out() / row[0] / "medium-1" / "outcome.json"));
+    const nlohmann::json& w = o["learned"][row[3]]["weights"][row[4]];
+    if (w.is_null()) {
+      EXPECT_EQ(row[5], "");
+    } else {
+      EXPECT_EQ(std::stod(row[5]), w.get<double>()) << row[3] << " " << row[4];
+    }
+    EXPECT_EQ(row[7], "3");  // the three starts, each with an expectation for medium
+    if (row[3] == "knee") {
+      EXPECT_EQ(std::stoi(row[6]), streamed_successes[row[0]]) << row[0];  // the session's own
+    }
+  }
+  const std::string png = slurp(out() / "teachers.png");
+  ASSERT_GT(png.size(), 24u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
 }
 
 }  // namespace
