@@ -19,8 +19,8 @@ Start; ArrowUp held 8 s, then ArrowLeft 1 s, as real key events (WebDriver actio
   validation runs were drawn live in the experiment's order, the run label naming each start's
   expected outcome and then the observed one;
 - a screenshot taken with the robot at rest has the robot's body colour at the pixel
-  window.fuselab.worldToClient gives for the pose of the trajectory's row of that tick, and the
-  floor's colour 1 m beside it.
+  window.fuselab.worldToClient gives for the pose of the trajectory's row of that tick, and not the
+  body colour 1 m beside it.
 """
 import csv
 import json
