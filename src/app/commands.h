@@ -18,5 +18,6 @@ void register_bench(CLI::App& app, Action& action);
 void register_calibrate(CLI::App& app, Action& action);
 void register_map(CLI::App& app, Action& action);
 void register_teach(CLI::App& app, Action& action);
+void register_view(CLI::App& app, Action& action);
 
 }  // namespace fuselab::app

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   app::register_calibrate(cli, action);
   app::register_map(cli, action);
   app::register_teach(cli, action);
+  app::register_view(cli, action);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cstring>
+#include <vector>
 
 #include "core/error.h"
 
@@ -104,14 +105,13 @@ bool origin_ok(const std::string& origin, const std::string& bind_address, int p
 
 std::string target_path(const std::string& target) { return target.substr(0, target.find('?')); }
 
-std::optional<fs::path> static_file(const fs::path& page_dir, const std::string& path) {
-  if (path.empty() || path[0] != '/') return std::nullopt;
-  if (path.find('%') != std::string::npos || path.find('\\') != std::string::npos || path.find('\0') != std::string::npos)
-    return std::nullopt;
-  std::string rel = path == "/" ? "index.html" : path.substr(1);
+namespace {
+
+// The checked file or folder `rel` (no leading "/") names inside `root`; `folder`: a folder is wanted.
+std::optional<fs::path> inside(const fs::path& root_dir, const std::string& rel, bool folder) {
   fs::path out;
   std::size_t i = 0;
-  while (i <= rel.size()) {
+  while (!rel.empty() && i <= rel.size()) {
     std::size_t j = rel.find('/', i);
     if (j == std::string::npos) j = rel.size();
     const std::string seg = rel.substr(i, j - i);
@@ -120,14 +120,70 @@ std::optional<fs::path> static_file(const fs::path& page_dir, const std::string&
     i = j + 1;
   }
   std::error_code ec;
-  const fs::path root = fs::canonical(page_dir, ec);
+  const fs::path root = fs::canonical(root_dir, ec);
   if (ec) return std::nullopt;
   const fs::path file = fs::canonical(root / out, ec);
-  if (ec || !fs::is_regular_file(file, ec)) return std::nullopt;
-  // the real path (symlinks resolved) must lie inside the page folder's
+  if (ec || (folder ? !fs::is_directory(file, ec) : !fs::is_regular_file(file, ec))) return std::nullopt;
+  // the real path (symlinks resolved) must lie inside the root's
   const auto mismatch = std::mismatch(root.begin(), root.end(), file.begin(), file.end());
   if (mismatch.first != root.end()) return std::nullopt;
   return file;
+}
+
+bool plain_path(const std::string& path) {
+  return !path.empty() && path[0] == '/' && path.find('%') == std::string::npos && path.find('\\') == std::string::npos &&
+         path.find('\0') == std::string::npos;
+}
+
+std::string html_escape(const std::string& s) {
+  std::string o;
+  for (const char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      case '\'': o += "&#39;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+}  // namespace
+
+std::optional<fs::path> static_entry(const fs::path& root, const std::string& path) {
+  if (!plain_path(path)) return std::nullopt;
+  if (path == "/") return inside(root, "", true);
+  if (path.back() == '/') {
+    const std::string rel = path.substr(1, path.size() - 2);
+    if (rel.empty()) return std::nullopt;  // "//"
+    return inside(root, rel, true);
+  }
+  return inside(root, path.substr(1), false);
+}
+
+std::string folder_listing(const fs::path& folder, const std::string& url_path) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(folder, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.empty() || n[0] == '.') continue;  // temporaries and hidden files
+    names.push_back(n + (e.is_directory(ec) ? "/" : ""));
+  }
+  std::sort(names.begin(), names.end());
+  std::string h = "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>" + html_escape(url_path) +
+                  "</title></head>\n<body><h1>" + html_escape(url_path) + "</h1>\n<ul>\n";
+  if (url_path != "/") h += "<li><a href=\"../\">../</a></li>\n";
+  for (const auto& n : names) h += "<li><a href=\"" + html_escape(n) + "\">" + html_escape(n) + "</a></li>\n";
+  return h + "</ul></body></html>\n";
+}
+
+std::optional<fs::path> static_file(const fs::path& page_dir, const std::string& path) {
+  if (!plain_path(path)) return std::nullopt;
+  const std::string rel = path == "/" ? "index.html" : path.substr(1);
+  if (rel.empty()) return std::nullopt;
+  return inside(page_dir, rel, false);
 }
 
 std::string content_type(const fs::path& file) {
@@ -139,7 +195,7 @@ std::string content_type(const fs::path& file) {
   if (e == ".png") return "image/png";
   if (e == ".svg") return "image/svg+xml";
   if (e == ".ico") return "image/x-icon";
-  if (e == ".txt" || e == ".md") return "text/plain; charset=utf-8";
+  if (e == ".txt" || e == ".md" || e == ".csv") return "text/plain; charset=utf-8";
   if (e == ".woff2") return "font/woff2";
   return "application/octet-stream";
 }

@@ -37,6 +37,12 @@ std::string target_path(const std::string& target);
 /// not start with "/", a file that is not a regular file, and a file whose real path (symlinks
 /// resolved) is outside the page folder's real path.
 std::optional<std::filesystem::path> static_file(const std::filesystem::path& page_dir, const std::string& path);
+/// The same for `fuselab view`: "/" and a path ending in "/" name a folder (returned as such when it is
+/// one inside the root, for a listing); anything else as static_file, with "/" mapped to the root.
+std::optional<std::filesystem::path> static_entry(const std::filesystem::path& root, const std::string& path);
+/// An HTML page listing `folder` (its entries sorted, folders with a trailing "/", names escaped, links
+/// relative), titled with `url_path`.
+std::string folder_listing(const std::filesystem::path& folder, const std::string& url_path);
 /// Content-Type for a file name by its extension (text/html; charset=utf-8, text/css, text/javascript,
 /// application/json, image/png, image/svg+xml, …; application/octet-stream otherwise).
 std::string content_type(const std::filesystem::path& file);

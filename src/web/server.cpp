@@ -23,6 +23,7 @@ namespace beast = boost::beast;
 namespace http = beast::http;
 namespace websocket = beast::websocket;
 using tcp = asio::ip::tcp;
+namespace fs = std::filesystem;
 
 ServerHandler::~ServerHandler() = default;
 
@@ -180,14 +181,18 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     }
     const std::string path = target_path(target);
     if (websocket::is_upgrade(req)) {
-      if (path != "/ws") return reply(req, http::status::not_found, "not found\n", "text/plain; charset=utf-8");
+      if (path != "/ws" || !o.websocket) return reply(req, http::status::not_found, "not found\n", "text/plain; charset=utf-8");
       std::make_shared<WsSession>(std::move(socket_), server_)->accept(std::move(req));
       return;
     }
     if (req.method() != http::verb::get && req.method() != http::verb::head)
       return reply(req, http::status::method_not_allowed, "method not allowed\n", "text/plain; charset=utf-8");
-    const auto file = static_file(o.page_dir, path);
+    const auto file = o.list_folders ? static_entry(o.page_dir, path) : static_file(o.page_dir, path);
     if (!file) return reply(req, http::status::not_found, "not found\n", "text/plain; charset=utf-8");
+    std::error_code dir_ec;
+    if (fs::is_directory(*file, dir_ec))
+      return reply(req, http::status::ok, folder_listing(*file, path), "text/html; charset=utf-8",
+                   query_value(target, "token").has_value());
     std::string body;
     try {
       body = read_file(*file);

@@ -35,6 +35,8 @@ struct ServerOptions {
   int port = 8765;  ///< 0: any free port (port() tells which)
   std::string token;
   std::filesystem::path page_dir;
+  bool websocket = true;      ///< false: an upgrade is 404 (`fuselab view`)
+  bool list_folders = false;  ///< `fuselab view`: "/" and "…/" list a folder of page_dir (http_guard.h static_entry)
 };
 
 class Server {

@@ -100,6 +100,17 @@ TEST_F(StaticFiles, RefusesEveryWayOut) {
   EXPECT_FALSE(static_file(tmp_.path() / "nowhere", "/"));
 }
 
+TEST_F(StaticFiles, ViewNamesFoldersByATrailingSlashAndStaysInside) {
+  EXPECT_EQ(static_entry(root_, "/").value(), fs::canonical(root_));
+  EXPECT_EQ(static_entry(root_, "/sub/").value(), fs::canonical(root_ / "sub"));
+  EXPECT_EQ(static_entry(root_, "/sub/a.js").value(), fs::canonical(root_ / "sub" / "a.js"));
+  for (const std::string p : {"/sub", "/up/", "/sub//", "/../", "/%2e%2e/", "//", "/out.txt", "/index.html/"})
+    EXPECT_FALSE(static_entry(root_, p)) << p;
+  const std::string listing = folder_listing(root_, "/");
+  EXPECT_NE(listing.find("<a href=\"sub/\">sub/</a>"), std::string::npos) << listing;
+  EXPECT_NE(listing.find("<a href=\"index.html\">"), std::string::npos);
+}
+
 TEST(ContentType, ByExtension) {
   EXPECT_EQ(content_type("a/index.html"), "text/html; charset=utf-8");
   EXPECT_EQ(content_type("x.JS"), "text/javascript; charset=utf-8");

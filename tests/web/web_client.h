@@ -51,12 +51,13 @@ inline std::string enter_private_network() {
   return err;
 }
 
-/// A running `fuselab teach` (in the test's namespace): its port and token from the one stdout line.
+/// A running `fuselab teach` (or `view`) in the test's namespace: its port and token from the one stdout line.
 class TeachServer {
  public:
-  TeachServer(const std::vector<std::string>& args, const fs::path& capture, rlim_t file_size_limit = 0)
+  TeachServer(const std::vector<std::string>& args, const fs::path& capture, rlim_t file_size_limit = 0,
+              const std::string& command = "teach")
       : capture_(capture) {
-    std::vector<std::string> a = {"teach"};
+    std::vector<std::string> a = {command};
     a.insert(a.end(), args.begin(), args.end());
     fs::remove(capture / "stdout");  // not an earlier server's line
     process_.emplace(a, FUSELAB_SOURCE_DIR, capture, file_size_limit);
