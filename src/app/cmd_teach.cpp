@@ -26,7 +26,8 @@ void register_teach(CLI::App& app, Action& action) {
   c->add_flag("--camera", o->camera, "also send the PTZ camera's frames (camera identification mode)");
   c->add_option("--robot", o->robot, "robot URDF (default: the robot config's urdf)");
   c->add_option("--robot-config", o->robot_config, "robot config YAML (default: the experiment's, else config/pioneer3dx.yaml)");
-  c->callback([&action, o, compare] {
+  c->callback([&action, c, o, compare] {
+    o->duration_given = c->count("--duration") > 0;
     action = [o, compare] {
       if (!compare->empty()) return web::run_compare(*compare);
       if (o->experiment.empty()) throw InputError("teach", 0, "an experiment YAML is required (or --compare DIR)");

@@ -497,12 +497,13 @@ int run_teach(const TeachOptions& o) {
   if (o.port < 0 || o.port > 65535) throw InputError("--port", 0, "expected 0..65535 (0: any free port), got " + std::to_string(o.port));
   if (!std::isfinite(o.speed) || o.speed <= 0.0 || o.speed > 1000.0)
     throw InputError("--speed", 0, "expected a number > 0 and <= 1000");
-  if (!std::isfinite(o.duration_s) || o.duration_s < 0.0) throw InputError("--duration", 0, "expected a number of seconds > 0");
+  if (o.duration_given && (!std::isfinite(o.duration_s) || o.duration_s <= 0.0 || o.duration_s > 1e6))
+    throw InputError("--duration", 0, "expected a number of simulated seconds > 0");
   if (o.out.empty()) throw InputError("--out", 0, "must not be empty");
   set_stage("loading the experiment");
   LoadedExperiment x = load_experiment_inputs(o.experiment, o.robot_config, o.robot);
   const std::size_t index = demonstration_index(x.experiment, o.demo, o.experiment);
-  const double duration = o.duration_s > 0.0 ? o.duration_s : x.experiment.demonstrations[index].max_duration_s;
+  const double duration = o.duration_given ? o.duration_s : x.experiment.demonstrations[index].max_duration_s;
   const std::string page = o.page_dir.empty() ? default_page_dir() : o.page_dir;
   std::error_code ec;
   if (fs::exists(o.out, ec) && !fs::is_directory(o.out, ec)) throw InputError("--out", 0, o.out + " is not a folder");

@@ -19,7 +19,8 @@ struct TeachOptions {
   int port = 8765;                    ///< 0: any free port
   std::string bind = "127.0.0.1";
   double speed = 1.0;                 ///< simulated seconds per wall second while driving
-  double duration_s = 0.0;            ///< 0: the demonstration's max_duration_s
+  double duration_s = 0.0;            ///< with duration_given; else the demonstration's max_duration_s
+  bool duration_given = false;
   bool camera = false;
   std::string robot_config, robot;    ///< overrides, as every experiment command takes
   std::string page_dir;               ///< "" : data_dir()/src/web/page or share/fuselab/web

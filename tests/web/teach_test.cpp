@@ -459,6 +459,10 @@ TEST_F(Teach, BadArgumentsExit2WithOneLine) {
       {kExperiment, "--demo", "medium", "--port", "70000"},
       {kExperiment, "--demo", "medium", "--speed", "0"},
       {kExperiment, "--demo", "medium", "--speed", "nan"},
+      {kExperiment, "--demo", "medium", "--duration", "0"},
+      {kExperiment, "--demo", "medium", "--duration", "-5"},
+      {kExperiment},  // no --demo
+      {"--demo", "medium"},  // no experiment
       {kExperiment, "--demo", "nope"},
       {kExperiment, "--demo", "medium", "--teacher", "a b"},
       {kExperiment, "--demo", "medium", "--teacher", std::string(65, 'a')},
