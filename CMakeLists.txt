@@ -165,7 +165,8 @@ install(TARGETS fuselab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS ${FUSELAB_MODULES} fuselab_all EXPORT fuselabTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fuselab FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fuselab FILES_MATCHING PATTERN "*.h"
+  PATTERN "web/page" EXCLUDE)  # the page is data: share/fuselab/web below
 install(DIRECTORY models worlds config DESTINATION ${FUSELAB_INSTALL_DATA_DIR})
 # the page `fuselab teach` serves: share/fuselab/web (web/teach.h default_page_dir)
 install(DIRECTORY src/web/page/ DESTINATION ${FUSELAB_INSTALL_DATA_DIR}/web OPTIONAL)
