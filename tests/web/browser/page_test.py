@@ -89,9 +89,14 @@ def ramp_once(d, keys_down, axis, sign, key_value, rate, what):
             f"{what}: {axis} {v:.4f} after {since:.3f} s, on the ramp of {rate} units/s (expected {expect:.4f})")
     other = vals[1 - idx]
     B.check(other == 0, f"{what}: the other axis stays 0 ({other})")
-    time.sleep(max(0.0, 0.55 - (time.monotonic() - t0)))
-    v = stick_at(d)[idx]
-    B.check(v == sign * key_value, f"{what}: {axis} reaches {sign * key_value} in 0.5 s and stays ({v})")
+    # the page may see the key later than the test sent it (a loaded machine): wait 0.55 s from when the
+    # page saw it, by the page's own clock
+    seen = t_test - since
+    time.sleep(max(0.0, seen + 0.55 - (time.monotonic() - t0)))
+    vals = stick_at(d)
+    v, since = vals[idx], vals[2]
+    B.check(since >= 0.5 and v == sign * key_value,
+            f"{what}: {axis} reaches {sign * key_value} in 0.5 s and stays ({v} after {since:.3f} s)")
     time.sleep(0.3)
     v = stick_at(d)[idx]
     B.check(v == sign * key_value, f"{what}: {axis} still {sign * key_value} 0.85 s after the key went down ({v})")
@@ -105,9 +110,10 @@ def ramp_once(d, keys_down, axis, sign, key_value, rate, what):
     expect = sign * max(0.0, key_value - rate * since)
     B.check(abs(v - expect) <= 0.01 and 0 < abs(v) < key_value,
             f"{what}: on release {axis} {v:.4f} after {since:.3f} s, back toward 0 at {rate} units/s (expected {expect:.4f})")
-    time.sleep(0.35)
-    v = stick_at(d)[idx]
-    B.check(v == 0, f"{what}: {axis} back at 0 0.5 s after the release ({v})")
+    time.sleep(max(0.0, 0.55 - since))
+    vals = stick_at(d)
+    v, since = vals[idx], vals[2]
+    B.check(since >= 0.5 and v == 0, f"{what}: {axis} back at 0 0.5 s after the release ({v} after {since:.3f} s)")
 
 
 def main(argv):
