@@ -187,7 +187,16 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     }
     if (req.method() != http::verb::get && req.method() != http::verb::head)
       return reply(req, http::status::method_not_allowed, "method not allowed\n", "text/plain; charset=utf-8");
-    const auto file = o.list_folders ? static_entry(o.page_dir, path) : static_file(o.page_dir, path);
+    if (const auto g = o.generated.find(path); g != o.generated.end())
+      return reply(req, http::status::ok, g->second.first, g->second.second, query_value(target, "token").has_value());
+    std::optional<fs::path> file;
+    const std::string& pre = o.files_prefix;
+    if (!o.files_dir.empty() && path.size() > pre.size() && path.compare(0, pre.size(), pre) == 0 && path[pre.size()] == '/')
+      file = static_entry(o.files_dir, path.substr(pre.size()));
+    else if (o.list_folders)
+      file = static_entry(o.page_dir, path);
+    else
+      file = static_file(o.page_dir, path == "/" ? "/" + o.index_file : path);
     if (!file) return reply(req, http::status::not_found, "not found\n", "text/plain; charset=utf-8");
     std::error_code dir_ec;
     if (fs::is_directory(*file, dir_ec))

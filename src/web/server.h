@@ -8,7 +8,9 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <map>
 #include <string>
+#include <utility>
 
 namespace fuselab::web {
 
@@ -37,6 +39,14 @@ struct ServerOptions {
   std::filesystem::path page_dir;
   bool websocket = true;      ///< false: an upgrade is 404 (`fuselab view`)
   bool list_folders = false;  ///< `fuselab view`: "/" and "…/" list a folder of page_dir (http_guard.h static_entry)
+  /// The file "/" serves (static_file's index.html otherwise).
+  std::string index_file = "index.html";
+  /// When not empty (`fuselab view`): paths under `files_prefix` + "/" name entries of this folder
+  /// (static_entry, with listings), the rest the page's files.
+  std::filesystem::path files_dir;
+  std::string files_prefix = "/files";
+  /// Bodies served at fixed paths, built before the server starts: path → {body, content type}.
+  std::map<std::string, std::pair<std::string, std::string>> generated;
 };
 
 class Server {

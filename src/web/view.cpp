@@ -5,9 +5,20 @@
 #include <filesystem>
 #include <iostream>
 
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
 #include "core/error.h"
+#include "core/files.h"
+#include "experiment/runner.h"
 #include "web/http_guard.h"
+#include "web/messages.h"
 #include "web/server.h"
+#include "web/teach.h"
 
 namespace fuselab::web {
 
@@ -22,6 +33,158 @@ class FilesOnly : public ServerHandler {
   void on_close(int) override {}
 };
 
+namespace fs = std::filesystem;
+
+std::optional<nlohmann::json> read_json(const fs::path& p) {
+  std::ifstream in(p);
+  if (!in) return std::nullopt;
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+// The experiment files a provenance names (its `inputs` ending in .yaml; the robot config among them
+// fails to load as an experiment and is dropped later).
+void provenance_inputs(const nlohmann::json& j, std::set<std::string>& out) {
+  const auto p = j.find("provenance");
+  if (p == j.end() || !p->is_object()) return;
+  const auto in = p->find("inputs");
+  if (in == p->end() || !in->is_array()) return;
+  for (const auto& f : *in)
+    if (f.is_string()) {
+      const std::string s = f.get<std::string>();
+      if (s.size() > 5 && s.compare(s.size() - 5, 5, ".yaml") == 0) out.insert(s);
+    }
+}
+
+std::string rel(const fs::path& root, const fs::path& p) { return fs::relative(p, root).generic_string(); }
+
+bool is_file(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec);
+}
+
+// A demo-like folder (demo, drive, a teach try): its files, or nullopt when it has no trajectory or
+// recording.
+std::optional<nlohmann::json> demo_entry(const fs::path& root, const fs::path& d) {
+  nlohmann::json e;
+  e["id"] = d == root ? "." : rel(root, d);
+  e["kind"] = "demonstration";
+  bool any = false;
+  for (const auto& [key, name] : std::vector<std::pair<std::string, std::string>>{
+           {"trajectory", "trajectory.csv"}, {"recording", "recording.csv"}, {"perception", "perception.csv"},
+           {"perception_json", "perception.json"}, {"outcome", "outcome.json"}, {"recording_json", "recording.json"}}) {
+    if (is_file(d / name)) {
+      e[key] = rel(root, d / name);
+      if (key == "trajectory" || key == "recording") any = true;
+    } else {
+      e[key] = nullptr;
+    }
+  }
+  if (!any) return std::nullopt;
+  return e;
+}
+
+// What the folder holds, for the page: its demonstrations (demo folders, teach tries, a paper run's
+// recordings), its validation runs (units/*.json with path_m; validation.csv) and the worlds of the
+// experiments its provenance names, as the teach page's geometry messages.
+nlohmann::json folder_index(const fs::path& root) {
+  nlohmann::json runs = nlohmann::json::array();
+  std::set<std::string> experiments;
+  std::string kind = "folder";
+  const auto note = [&](const fs::path& json_file) {
+    if (const auto j = read_json(json_file)) provenance_inputs(*j, experiments);
+  };
+  // the folder itself and up to two levels below (a teach folder: <teacher>/<demo>-<n>/)
+  std::vector<fs::path> dirs{root};
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(root, fs::directory_options::none, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it.depth() > 1) it.disable_recursion_pending();
+    const std::string n = it->path().filename().string();
+    if (!n.empty() && n[0] == '.') {
+      it.disable_recursion_pending();
+      continue;
+    }
+    if (it->is_directory(ec) && !it->is_symlink(ec) && n != "recordings" && n != "units" && n != "snapshots") dirs.push_back(it->path());
+  }
+  std::sort(dirs.begin() + 1, dirs.end());
+  for (const auto& d : dirs)
+    if (auto e = demo_entry(root, d)) {
+      if (is_file(d / "outcome.json")) note(d / "outcome.json");
+      if (is_file(d / "recording.json")) note(d / "recording.json");
+      if (is_file(d / "trajectory.json")) note(d / "trajectory.json");
+      if (d != root && kind == "folder") kind = "teach";
+      if (d == root) kind = is_file(d / "recording.csv") ? "demo" : "drive";
+      runs.push_back(std::move(*e));
+    }
+  // a paper or run folder
+  static const std::regex rec_name(R"(([A-Za-z0-9_-]+)_([A-Za-z0-9-]+)_rep([0-9]+)\.csv)");
+  std::vector<fs::path> recs;
+  for (const auto& e : fs::directory_iterator(root / "recordings", ec)) recs.push_back(e.path());
+  std::sort(recs.begin(), recs.end());
+  for (const auto& p : recs) {
+    std::smatch m;
+    const std::string n = p.filename().string();
+    if (!std::regex_match(n, m, rec_name) || n.find("_joystick") != std::string::npos) continue;
+    nlohmann::json e;
+    e["id"] = rel(root, p.parent_path() / p.stem());
+    e["kind"] = "demonstration";
+    e["experiment"] = m[1].str();
+    e["demo"] = m[2].str();
+    e["rep"] = std::stoi(m[3].str());
+    e["trajectory"] = nullptr;
+    e["recording"] = rel(root, p);
+    e["perception"] = nullptr;
+    e["outcome"] = nullptr;
+    const fs::path js = p.parent_path() / (p.stem().string() + ".json");
+    e["recording_json"] = is_file(js) ? nlohmann::json(rel(root, js)) : nlohmann::json();
+    if (is_file(js)) note(js);
+    runs.push_back(std::move(e));
+  }
+  nlohmann::json units = nlohmann::json::array();
+  std::vector<fs::path> unit_files;
+  for (const auto& e : fs::directory_iterator(root / "units", ec))
+    if (e.path().extension() == ".json") unit_files.push_back(e.path());
+  std::sort(unit_files.begin(), unit_files.end());
+  for (const auto& p : unit_files) units.push_back(rel(root, p));
+  if (is_file(root / "manifest.json")) {
+    note(root / "manifest.json");
+    if (const auto m = read_json(root / "manifest.json"); m && m->contains("kind") && (*m)["kind"].is_string())
+      kind = (*m)["kind"].get<std::string>();
+  }
+  // the worlds
+  nlohmann::json worlds = nlohmann::json::object();
+  for (const auto& path : experiments) {
+    std::string use = path;
+    if (!fs::exists(use, ec)) use = resolve_data_path(path).string();
+    try {
+      const LoadedExperiment x = load_experiment_inputs(use);
+      if (worlds.contains(x.experiment.name)) continue;
+      nlohmann::json w;
+      const Pose2 start = x.experiment.demonstrations.empty() ? Pose2{} : x.experiment.demonstrations.front().start;
+      w["world"] = geometry_message(x.world, x.robot, x.robot_config, start, std::nullopt);
+      w["validation_world"] = geometry_message(x.validation_world, x.robot, x.robot_config, start, std::nullopt);
+      w["behaviors"] = x.experiment.behaviors;
+      w["colors"] = behavior_colors(x.experiment.behaviors);
+      w["default_method"] = method_name(x.experiment.default_method);
+      w["file"] = path;
+      worlds[x.experiment.name] = std::move(w);
+    } catch (const std::exception&) {
+      // not an experiment (the robot config), or gone: nothing to draw from it
+    }
+  }
+  nlohmann::json j;
+  j["kind"] = kind;
+  j["runs"] = runs;
+  j["units"] = units;
+  j["validation"] = is_file(root / "validation.csv") ? nlohmann::json("validation.csv") : nlohmann::json();
+  j["experiments"] = worlds;
+  j["files"] = "/files/";
+  return j;
+}
+
 }  // namespace
 
 int run_view(const ViewOptions& o) {
@@ -33,9 +196,11 @@ int run_view(const ViewOptions& o) {
   so.bind_address = o.bind;
   so.port = o.port;
   so.token = make_token();
-  so.page_dir = o.dir;
+  so.page_dir = default_page_dir();
+  so.index_file = "view.html";
+  so.files_dir = o.dir;
   so.websocket = false;
-  so.list_folders = true;
+  so.generated["/folder.json"] = {folder_index(o.dir).dump(), "application/json"};
   Server server(so, handler);
   if (o.bind != "127.0.0.1")
     log_line("warning: listening on " + o.bind + ", not 127.0.0.1: anyone who can reach it and has the token can read " + o.dir);

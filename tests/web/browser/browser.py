@@ -76,12 +76,13 @@ def require_browser():
 
 
 class Server:
-    """`fuselab teach` started with --port 0; `url` is what it printed on its `open ...` line."""
+    """`fuselab teach` (or `command`: `view`) started with --port 0; `url` is what it printed on its
+    `open ...` line."""
 
-    def __init__(self, binary, args, cwd, timeout_s=60):
-        self.log_path = tempfile.mktemp(prefix="fuselab-teach-", suffix=".log")
+    def __init__(self, binary, args, cwd, timeout_s=60, command="teach"):
+        self.log_path = tempfile.mktemp(prefix=f"fuselab-{command}-", suffix=".log")
         self.log = open(self.log_path, "w+")
-        self.proc = subprocess.Popen([binary, "teach", *args], cwd=cwd, stdout=subprocess.PIPE,
+        self.proc = subprocess.Popen([binary, command, *args], cwd=cwd, stdout=subprocess.PIPE,
                                      stderr=self.log, text=True, bufsize=1)
         self.pid = self.proc.pid
         self.url = None
@@ -98,7 +99,7 @@ class Server:
                 break
         if not self.url:
             self.stop()
-            raise Failure(f"fuselab teach printed no 'open http://HOST:PORT/?token=TOKEN' line: "
+            raise Failure(f"fuselab {command} printed no 'open http://HOST:PORT/?token=TOKEN' line: "
                           f"{self.lines!r}, stderr: {self.stderr()!r}")
         # keep draining stdout so the server never blocks on a full pipe
         import threading
