@@ -1,6 +1,8 @@
 // `fuselab view DIR`: a folder served read-only under teach's rules, with listings and no WebSocket.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "web_client.h"
 
 namespace fuselab::test {
@@ -29,31 +31,50 @@ class View : public ::testing::Test {
   std::unique_ptr<TeachServer> server_;
 };
 
-TEST_F(View, ListsFoldersAndServesFiles) {
+TEST_F(View, ThePageAndTheFolderUnderFiles) {
   const auto root = http_get(server_->port(), "/" + q());
   ASSERT_EQ(root.result_int(), 200u);
-  EXPECT_NE(root.body().find("<a href=\"report.md\">"), std::string::npos) << root.body();
-  EXPECT_NE(root.body().find("<a href=\"snapshots/\">"), std::string::npos);
-  EXPECT_EQ(root.body().find(".hidden"), std::string::npos);  // temporaries are not listed
-  const auto sub = http_get(server_->port(), "/snapshots/" + q());
+  EXPECT_NE(root.body().find("view_app.js"), std::string::npos) << root.body();  // the playback page
+  EXPECT_EQ(http_get(server_->port(), "/view_app.js" + q()).result_int(), 200u);
+  const auto files = http_get(server_->port(), "/files/" + q());
+  ASSERT_EQ(files.result_int(), 200u);
+  EXPECT_NE(files.body().find("<a href=\"report.md\">"), std::string::npos) << files.body();
+  EXPECT_NE(files.body().find("<a href=\"snapshots/\">"), std::string::npos);
+  EXPECT_EQ(files.body().find(".hidden"), std::string::npos);  // temporaries are not listed
+  const auto sub = http_get(server_->port(), "/files/snapshots/" + q());
   EXPECT_NE(sub.body().find("x&lt;y&gt;.png"), std::string::npos);  // names escaped
   EXPECT_EQ(sub.body().find("x<y>"), std::string::npos);
-  const auto csv = http_get(server_->port(), "/validation.csv" + q());
+  const auto csv = http_get(server_->port(), "/files/validation.csv" + q());
   EXPECT_EQ(csv.body(), "a,b\n1,2\n");
   EXPECT_EQ(std::string(csv[http::field::content_type]), "text/plain; charset=utf-8");
-  // the cookie of the first page load carries the token to the links
+  // the cookie of the first page load carries the token to the page's requests
   const std::string cookie(root[http::field::set_cookie]);
-  EXPECT_EQ(http_get(server_->port(), "/report.md", {{"Cookie", cookie.substr(0, cookie.find(';'))}}).body(), "# report\n");
+  const std::vector<std::pair<std::string, std::string>> with_cookie{{"Cookie", cookie.substr(0, cookie.find(';'))}};
+  EXPECT_EQ(http_get(server_->port(), "/files/report.md", with_cookie).body(), "# report\n");
+  EXPECT_EQ(http_get(server_->port(), "/report.md" + q()).result_int(), 404u);  // the folder is under /files/ only
+}
+
+TEST_F(View, FolderJsonIndexesTheFolder) {
+  const auto r = http_get(server_->port(), "/folder.json" + q());
+  ASSERT_EQ(r.result_int(), 200u);
+  EXPECT_EQ(std::string(r[http::field::content_type]), "application/json");
+  const auto j = nlohmann::json::parse(r.body());
+  EXPECT_EQ(j["validation"], "validation.csv");
+  EXPECT_EQ(j["runs"], nlohmann::json::array());  // no trajectory or recording here
+  EXPECT_EQ(j["files"], "/files/");
 }
 
 TEST_F(View, TheSameRulesAsTeach) {
   const int port = server_->port();
-  EXPECT_EQ(http_get(port, "/report.md").result_int(), 403u);
-  EXPECT_EQ(http_get(port, "/report.md?token=00000000000000000000000000000000").result_int(), 403u);
-  EXPECT_EQ(http_get(port, "/report.md" + q(), {}, "evil.example:" + std::to_string(port)).result_int(), 403u);
-  EXPECT_EQ(http_get(port, "/report.md" + q(), {{"Origin", "http://evil.example"}}).result_int(), 403u);
-  for (const std::string p : {"/../secret.txt", "/%2e%2e/secret.txt", "/snapshots/../../secret.txt", "/link.txt", "//secret.txt",
-                              "/snapshots", "/snapshots//", "/nothing/"})
+  for (const std::string p : {"/", "/files/report.md", "/folder.json", "/view_app.js"}) {
+    EXPECT_EQ(http_get(port, p).result_int(), 403u) << p;
+    EXPECT_EQ(http_get(port, p + "?token=00000000000000000000000000000000").result_int(), 403u) << p;
+    EXPECT_EQ(http_get(port, p + q(), {}, "evil.example:" + std::to_string(port)).result_int(), 403u) << p;
+    EXPECT_EQ(http_get(port, p + q(), {{"Origin", "http://evil.example"}}).result_int(), 403u) << p;
+  }
+  for (const std::string p : {"/files/../secret.txt", "/files/%2e%2e/secret.txt", "/files/snapshots/../../secret.txt",
+                              "/files/link.txt", "/files//secret.txt", "/files/snapshots", "/files/snapshots//",
+                              "/files/nothing/", "/../secret.txt", "/files", "/files/../view.html"})
     EXPECT_EQ(http_get(port, p + q()).result_int(), 404u) << p;
   EXPECT_EQ(upgrade_status(port, "/ws" + q()), 404u);  // no WebSocket
 }

@@ -273,13 +273,13 @@ async function listMatrix() {
       scenario = row.scenario;
       const tr = document.createElement('tr');
       tr.className = 'scenario';
-      for (const t of ['scenario', 'demo', 'rep', 'method', ...starts[scenario]]) {
+      for (const t of [scenario, 'method', ...starts[scenario]]) {
         const th = document.createElement('th'); th.textContent = t; tr.appendChild(th);
       }
       (head.rows.length ? body : head).appendChild(tr);
     }
     const tr = document.createElement('tr');
-    for (const t of [row.scenario, row.demo, row.rep, row.method]) { const td = document.createElement('td'); td.textContent = t; tr.appendChild(td); }
+    for (const t of [`${row.demo} rep ${row.rep}`, row.method]) { const td = document.createElement('td'); td.textContent = t; tr.appendChild(td); }
     for (const st of starts[scenario]) {
       const td = document.createElement('td'), c = row.cells[st];
       if (c) {

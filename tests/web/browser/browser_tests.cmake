@@ -31,3 +31,7 @@ fuselab_browser_test(browser_camera camera_test.py 300 "")
 # scenario 2's traverse and avoid; every validation as the experiment expects. About 6 min; also
 # labelled `teacher`, so `ctest -L browser -LE teacher` runs the two short ones.
 fuselab_browser_test(browser_teacher teacher_test.py 2400 teacher)
+# fuselab view: a demo folder laid out as a teach try (the slider's pose is trajectory.csv's row) and a
+# one-repetition paper run (a validation cell plays its unit's path_m); the token, Host, Origin and
+# traversal rules. About 1 min.
+fuselab_browser_test(browser_view view_test.py 600 "")
