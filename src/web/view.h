@@ -1,7 +1,8 @@
 #pragma once
-/// \file `fuselab view DIR` (docs/teach.md, "Viewing a run folder"): a finished run folder served
-/// read-only over HTTP, under the same rules as `fuselab teach` (token, Host/Origin, nothing outside
-/// the folder), with folder listings and no WebSocket.
+/// \file `fuselab view DIR` (docs/teach.md, "Viewing a run folder"): a finished run folder played
+/// back in a browser, read-only, under the same rules as `fuselab teach` (token, Host/Origin, nothing
+/// outside the folder): the page (view.html) at `/`, the folder with listings under `/files/`, what it
+/// holds and its worlds' geometry at `/folder.json`; no WebSocket.
 #include <string>
 
 namespace fuselab::web {
