@@ -15,6 +15,9 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "experiment/runner.h"
+#include "robot/robot_model.h"
+#include "sim/robot_config.h"
+#include "world/sdf_loader.h"
 #include "web/http_guard.h"
 #include "web/messages.h"
 #include "web/server.h"
@@ -45,19 +48,92 @@ std::optional<nlohmann::json> read_json(const fs::path& p) {
   }
 }
 
-// The experiment files a provenance names (its `inputs` ending in .yaml; the robot config among them
-// fails to load as an experiment and is dropped later).
-void provenance_inputs(const nlohmann::json& j, std::set<std::string>& out) {
+// The input files a provenance names (`provenance.inputs`).
+std::vector<std::string> provenance_inputs(const nlohmann::json& j) {
+  std::vector<std::string> out;
   const auto p = j.find("provenance");
-  if (p == j.end() || !p->is_object()) return;
+  if (p == j.end() || !p->is_object()) return out;
   const auto in = p->find("inputs");
-  if (in == p->end() || !in->is_array()) return;
+  if (in == p->end() || !in->is_array()) return out;
   for (const auto& f : *in)
-    if (f.is_string()) {
-      const std::string s = f.get<std::string>();
-      if (s.size() > 5 && s.compare(s.size() - 5, 5, ".yaml") == 0) out.insert(s);
-    }
+    if (f.is_string()) out.push_back(f.get<std::string>());
+  return out;
 }
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// The worlds the folder's runs were driven in, as teach's geometry messages: per experiment (an
+// experiment file among a provenance's inputs) or, for `drive`, per world file (.sdf) with the robot
+// config and URDF among the inputs. Files that fail to load are skipped (drawn without walls).
+class Worlds {
+ public:
+  /// The key of the world `inputs` name ("" when none loads): the experiment's name, or "world:PATH".
+  std::string key_for(const std::vector<std::string>& inputs) {
+    for (const auto& f : inputs)
+      if (ends_with(f, ".yaml"))
+        if (const std::string k = experiment(f); !k.empty()) return k;
+    for (const auto& f : inputs)
+      if (ends_with(f, ".sdf")) return world(f, inputs);
+    return "";
+  }
+  const nlohmann::json& json() const { return worlds_; }
+
+ private:
+  std::string experiment(const std::string& path) {
+    if (const auto it = tried_.find(path); it != tried_.end()) return it->second;
+    std::string& key = tried_[path];
+    try {
+      const LoadedExperiment x = load_experiment_inputs(resolve_data_path(path).string());
+      key = x.experiment.name;
+      if (worlds_.contains(key)) return key;
+      nlohmann::json w;
+      const Pose2 start = x.experiment.demonstrations.empty() ? Pose2{} : x.experiment.demonstrations.front().start;
+      w["world"] = geometry_message(x.world, x.robot, x.robot_config, start, std::nullopt);
+      w["validation_world"] = geometry_message(x.validation_world, x.robot, x.robot_config, start, std::nullopt);
+      w["behaviors"] = x.experiment.behaviors;
+      w["colors"] = behavior_colors(x.experiment.behaviors);
+      w["default_method"] = method_name(x.experiment.default_method);
+      w["file"] = path;
+      worlds_[key] = std::move(w);
+    } catch (const std::exception&) {
+      key.clear();  // not an experiment (a robot config), or gone
+    }
+    return key;
+  }
+
+  std::string world(const std::string& sdf, const std::vector<std::string>& inputs) {
+    const std::string key = "world:" + sdf;
+    if (worlds_.contains(key) || tried_.count(key)) return worlds_.contains(key) ? key : "";
+    tried_[key] = "";
+    try {
+      const WorldDesc world = load_sdf_world(resolve_data_path(sdf).string());
+      std::string rc = default_robot_config_path();
+      for (const auto& f : inputs)
+        if (ends_with(f, ".yaml")) rc = resolve_data_path(f).string();
+      const RobotConfig config = load_robot_config(rc);
+      std::string urdf = resolve_data_path(config.urdf).string();
+      for (const auto& f : inputs)
+        if (ends_with(f, ".urdf")) urdf = resolve_data_path(f).string();
+      const RobotModel robot = load_urdf(urdf);
+      nlohmann::json w;
+      w["world"] = geometry_message(world, robot, config, Pose2{}, std::nullopt);
+      w["validation_world"] = w["world"];
+      w["behaviors"] = nlohmann::json::array();
+      w["colors"] = nullptr;
+      w["default_method"] = nullptr;
+      w["file"] = sdf;
+      worlds_[key] = std::move(w);
+      return key;
+    } catch (const std::exception&) {
+      return "";
+    }
+  }
+
+  nlohmann::json worlds_ = nlohmann::json::object();
+  std::map<std::string, std::string> tried_;
+};
 
 std::string rel(const fs::path& root, const fs::path& p) { return fs::relative(p, root).generic_string(); }
 
@@ -92,10 +168,15 @@ std::optional<nlohmann::json> demo_entry(const fs::path& root, const fs::path& d
 // experiments its provenance names, as the teach page's geometry messages.
 nlohmann::json folder_index(const fs::path& root) {
   nlohmann::json runs = nlohmann::json::array();
-  std::set<std::string> experiments;
+  Worlds worlds;
   std::string kind = "folder";
-  const auto note = [&](const fs::path& json_file) {
-    if (const auto j = read_json(json_file)) provenance_inputs(*j, experiments);
+  // the world of the first of `files` whose provenance names one
+  const auto note = [&](const std::vector<fs::path>& files) {
+    for (const auto& f : files)
+      if (is_file(f))
+        if (const auto j = read_json(f))
+          if (const std::string k = worlds.key_for(provenance_inputs(*j)); !k.empty()) return k;
+    return std::string();
   };
   // the folder itself and up to two levels below (a teach folder: <teacher>/<demo>-<n>/)
   std::vector<fs::path> dirs{root};
@@ -112,9 +193,8 @@ nlohmann::json folder_index(const fs::path& root) {
   std::sort(dirs.begin() + 1, dirs.end());
   for (const auto& d : dirs)
     if (auto e = demo_entry(root, d)) {
-      if (is_file(d / "outcome.json")) note(d / "outcome.json");
-      if (is_file(d / "recording.json")) note(d / "recording.json");
-      if (is_file(d / "trajectory.json")) note(d / "trajectory.json");
+      const std::string k = note({d / "outcome.json", d / "recording.json", d / "trajectory.json"});
+      (*e)["experiment"] = k.empty() ? nlohmann::json() : nlohmann::json(k);
       if (d != root && kind == "folder") kind = "teach";
       if (d == root) kind = is_file(d / "recording.csv") ? "demo" : "drive";
       runs.push_back(std::move(*e));
@@ -140,7 +220,7 @@ nlohmann::json folder_index(const fs::path& root) {
     e["outcome"] = nullptr;
     const fs::path js = p.parent_path() / (p.stem().string() + ".json");
     e["recording_json"] = is_file(js) ? nlohmann::json(rel(root, js)) : nlohmann::json();
-    if (is_file(js)) note(js);
+    note({js});
     runs.push_back(std::move(e));
   }
   nlohmann::json units = nlohmann::json::array();
@@ -150,37 +230,18 @@ nlohmann::json folder_index(const fs::path& root) {
   std::sort(unit_files.begin(), unit_files.end());
   for (const auto& p : unit_files) units.push_back(rel(root, p));
   if (is_file(root / "manifest.json")) {
-    note(root / "manifest.json");
+    // every experiment of the run (a manifest names them all)
+    if (const auto m = read_json(root / "manifest.json"))
+      for (const auto& f : provenance_inputs(*m)) worlds.key_for({f});
     if (const auto m = read_json(root / "manifest.json"); m && m->contains("kind") && (*m)["kind"].is_string())
       kind = (*m)["kind"].get<std::string>();
-  }
-  // the worlds
-  nlohmann::json worlds = nlohmann::json::object();
-  for (const auto& path : experiments) {
-    std::string use = path;
-    if (!fs::exists(use, ec)) use = resolve_data_path(path).string();
-    try {
-      const LoadedExperiment x = load_experiment_inputs(use);
-      if (worlds.contains(x.experiment.name)) continue;
-      nlohmann::json w;
-      const Pose2 start = x.experiment.demonstrations.empty() ? Pose2{} : x.experiment.demonstrations.front().start;
-      w["world"] = geometry_message(x.world, x.robot, x.robot_config, start, std::nullopt);
-      w["validation_world"] = geometry_message(x.validation_world, x.robot, x.robot_config, start, std::nullopt);
-      w["behaviors"] = x.experiment.behaviors;
-      w["colors"] = behavior_colors(x.experiment.behaviors);
-      w["default_method"] = method_name(x.experiment.default_method);
-      w["file"] = path;
-      worlds[x.experiment.name] = std::move(w);
-    } catch (const std::exception&) {
-      // not an experiment (the robot config), or gone: nothing to draw from it
-    }
   }
   nlohmann::json j;
   j["kind"] = kind;
   j["runs"] = runs;
   j["units"] = units;
   j["validation"] = is_file(root / "validation.csv") ? nlohmann::json("validation.csv") : nlohmann::json();
-  j["experiments"] = worlds;
+  j["experiments"] = worlds.json();
   j["files"] = "/files/";
   return j;
 }

@@ -140,6 +140,46 @@ def demo_part(binary, src, tmp, shots):
             server.stop()
 
 
+def get_json(url, path):
+    token = urllib.parse.parse_qs(urllib.parse.urlsplit(url).query)["token"][0]
+    u = urllib.parse.urlsplit(url)
+    c = http.client.HTTPConnection(u.hostname, u.port, timeout=10)
+    c.request("GET", path + "?token=" + token)
+    r = c.getresponse()
+    body = r.read()
+    c.close()
+    return json.loads(body)
+
+
+def drive_part(binary, src, tmp):
+    out = os.path.join(tmp, "drive")
+    subprocess.run([binary, "drive", "worlds/scenario1.sdf", "--start", "-3,0,0", "--weights", "avoid=1,wander=3",
+                    "--duration", "8", "--out", out], cwd=src, check=True, stdout=subprocess.DEVNULL,
+                   stderr=subprocess.DEVNULL)
+    rows = read_csv(os.path.join(out, "trajectory.csv"))
+    server = driver = None
+    try:
+        server = B.Server(binary, [out, "--port", "0"], cwd=src, command="view")
+        index = get_json(server.url, "/folder.json")
+        B.check(index["kind"] == "drive" and [r["id"] for r in index["runs"]] == ["."], f"a drive folder: one run ({index['runs']})")
+        key = index["runs"][0]["experiment"]
+        B.check(key == "world:worlds/scenario1.sdf" and len(index["experiments"][key]["world"]["walls"]) > 0,
+                f"its world from trajectory.json's inputs ({key})")
+        driver = B.chromium(os.path.join(tmp, "profile-drive"))
+        driver.get(server.url)
+        B.wait_state(driver, "paused", 30)  # one run and no matrix: chosen at once
+        set_time(driver, 4.0)
+        pose, t, _ = dom_pose(driver)
+        r = row_at(rows, t)
+        B.check(pose == [float(r["x_m"]), float(r["y_m"]), float(r["yaw_rad"])], f"a drive at {t} s: its trajectory row")
+        B.check(not B.page_errors(driver), f"no page errors ({B.page_errors(driver)})")
+    finally:
+        if driver:
+            driver.quit()
+        if server:
+            server.stop()
+
+
 def polyline_distance(p, pts):
     best = math.inf
     for a, b in zip(pts, pts[1:]):
@@ -240,6 +280,7 @@ def main(argv):
     tmp = tempfile.mkdtemp(prefix="fuselab-view-test-")
     try:
         demo_part(binary, src, tmp, shots)
+        drive_part(binary, src, tmp)
         paper_part(binary, src, tmp, shots)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
