@@ -96,6 +96,12 @@ class Worlds {
       w["colors"] = behavior_colors(x.experiment.behaviors);
       w["default_method"] = method_name(x.experiment.default_method);
       w["file"] = path;
+      // the validation starts' goals (goal and via judges), drawn with their runs
+      nlohmann::json goals = nlohmann::json::object();
+      for (const auto& v : x.experiment.validation)
+        if (v.judge != Judge::kCorridor)
+          goals[v.name] = {{"x", v.goal.xy_W.x}, {"y", v.goal.xy_W.y}, {"radius_m", v.goal.radius_m}};
+      w["goals"] = goals;
       worlds_[key] = std::move(w);
     } catch (const std::exception&) {
       key.clear();  // not an experiment (a robot config), or gone
@@ -123,6 +129,7 @@ class Worlds {
       w["behaviors"] = nlohmann::json::array();
       w["colors"] = nullptr;
       w["default_method"] = nullptr;
+      w["goals"] = nlohmann::json::object();
       w["file"] = sdf;
       worlds_[key] = std::move(w);
       return key;
@@ -232,7 +239,8 @@ nlohmann::json folder_index(const fs::path& root) {
   if (is_file(root / "manifest.json")) {
     // every experiment of the run (a manifest names them all)
     if (const auto m = read_json(root / "manifest.json"))
-      for (const auto& f : provenance_inputs(*m)) worlds.key_for({f});
+      for (const auto& f : provenance_inputs(*m))
+        if (ends_with(f, ".yaml")) worlds.key_for({f});
     if (const auto m = read_json(root / "manifest.json"); m && m->contains("kind") && (*m)["kind"].is_string())
       kind = (*m)["kind"].get<std::string>();
   }

@@ -126,6 +126,7 @@ async function loadValidation(cell) {
   if (!v.path_m.length) return { nopath: true, method, empty: true };
   const ex = experimentOf(scenario);
   const track = { id: `${scenario}/${demo}/rep${rep}/${method}/${start}`, geometry: ex ? ex.validation_world : null,
+    goal: ex && ex.goals ? ex.goals[start] || null : null,
     interpolate: true, behaviors: [], colors: null, times: [], poses: [], path: v.path_m,
     label: `${scenario} ${demo} rep ${rep} · ${method} from ${start}: expected ${v.expected || '–'}, observed ${v.observed}` };
   const pts = v.path_m, n = pts.length;
@@ -183,7 +184,7 @@ function draw() {
   const pose = poseAt(tr, app.t);
   const i = rowAt(tr.times, app.t);
   const trail = tr.interpolate ? [...tr.poses.slice(0, i + 1), pose] : tr.poses.slice(0, i + 1);
-  view.draw({ geometry: tr.geometry, pose, state: stateAt(tr, app.t), trail, demoTrail: tr.poses,
+  view.draw({ geometry: tr.geometry, goal: tr.goal || null, pose, state: stateAt(tr, app.t), trail, demoTrail: tr.poses,
     colors: tr.vectors ? tr.colors : null, behaviors: tr.behaviors });
   window.fuselabView = Object.freeze({ pose: pose ? [...pose] : null, t_s: app.t, run: tr.id });
   const el = $('pose');
@@ -297,7 +298,8 @@ async function listMatrix() {
   }
   table.hidden = false;
   $('matrix-title').hidden = false;
-  const defaults = Object.entries(app.index.experiments || {}).map(([n, x]) => `${n}: ${x.default_method}`);
+  const defaults = Object.entries(app.index.experiments || {}).filter(([, x]) => x.default_method)
+    .map(([n, x]) => `${n}: ${x.default_method}`);
   $('matrix-note').hidden = false;
   $('matrix-note').textContent = 'Click a cell to play its run. Only the default method\'s validations keep a path' +
     (defaults.length ? ` (${defaults.join(', ')})` : '') + '; the others (in italics) show their outcome only.';

@@ -246,6 +246,21 @@ def paper_part(binary, src, tmp, shots):
         B.check(pose[:2] == path[-1], f"at the end the pose {pose[:2]} is path_m's last point {path[-1]}")
         B.check(abs(t - v["outcome"]["duration_s"]) < 1e-9, f"the end is the run's duration ({t} s)")
         screenshot(driver, shots, "view_paper.png")
+        # a goal start of scenario 2: its goal disc comes with the world
+        index = get_json(server.url, "/folder.json")
+        B.check(sorted(index["experiments"]) == sorted(default), f"folder.json's worlds: the run's experiments ({sorted(index['experiments'])})")
+        goals = index["experiments"]["scenario2"]["goals"]
+        B.check(len(goals) > 0, f"scenario2's goal starts have their goals ({sorted(goals)})")
+        row2 = next(r for r in val if r["scenario"] == "scenario2" and r["method"] == default["scenario2"] and r["start"] in goals)
+        sel2 = (f'#matrix td[data-scenario="scenario2"][data-demo="{row2["demo"]}"][data-rep="{row2["rep"]}"]'
+                f'[data-method="{row2["method"]}"][data-start="{row2["start"]}"]')
+        driver.find_element("css selector", sel2).click()
+        B.wait_for(driver, "window.fuselabView.run && window.fuselabView.run.startsWith('scenario2/')", 30, "scenario2's run")
+        set_time(driver, 1e6)
+        unit2 = json.load(open(os.path.join(out, "units", f"scenario2_{row2['demo']}_rep{row2['rep']}.json")))
+        v2 = next(x for x in unit2["validations"] if x["method"] == row2["method"] and x["start"] == row2["start"])
+        B.check(dom_pose(driver)[0][:2] == v2["path_m"][-1], "the slider's end: scenario2's run at its last point")
+        screenshot(driver, shots, "view_paper_goal.png")
         # another method's cell keeps no path: the page says so
         other = next(r for r in val if r["method"] != default[r["scenario"]])
         sel = (f'#matrix td[data-scenario="{other["scenario"]}"][data-demo="{other["demo"]}"][data-rep="{other["rep"]}"]'
