@@ -77,8 +77,11 @@ function experimentOf(name) {
 
 async function loadDemo(run) {
   const ex = experimentOf(run.experiment);
-  const track = { id: run.id, label: run.id, geometry: ex ? ex.world : null, interpolate: false,
-    behaviors: ex ? ex.behaviors : [], colors: ex ? ex.colors : null, times: [], poses: [], vectors: null, ranges: null };
+  // no fused vector is drawn (the files keep the behaviors' vectors, not the weights that ran)
+  const colors = ex && ex.colors ? Object.fromEntries(Object.entries(ex.colors).filter(([k]) => k !== 'fused')) : null;
+  const label = run.experiment && run.demo ? `${run.experiment} ${run.demo} rep ${run.rep} (demonstration)` : run.id;
+  const track = { id: run.id, label, geometry: ex ? ex.world : null, interpolate: false,
+    behaviors: ex ? ex.behaviors : [], colors, times: [], poses: [], vectors: null, ranges: null };
   let recording = null;
   if (run.recording) recording = parseCsv(await fetchText(FILES + run.recording));
   if (run.recording_json) {
