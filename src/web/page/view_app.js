@@ -251,7 +251,8 @@ function listRuns(runs) {
   for (const r of runs) {
     const li = document.createElement('li');
     li.dataset.run = r.id;
-    li.textContent = r.experiment ? `${r.experiment} ${r.demo} rep ${r.rep}` : r.id;
+    li.textContent = r.demo ? `${r.experiment} ${r.demo} rep ${r.rep}`
+      : `${r.id === '.' ? 'this folder' : r.id}${r.experiment && !r.experiment.startsWith('world:') ? ` (${r.experiment})` : ''}`;
     li.addEventListener('click', () => choose(r, loadDemo, li));
     ul.appendChild(li);
   }

@@ -104,6 +104,8 @@ def demo_part(binary, src, tmp, shots):
         B.wait_for(driver, "['ready', 'paused'].includes(document.body.dataset.state)", 30, "the page ready")
         items = driver.execute_script("return [...document.querySelectorAll('#runs [data-run]')].map(e => e.dataset.run)")
         B.check(items == ["anna/medium-1"], f"#runs lists the try ({items})")
+        text = driver.execute_script("return document.querySelector('#runs [data-run]').textContent")
+        B.check(text == "anna/medium-1 (scenario1)", f"the try's item names it and its experiment ({text!r})")
         driver.find_element("css selector", '#runs [data-run="anna/medium-1"]').click()
         B.wait_state(driver, "paused", 30)
         end = float(rows[-1]["t_s"])
@@ -207,7 +209,9 @@ def paper_part(binary, src, tmp, shots):
         B.wait_state(driver, "ready", 30)
         cells = driver.execute_script("return document.querySelectorAll('#matrix td[data-start]').length")
         B.check(cells == len(val), f"#matrix has a cell per validation.csv row ({cells} of {len(val)})")
-        runs = driver.execute_script("return document.querySelectorAll('#runs [data-run]').length")
+        texts = driver.execute_script("return [...document.querySelectorAll('#runs [data-run]')].map(e => e.textContent)")
+        B.check("scenario2 avoid rep 1" in texts and not any("undefined" in t for t in texts), f"the recordings' items ({texts})")
+        runs = len(texts)
         recs = [n for n in os.listdir(os.path.join(out, "recordings")) if n.endswith(".csv") and "_joystick" not in n]
         B.check(runs == len(recs), f"#runs lists the {len(recs)} demonstrations ({runs})")
         # a cell of the default method plays its unit's path_m
