@@ -368,6 +368,7 @@ const hooks = {
   get fps() { return app.frames.length; },
   get lastKeyTime() { return input.lastKeyTime; },
   get stateLog() { return app.stateLog.slice(); },
+  get pastRuns() { return app.pastRuns.map(r => ({ start: r.start, success: r.success, points: r.points.map(q => [...q]) })); },
   get camera() { return app.camera ? { ...app.camera } : null; },
   worldToPixel(x, y) { return view.px(x, y); },
   worldToClient(x, y) { return view.client(x, y); },

@@ -18,6 +18,10 @@ Start; ArrowUp held 8 s, then ArrowLeft 1 s, as real key events (WebDriver actio
   the validation outcomes the server reported, each row's expected one the experiment's; the
   validation runs were drawn live in the experiment's order, the run label naming each start's
   expected outcome and then the observed one;
+- each #validation row's observed outcome is what `fuselab drive WORLD --start START --weights
+  avoid=1,wander=W --seed S --duration D` gives with the default method's weights from outcome.json and
+  the validation's seed and duration, judged here from the drive's trajectory.csv as the experiment's
+  judge does; the page's trail of each validation run is that trajectory, tick by tick;
 - a screenshot taken with the robot at rest has the robot's body colour at the pixel
   window.fuselab.worldToClient gives for the pose of the trajectory's row of that tick, and not the
   body colour 1 m beside it.
@@ -67,6 +71,84 @@ def document_state_done(driver):
 def read_csv(path):
     with open(path, newline="") as f:
         return list(csv.reader(f))
+
+
+def in_box(box, x, y):
+    """docs/experiments.md: a region [x_min, x_max, y_min, y_max], closed (experiment/region.h)."""
+    return box[0] <= x <= box[1] and box[2] <= y <= box[3]
+
+
+def judge_drive(vs, rows, drive_outcome):
+    """The outcome a validation start's judge (docs/experiments.md, experiment/judge.cpp) gives the drive's
+    run. trajectory.csv row k is the pose after step k (row 0 the start pose), the pose the judge looks at
+    after each step; the drive ran on past where a corridor judge stops (the exit or back-out region), its
+    rows up to there are the validation run's."""
+    judge = vs.get("judge", "corridor")
+    end = drive_outcome.get("end")
+    if judge == "corridor":
+        for k, r in enumerate(rows[1:], start=1):
+            if in_box(vs["exit"], r[1], r[2]):
+                return "traversed", k
+            if "back_out" in vs and in_box(vs["back_out"], r[1], r[2]):
+                return "refused", k
+        return ("left_world" if end == "left_world" else "refused"), len(rows) - 1
+    first = None
+    if judge == "via":
+        for r in rows:
+            first = first or next((n for n, box in vs["via"].items() if in_box(box, r[1], r[2])), None)
+    if end == "left_world":
+        return "left_world", len(rows) - 1
+    if not drive_outcome.get("reached_goal"):
+        return "stopped", len(rows) - 1
+    return (f"via_{first}" if first else "reached_goal"), len(rows) - 1
+
+
+def check_validation_by_drive(binary, src, tmp, experiment, outcome, result, validation_rows, past_runs):
+    """#validation's observed outcome for each start is what `fuselab drive WORLD --start START --weights
+    avoid=1,wander=W --seed S --duration D` gives, judged as the experiment judges; and the page's trail of
+    each validation run is that drive's trajectory, tick by tick. The run's settings are those of
+    run_unit_validation (experiment/runner.cpp): the default method's weights (outcome.json's, every digit
+    it holds), the validation world, max_duration_s, stop when stalled (drive --weights always does), the
+    start's goal for goal and via starts, and the seed unit seed + 1000 (method index + 1) + start index
+    (the unit seed is outcome.json's provenance seed)."""
+    behaviors = experiment["behaviors"]
+    methods = experiment["methods"]
+    default = experiment.get("default_method", "lsq")
+    B.check(result["default_method"] == default, f"the result's default method is the experiment's ({default})")
+    weights = outcome["learned"][default]["weights"]
+    unit_seed = int(outcome["provenance"]["seed"])
+    world = experiment.get("validation_world", experiment["world"])
+    duration = experiment["validation"].get("max_duration_s", 180)
+    runs = {r["start"]: r for r in past_runs}
+    for s_index, (vs, row) in enumerate(zip(experiment["validation"]["starts"], validation_rows)):
+        name = vs["name"]
+        if any(weights[b] is None for b in behaviors):
+            B.check(row["observed"] == "no_estimate", f"#validation {name}: no estimate, no run ({row['observed']})")
+            continue
+        seed = (unit_seed + 1000 * (methods.index(default) + 1) + s_index) % 2 ** 64
+        out_dir = os.path.join(tmp, f"validation-{name}")
+        args = [binary, "drive", world, "--start", ",".join(repr(float(v)) for v in vs["start"]),
+                "--weights", ",".join(f"{b}={weights[b]!r}" for b in behaviors),
+                "--seed", str(seed), "--duration", repr(float(duration)), "--out", out_dir]
+        if vs.get("judge", "corridor") in ("goal", "via"):
+            args += ["--goal", ",".join(repr(float(v)) for v in vs["goal"])]
+        p = subprocess.run(args, cwd=src, capture_output=True, text=True, timeout=600)
+        B.check(p.returncode == 0, f"{' '.join(args[1:])} exits 0 ({p.returncode}: {p.stderr.strip()!r})")
+        rows = [[float(c) for c in r] for r in read_csv(os.path.join(out_dir, "trajectory.csv"))[1:]]
+        with open(os.path.join(out_dir, "outcome.json")) as f:
+            drive_outcome = json.load(f)
+        observed, ticks = judge_drive(vs, rows, drive_outcome)
+        print(f"validation {name}: fuselab drive {' '.join(args[2:])} -> {observed} at tick {ticks} "
+              f"(the page: {row['observed']})", flush=True)
+        B.check(row["observed"] == observed,
+                f"#validation {name}: observed {row['observed']}, the outcome fuselab drive gives ({observed})")
+        trail = runs.get(name, {}).get("points") or []
+        B.check(len(trail) == ticks, f"the page's validation run from {name} has a pose per tick of the drive's run "
+                f"up to where the judge stops ({len(trail)} and {ticks})")
+        bad = next((k for k, (a, b) in enumerate(zip(trail, rows[1:]), start=1)
+                    if abs(a[0] - b[1]) > 1e-9 or abs(a[1] - b[2]) > 1e-9), None)
+        B.check(bad is None, f"the page's validation run from {name} is the drive's trajectory tick by tick"
+                + ("" if bad is None else f" (tick {bad}: {trail[bad - 1]} vs {rows[bad][1:3]})"))
 
 
 def main(argv):
@@ -275,6 +357,10 @@ def main(argv):
                     next(x for x in file_validation if x.get("start") == r["start"])
                 B.check(fv.get("observed") == r["observed"], f"#validation {r['start']}: outcome.json's observed {fv.get('observed')}")
         print(f"outcome.json {'has' if file_validation is not None else 'has no'} validation results", flush=True)
+
+        # ---- each validation run against `fuselab drive` with the default method's weights from outcome.json
+        past_runs = driver.execute_script("return window.fuselab.pastRuns")
+        check_validation_by_drive(binary, src, tmp, experiment, outcome, result, validation_rows, past_runs)
     finally:
         if driver:
             try:
