@@ -170,6 +170,8 @@ install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fuselab FILES_MAT
 install(DIRECTORY models worlds config DESTINATION ${FUSELAB_INSTALL_DATA_DIR})
 # the page `fuselab teach` serves: share/fuselab/web (web/teach.h default_page_dir)
 install(DIRECTORY src/web/page/ DESTINATION ${FUSELAB_INSTALL_DATA_DIR}/web OPTIONAL)
+# the measurement `fuselab bench --teach` runs (bench/teach_latency.h): share/fuselab/bench
+install(FILES tests/web/browser/latency.py tests/web/browser/browser.py DESTINATION ${FUSELAB_INSTALL_DATA_DIR}/bench)
 include(CMakePackageConfigHelpers)
 install(EXPORT fuselabTargets NAMESPACE fuselab:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fuselab)
 configure_package_config_file(cmake/fuselabConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/fuselabConfig.cmake

@@ -1,9 +1,10 @@
-// fuselab bench [--json] [--reps N] [--duration S] [--scaling] [--paper]: the performance figures of
+// fuselab bench [--json] [--reps N] [--duration S] [--scaling] [--paper] | --teach [--presses N]: the performance figures of
 // docs/performance.md, each beside its baseline measured in the same process. The measurements are the
 // bench module's (src/bench/summary.h); this file parses the options, checks them, prints the figures
 // and gives the verdict. Timings are wall-clock medians over repetitions; nothing here feeds back into
 // a simulation.
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -12,6 +13,7 @@
 #include "app/commands.h"
 #include "app/common.h"
 #include "bench/summary.h"
+#include "bench/teach_latency.h"
 #include "core/bench_verdict.h"
 #include "core/error.h"
 #include "core/files.h"
@@ -21,8 +23,8 @@ namespace fuselab::app {
 namespace {
 
 struct BenchOptions {
-  bool json = false, scaling = false, paper = false;
-  int reps = 5;
+  bool json = false, scaling = false, paper = false, teach = false;
+  int reps = 5, presses = 30;
   double duration = 40.0;
   std::string world, start = "0.5,-3,0", camera_start = "0.6,0,0";
   RobotOptions ro;
@@ -48,7 +50,34 @@ void print_table(const nlohmann::json& j) {
   }
 }
 
+std::string ms(double v) { return format_double(std::round(v * 10) / 10); }
+
+// fuselab bench --teach: key event → the tick applying it, and the page's frame rate (bench/teach_latency.h)
+int run_bench_teach(const BenchOptions& o) {
+  if (o.presses < 1 || o.presses > 1000) throw InputError("--presses", 0, "must be 1..1000");
+  set_stage("checking for headless Chromium");
+  bench::teach_latency_script();  // what is missing, before anything starts
+  set_stage("measuring the teach page's latency in headless Chromium");
+  const bench::TeachFigures f = bench::measure_teach(std::filesystem::read_symlink("/proc/self/exe").string(), o.presses);
+  nlohmann::json j = {{"teach", bench::to_json(f)}, {"settings", {{"presses", o.presses}}}};
+  j["provenance"] = provenance({}, o.ro.seed);
+  if (o.json) {
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "FuseLab bench --teach (fuselab teach config/scenario1.yaml --demo medium in headless Chromium, " << f.events
+            << " key events)\n"
+            << "  key event -> first state applying it: median " << ms(f.median_ms) << " ms, p95 " << ms(f.p95_ms) << " ms, max "
+            << ms(f.max_ms) << " ms (control period " << ms(f.period_ms) << " ms; target p95 <= " << ms(f.period_ms + bench::kTeachLatencySlack_ms)
+            << " ms: " << (f.latency_ok ? "met" : "missed") << ")\n"
+            << "  page frames/s: median " << ms(f.fps_median) << ", p5 " << ms(f.fps_p5) << " (target median >= "
+            << ms(bench::kTeachMinFps) << ": " << (f.fps_ok ? "met" : "missed") << ")\n"
+            << "  verdict: " << (f.latency_ok && f.fps_ok ? "meets the targets" : "misses a target") << "\n";
+  return 0;
+}
+
 int run_bench(const BenchOptions& o) {
+  if (o.teach) return run_bench_teach(o);
   if (o.reps < 1 || o.reps > 1000) throw InputError("--reps", 0, "must be 1..1000");
   if (!(o.duration > 0) || o.duration > 1e5) throw InputError("--duration", 0, "must be > 0 s");
   bench::BenchPlan plan;
@@ -98,6 +127,13 @@ void register_bench(CLI::App& app, Action& action) {
                 "start pose of the camera-identification run (default 0.6,0,0: the medium corridor's mouth, facing the goal beacon)");
   c->add_flag("--scaling", o->scaling, "also measure how the figures grow: laser samples, obstacles, run length, jobs");
   c->add_flag("--paper", o->paper, "also time fuselab paper --reps 20 --jobs 2 (about a minute), split by part");
+  auto* teach = c->add_flag("--teach", o->teach,
+                            "instead: the teach page's key-event-to-tick latency (median, p95) and frame rate in headless Chromium "
+                            "(needs chromium, chromium-driver, python3-selenium; about 1 s a press)");
+  auto* presses = c->add_option("--presses", o->presses, "--teach: presses of a turn key, each also released (default 30)");
+  presses->needs(teach);
+  for (const char* other : {"--reps", "--duration", "--world", "--start", "--camera-start", "--scaling", "--paper"})
+    teach->excludes(c->get_option(other));
   o->ro.add_to(*c);
   c->callback([&action, o] { action = [o] { return run_bench(*o); }; });
 }

@@ -9,7 +9,9 @@ press and each release, the latency is from the page's key handler (window.fusel
 performance.now()) to the receipt of the first state message whose applied stick (`stick`) shows the
 change: the tick that used it, plus the message's way back to the page. Prints the median, p95 and
 max of those latencies, the control period they are to be compared with, and the page's frame rate
-(animation frames a second) while driving.
+(drawn animation frames in the last second, window.fuselab.fps, sampled every 0.1 s while driving):
+its median and 5th percentile. `fuselab bench --teach` runs this script (installed as
+share/fuselab/bench/latency.py beside browser.py) and reads its --json report.
 """
 import json
 import os
@@ -77,8 +79,11 @@ def main(argv):
                     got = driver.execute_script(js, t_key, down)
                 if got is not None:
                     lat.append(got)
-                fps.append(driver.execute_script("return window.fuselab.fps"))
-                time.sleep(0.3 if down else 0.7)
+                # the frame rate through the pause: a sample every 0.1 s
+                until = time.monotonic() + (0.3 if down else 0.7)
+                while time.monotonic() < until:
+                    fps.append(driver.execute_script("return window.fuselab.fps"))
+                    time.sleep(0.1)
         driver.find_element("id", "discard").click()
     finally:
         if driver:
@@ -93,14 +98,14 @@ def main(argv):
         raise B.Failure("no latency measured")
     report = {"events": len(lat), "control_period_ms": period * 1000,
               "latency_ms": {"median": statistics.median(lat), "p95": pct(lat, 95), "max": max(lat), "min": min(lat)},
-              "fps": {"median": statistics.median(fps), "min": min(fps)}}
+              "fps": {"median": statistics.median(fps), "p5": pct(fps, 5), "min": min(fps), "samples": len(fps)}}
     if "--json" in argv:
         print(json.dumps(report, indent=2))
     else:
         l = report["latency_ms"]
         print(f"key event → first state applying it: median {l['median']:.1f} ms, p95 {l['p95']:.1f} ms, "
               f"max {l['max']:.1f} ms over {len(lat)} events (control period {period * 1000:.0f} ms); "
-              f"page {report['fps']['median']} frames/s (min {report['fps']['min']})")
+              f"page {report['fps']['median']} frames/s (p5 {report['fps']['p5']:.0f}, min {report['fps']['min']})")
 
 
 if __name__ == "__main__":
