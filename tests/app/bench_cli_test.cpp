@@ -30,3 +30,36 @@ TEST(BenchCli, AShortRunOnAHealthyBuildExitsZero) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace fuselab::test;
+
+// `bench --teach`'s options: bad ones exit 2 with one line before any browser starts (the run and its
+// output are tests/web/browser/bench_teach_test.py, which needs Chromium).
+void expect_bad_input(const std::vector<std::string>& args, const std::string& needle) {
+  TempDir tmp;
+  const fs::path cwd = tmp.path() / "cwd", capture = tmp.path() / "capture";
+  fs::create_directories(cwd);
+  fs::create_directories(capture);
+  const Result r = run_fuselab(args, cwd, capture, std::chrono::seconds(60));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.out, "");
+  ASSERT_FALSE(r.err.empty());
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;  // one line
+  EXPECT_EQ(r.err.rfind("fuselab: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+}
+
+TEST(BenchCli, TeachPressesOutOfRangeIsBadInput) {
+  expect_bad_input({"bench", "--teach", "--presses", "0"}, "--presses: must be 1..1000");
+  expect_bad_input({"bench", "--teach", "--presses", "1001"}, "--presses: must be 1..1000");
+}
+
+TEST(BenchCli, PressesNeedTeachAndTeachExcludesTheSimulationBenchesOptions) {
+  expect_bad_input({"bench", "--presses", "3"}, "--teach");
+  expect_bad_input({"bench", "--teach", "--reps", "2"}, "--reps");
+  expect_bad_input({"bench", "--teach", "--paper"}, "--paper");
+}
+
+}  // namespace

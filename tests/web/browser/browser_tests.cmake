@@ -31,3 +31,5 @@ fuselab_browser_test(browser_camera camera_test.py 300 "")
 # scenario 2's traverse and avoid; every validation as the experiment expects. About 6 min; also
 # labelled `teacher`, so `ctest -L browser -LE teacher` runs the two short ones.
 fuselab_browser_test(browser_teacher teacher_test.py 2400 teacher)
+# fuselab bench --teach --json --presses 3 and its text output: the report's shape, not its timings
+fuselab_browser_test(browser_bench_teach bench_teach_test.py 300 "")
