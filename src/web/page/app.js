@@ -312,7 +312,9 @@ function frame(now) {
   app.frames.push(now);
   while (app.frames.length && app.frames[0] < now - 1000) app.frames.shift();
   input.pollGamepad();
-  const s = input.value(now);
+  // the stick as of now, not of the frame's start (`now`, which can precede a key handler that ran
+  // since): a key pressed after the frame began is in this frame's message, not the next one's
+  const s = input.value(performance.now());
   if (app.role === 'driver' && !app.closed) {
     const changed = !app.sent || app.sent.linear !== s.linear || app.sent.angular !== s.angular;
     if (app.state === 'driving' || changed) {
