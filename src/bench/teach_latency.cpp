@@ -57,11 +57,11 @@ double number(const nlohmann::json& j, const char* a, const char* b = nullptr) {
 
 std::string teach_latency_script() {
   const std::string needs = " (Debian packages chromium, chromium-driver, python3-selenium, python3-yaml; tools/setup installs them)";
-  if (!executable(kPython)) throw RunError(std::string("bench --teach needs ") + kPython + ", not found" + needs);
+  if (!executable(kPython)) throw RunError(std::string("bench --teach needs ") + kPython + " to run, not there" + needs);
   bool chromium = false;
   for (const char* c : kChromium) chromium = chromium || executable(c);
-  if (!chromium) throw RunError("bench --teach needs headless Chromium: neither /usr/bin/chromium nor /usr/bin/chromium-browser found" + needs);
-  if (!executable(kChromedriver)) throw RunError(std::string("bench --teach needs ") + kChromedriver + ", not found" + needs);
+  if (!chromium) throw RunError("bench --teach needs headless Chromium: neither /usr/bin/chromium nor /usr/bin/chromium-browser is there to run" + needs);
+  if (!executable(kChromedriver)) throw RunError(std::string("bench --teach needs ") + kChromedriver + " to run, not there" + needs);
   if (!on_path("unshare")) throw RunError("bench --teach needs unshare (util-linux) for its network namespace, not found on PATH");
   const fs::path d = data_dir();
   std::error_code ec;
