@@ -7,7 +7,9 @@ Usage: bench_teach_test.py FUSELAB_BINARY SOURCE_DIR
 releases), the control period config/pioneer3dx.yaml gives (physics.control_period_s), latencies
 median ≤ p95 ≤ max, frame rates p5 ≤ median, the targets (period + 30 ms, 30 frames/s) and verdicts
 that follow from the figures; the text output (no --json) has its latency, frame-rate and verdict
-lines. The bench makes its own network namespace (latency.py's).
+lines. The bench makes its own network namespace (latency.py's). With /dev/null mounted over chromium (a
+user and mount namespace; skipped, saying so, where the kernel refuses one) it exits 1 with one line
+naming headless Chromium.
 """
 import json
 import os
@@ -44,6 +46,20 @@ def main(argv):
     lines = p.stdout.splitlines()
     B.check(len(lines) == 4 and "key event -> first state applying it: median" in lines[1] and "p95" in lines[1]
             and "page frames/s: median" in lines[2] and lines[3].startswith("  verdict: "), f"the text output ({lines})")
+
+    # without chromium (/dev/null mounted over it in a mount namespace of a user namespace): one line,
+    # exit 1, before anything starts
+    chromium = next(c for c in B.CHROMIUM_CANDIDATES if os.access(c, os.X_OK))
+    hide = " && ".join(f"mount --bind /dev/null {c}" for c in B.CHROMIUM_CANDIDATES if os.path.exists(c))
+    probe = subprocess.run(["unshare", "-rm", "sh", "-c", f"{hide} && echo hidden"], capture_output=True, text=True, timeout=60)
+    if probe.stdout.strip() != "hidden":
+        print(f"skipped the missing-browser case: no user and mount namespace here ({probe.stderr.strip()!r})", flush=True)
+        return
+    p = subprocess.run(["unshare", "-rm", "sh", "-c", f'{hide} && exec "$0" bench --teach', binary],
+                       cwd=src, capture_output=True, text=True, timeout=60)
+    lines = p.stderr.strip().splitlines()
+    B.check(p.returncode == 1 and len(lines) == 1 and lines[0].startswith("fuselab: ") and "headless Chromium" in lines[0]
+            and p.stdout == "", f"without {chromium}: exit 1 and one line naming it ({p.returncode}: {p.stderr.strip()!r})")
 
 
 if __name__ == "__main__":
