@@ -239,14 +239,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
 void Server::Impl::accept() {
   acceptor.async_accept([this](beast::error_code ec, tcp::socket socket) {
-    if (!ec) {
-      // Each state message is one small frame a tick: TCP_NODELAY, so that Nagle never holds one back
-      // behind an unacknowledged segment (up to the peer's 40 ms delayed ACK). `fuselab bench --teach`
-      // measured no change with it (docs/performance.md): the latency is elsewhere, but no tick waits on it.
-      beast::error_code nd;
-      socket.set_option(tcp::no_delay(true), nd);
-      std::make_shared<HttpSession>(std::move(socket), *this)->read();
-    }
+    if (!ec) std::make_shared<HttpSession>(std::move(socket), *this)->read();
     if (acceptor.is_open()) accept();
   });
 }
