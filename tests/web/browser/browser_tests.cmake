@@ -35,3 +35,5 @@ fuselab_browser_test(browser_teacher teacher_test.py 2400 teacher)
 # one-repetition paper run (a validation cell plays its unit's path_m); the token, Host, Origin and
 # traversal rules. About 1 min.
 fuselab_browser_test(browser_view view_test.py 600 "")
+# fuselab bench --teach --json --presses 3 and its text output: the report's shape, not its timings
+fuselab_browser_test(browser_bench_teach bench_teach_test.py 300 "")
