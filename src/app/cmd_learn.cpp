@@ -42,18 +42,22 @@ int run_learn(const LearnOptions& o) {
     throw InputError("--knee-margin", 0, "must be ≥ 1, got " + format_double(o.cfg.knee_margin));
   o.cfg.validate("--outlier-bound");
   LearnResult r;
-  if (o.recompute) {
-    const Recording rec = read_recording(o.recording, {});
-    const std::string pc =
-        !o.perception.empty() ? o.perception : (std::filesystem::path(o.recording).parent_path() / "perception.csv").string();
-    YAML::Node bc;
-    if (!o.behavior_config.empty()) bc = load_yaml_file(o.behavior_config);
-    r = learn(m, names, recompute_records(rec, pc, names, bc, o.behavior_config.empty() ? "--behaviors" : o.behavior_config), o.cfg);
-  } else {
-    if (!o.perception.empty() || !o.behavior_config.empty())
-      throw InputError(o.perception.empty() ? "--behavior-config" : "--perception", 0, "goes with --recompute");
-    const Recording rec = read_recording(o.recording, names);
-    r = learn(m, names, rec.records, o.cfg);
+  try {
+    if (o.recompute) {
+      const Recording rec = read_recording(o.recording, {});
+      const std::string pc =
+          !o.perception.empty() ? o.perception : (std::filesystem::path(o.recording).parent_path() / "perception.csv").string();
+      YAML::Node bc;
+      if (!o.behavior_config.empty()) bc = load_yaml_file(o.behavior_config);
+      r = learn(m, names, recompute_records(rec, pc, names, bc, o.behavior_config.empty() ? "--behaviors" : o.behavior_config), o.cfg);
+    } else {
+      if (!o.perception.empty() || !o.behavior_config.empty())
+        throw InputError(o.perception.empty() ? "--behavior-config" : "--perception", 0, "goes with --recompute");
+      const Recording rec = read_recording(o.recording, names);
+      r = learn(m, names, rec.records, o.cfg);
+    }
+  } catch (const NoUsableRecord& e) {  // the recording gives this method nothing to learn from
+    throw InputError(o.recording, 0, "no estimate (" + e.method() + "): " + e.detail());
   }
   if (!r.estimated) throw InputError(o.recording, 0, std::string("no estimate (") + method_name(r.method) + "): " + r.no_estimate);
   if (o.json) {

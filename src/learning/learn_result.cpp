@@ -55,8 +55,8 @@ void require_used(const LearnResult& res) {
     if (res.dropped_by_reason[k] > 0)
       why += (why.empty() ? "" : ", ") + std::to_string(res.dropped_by_reason[k]) + " " +
              drop_reason_name(static_cast<DropReason>(k));
-  throw RunError(std::string("learning (") + method_name(res.method) + "): no usable record among " +
-                 std::to_string(res.dropped_records) + (why.empty() ? "" : " (dropped: " + why + ")"));
+  throw NoUsableRecord(method_name(res.method), "no usable record among " + std::to_string(res.dropped_records) +
+                                                   (why.empty() ? "" : " (dropped: " + why + ")"));
 }
 
 AngleProblem angle_rows(const std::vector<Record>& records, std::size_t n, LearnResult& res) {

@@ -10,12 +10,27 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/error.h"
 #include "learning/learner_config.h"
 #include "learning/record.h"
 
 namespace fuselab {
 
 /// Why a record did not count.
+/// A learner that kept no record of the recording (every one dropped): what() is "learning (METHOD):
+/// DETAIL", detail() the DETAIL alone ("no usable record among N (dropped: …)"). A RunError in a run;
+/// `fuselab learn` reports it as bad input, the recording being what gives no estimate.
+class NoUsableRecord : public RunError {
+ public:
+  NoUsableRecord(const std::string& method, const std::string& detail)
+      : RunError("learning (" + method + "): " + detail), method_(method), detail_(detail) {}
+  const std::string& method() const { return method_; }
+  const std::string& detail() const { return detail_; }
+
+ private:
+  std::string method_, detail_;
+};
+
 enum class DropReason {
   kNone = 0,       ///< used
   kAngleUnknown,   ///< θ unknown: the command was a turn in place or a stop

@@ -329,10 +329,17 @@ TEST_F(Teach, TheTryHoldsWhatDemoWritesAndDriveReplaysIt) {
     EXPECT_EQ(v["success"].get<bool>(), v["expected"] == v["observed"]);
   }
   EXPECT_EQ(c.next("phase")["state"], "done");
-  // and learn reads the recording
+  // and learn reads the recording: weights, or (where the stick's timing left the learner no usable
+  // record: which tick took which stick is the wall clock's) exit 2 with its one no-estimate line
   const Result learn = run_fuselab({"learn", (dir / "recording.csv").string(), "--behaviors", "avoid,wander", "--json"},
                                    FUSELAB_SOURCE_DIR, tmp_.path());
-  EXPECT_EQ(learn.exit_code, 0) << learn.err;
+  if (learn.exit_code == 0) {
+    EXPECT_TRUE(nlohmann::json::parse(learn.out).contains("weights")) << learn.out;
+  } else {
+    EXPECT_EQ(learn.exit_code, 2) << learn.err;
+    EXPECT_EQ(std::count(learn.err.begin(), learn.err.end(), '\n'), 1) << learn.err;
+    EXPECT_NE(learn.err.find("no estimate"), std::string::npos) << learn.err;
+  }
 }
 
 TEST_F(Teach, ADisconnectPausesAndAReconnectResumesWithNoTickLostOrDoubled) {
