@@ -242,3 +242,16 @@ def run_main(main):
         print(f"FAILED: {e}", file=sys.stderr, flush=True)
         sys.exit(1)
     print("PASSED", flush=True)
+
+
+def shut_down(server, *drivers):
+    """The end of every browser test, also after a failure: each browser quit (a browser that already
+    died is no error), then the server stopped by its recorded pid. The server's exit code, or None."""
+    for d in drivers:
+        if d:
+            try:
+                d.quit()
+            except Exception:
+                pass
+    return server.stop() if server else None
+

@@ -59,13 +59,7 @@ def main(argv):
         errs = [e for e in B.page_errors(driver) if "favicon" not in e]
         B.check(not errs, f"no errors in the page's console ({errs})")
     finally:
-        if driver:
-            try:
-                driver.quit()
-            except Exception:
-                pass
-        if server:
-            server.stop()
+        B.shut_down(server, driver)
         if os.environ.get("FUSELAB_BROWSER_KEEP"):
             print(f"kept {tmp}", flush=True)
         else:

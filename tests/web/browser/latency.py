@@ -86,13 +86,7 @@ def main(argv):
                     time.sleep(0.1)
         driver.find_element("id", "discard").click()
     finally:
-        if driver:
-            try:
-                driver.quit()
-            except Exception:
-                pass
-        if server:
-            server.stop()
+        B.shut_down(server, driver)
         shutil.rmtree(tmp, ignore_errors=True)
     if not lat:
         raise B.Failure("no latency measured")

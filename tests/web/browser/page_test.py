@@ -333,14 +333,8 @@ def main(argv):
         B.check(driver.execute_script("return document.body.dataset.state") in ("done", "ready"),
                 f"after Quit: data-state {driver.execute_script('return document.body.dataset.state')}")
     finally:
-        for d in (watcher, driver):
-            if d:
-                try:
-                    d.quit()
-                except Exception:
-                    pass
+        rc = B.shut_down(server, watcher, driver)
         if server:
-            rc = server.stop()
             print(f"server stopped (exit {rc})", flush=True)
             if os.environ.get("FUSELAB_BROWSER_KEEP"):
                 print(f"kept {tmp}; server log {server.log_path}")

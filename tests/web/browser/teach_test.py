@@ -362,13 +362,8 @@ def main(argv):
         past_runs = driver.execute_script("return window.fuselab.pastRuns")
         check_validation_by_drive(binary, src, tmp, experiment, outcome, result, validation_rows, past_runs)
     finally:
-        if driver:
-            try:
-                driver.quit()
-            except Exception:
-                pass
+        rc = B.shut_down(server, driver)
         if server:
-            rc = server.stop()
             print(f"server stopped (exit {rc}); its log:\n{server.stderr()}", flush=True)
         if keep:
             print(f"kept {tmp}", flush=True)

@@ -165,13 +165,8 @@ def teach_one(binary, src, exp_path, demo_name, tmp, yaml):
             driver.save_screenshot(os.path.join(tmp, f"{exp['name']}-{demo_name}-failed.png"))
         raise
     finally:
-        if driver:
-            try:
-                driver.quit()
-            except Exception:
-                pass
+        rc = B.shut_down(server, driver)
         if server:
-            rc = server.stop()
             print(f"{exp['name']}/{demo_name}: server stopped (exit {rc})", flush=True)
 
 

@@ -136,10 +136,7 @@ def demo_part(binary, src, tmp, shots):
         B.check(dom_pose(driver)[1] == t1, "paused: the time stays")
         B.check(not B.page_errors(driver), f"no page errors ({B.page_errors(driver)})")
     finally:
-        if driver:
-            driver.quit()
-        if server:
-            server.stop()
+        B.shut_down(server, driver)
 
 
 def get_json(url, path):
@@ -176,10 +173,7 @@ def drive_part(binary, src, tmp):
         B.check(pose == [float(r["x_m"]), float(r["y_m"]), float(r["yaw_rad"])], f"a drive at {t} s: its trajectory row")
         B.check(not B.page_errors(driver), f"no page errors ({B.page_errors(driver)})")
     finally:
-        if driver:
-            driver.quit()
-        if server:
-            server.stop()
+        B.shut_down(server, driver)
 
 
 def polyline_distance(p, pts):
@@ -283,10 +277,7 @@ def paper_part(binary, src, tmp, shots):
         screenshot(driver, shots, "view_paper_demo.png")
         B.check(not B.page_errors(driver), f"no page errors ({B.page_errors(driver)})")
     finally:
-        if driver:
-            driver.quit()
-        if server:
-            server.stop()
+        B.shut_down(server, driver)
 
 
 def main(argv):
