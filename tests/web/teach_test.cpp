@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <regex>
 
@@ -500,13 +501,14 @@ TEST_F(Teach, BadArgumentsExit2WithOneLine) {
 // Standard base64 decoding, for the camera test.
 std::string unbase64(const std::string& s) {
   std::string out;
-  int bits = 0, n = 0;
+  std::uint32_t bits = 0;
+  int n = 0;
   for (const char ch : s) {
     if (ch == '=') break;
     const std::string a = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     const auto v = a.find(ch);
     if (v == std::string::npos) return "";
-    bits = (bits << 6) | static_cast<int>(v);
+    bits = ((bits << 6) | static_cast<std::uint32_t>(v)) & 0xffffffu;
     n += 6;
     if (n >= 8) {
       n -= 8;
@@ -535,8 +537,8 @@ TEST_F(Teach, WithCameraThePtzViewComesAsPngFramesAtTheCamerasRate) {
     ASSERT_GT(png.size(), 24u);
     EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
     const auto be32 = [&](std::size_t at) {
-      return (static_cast<unsigned char>(png[at]) << 24) | (static_cast<unsigned char>(png[at + 1]) << 16) |
-             (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
+      const auto byte = [&](std::size_t i) { return static_cast<std::uint32_t>(static_cast<unsigned char>(png[i])); };
+      return (byte(at) << 24) | (byte(at + 1) << 16) | (byte(at + 2) << 8) | byte(at + 3);
     };
     EXPECT_EQ(be32(16), rc.camera.width);  // IHDR
     EXPECT_EQ(be32(20), rc.camera.height);
