@@ -38,6 +38,7 @@ const app = {
   sent: null,          // the last stick sent
   sentCount: 0,
   stateLog: [],        // {tick, at, stick} of the last states (for latency measurements)
+  sendLog: [],         // {at, linear, angular} of the last sticks sent (at: performance.now() when sent)
   frames: [],          // performance.now() of the recent animation frames
   closed: false,
   pending: false,      // a control was sent; the buttons wait for the server's answer
@@ -318,7 +319,12 @@ function frame(now) {
   if (app.role === 'driver' && !app.closed) {
     const changed = !app.sent || app.sent.linear !== s.linear || app.sent.angular !== s.angular;
     if (app.state === 'driving' || changed) {
-      if (send({ type: 'stick', linear: s.linear, angular: s.angular })) { app.sent = s; app.sentCount++; }
+      if (send({ type: 'stick', linear: s.linear, angular: s.angular })) {
+        app.sent = s;
+        app.sentCount++;
+        app.sendLog.push({ at: performance.now(), linear: s.linear, angular: s.angular });
+        if (app.sendLog.length > 4000) app.sendLog.splice(0, 1000);
+      }
     }
   }
   $('st-stick').textContent = `${s.linear.toFixed(2)}, ${s.angular.toFixed(2)} (${input.source})`;
@@ -370,6 +376,7 @@ const hooks = {
   get fps() { return app.frames.length; },
   get lastKeyTime() { return input.lastKeyTime; },
   get stateLog() { return app.stateLog.slice(); },
+  get sendLog() { return app.sendLog.slice(); },
   get pastRuns() { return app.pastRuns.map(r => ({ start: r.start, success: r.success, points: r.points.map(q => [...q]) })); },
   get camera() { return app.camera ? { ...app.camera } : null; },
   worldToPixel(x, y) { return view.px(x, y); },

@@ -4,10 +4,13 @@
 Usage: latency.py FUSELAB_BINARY SOURCE_DIR [--presses N] [--json]
 
 Starts `fuselab teach config/scenario1.yaml --demo medium --port 0` in a network namespace of its
-own, opens the page, presses Start, then N times: ArrowUp down for 0.3 s, up, 0.7 s pause. For each
-press and each release, the latency is from the page's key handler (window.fuselab.lastKeyTime,
-performance.now()) to the receipt of the first state message whose applied stick (`stick`) shows the
-change: the tick that used it, plus the message's way back to the page. Prints the median, p95 and
+own, opens the page, presses Start, then N times: ArrowLeft (even presses) or ArrowRight (odd) down
+for 0.3 s, up, 0.7 s pause. For each press and each release, the latency is from the page's key
+handler (window.fuselab.lastKeyTime, performance.now()) to the receipt of the first state message
+whose applied stick (`stick`, the axes its tick used) the page sent after the key: the wait for the
+page's next send, the tick that used it, and the message's way back to the page. Which send a state's
+axes came from is read from the page's send log (window.fuselab.sendLog): the latest send of exactly
+those axes before the state arrived. Prints the median, p95 and
 max of those latencies, the control period they are to be compared with, and the page's frame rate
 (drawn animation frames in the last second, window.fuselab.fps, sampled every 0.1 s while driving):
 its median and 5th percentile. `fuselab bench --teach` runs this script (installed as
@@ -67,16 +70,20 @@ def main(argv):
                 (a.key_down if down else a.key_up)(key)
                 a.perform()
                 t_key = driver.execute_script("return window.fuselab.lastKeyTime")
-                # the first state after the key whose applied angular axis moved the new way
-                js = ("const t = arguments[0], down = arguments[1]; let prev = null; "
-                      "for (const e of window.fuselab.stateLog) { if (e.at > t && prev !== null && e.validation === undefined) { "
-                      "const d = e.stick[1] - prev; if (d !== 0 && (Math.abs(e.stick[1]) > Math.abs(prev)) === down) return e.at - t; } "
-                      "prev = e.stick[1]; } return null;")
+                # the first state after the key whose applied stick was sent after the key: each state
+                # echoes the axes its tick used, and the page's send log says when the page sent them
+                # (the latest send of exactly those axes before the state arrived; values are JSON
+                # doubles, which round-trip exactly)
+                js = ("const t = arguments[0]; const sends = window.fuselab.sendLog; "
+                      "for (const e of window.fuselab.stateLog) { if (e.at <= t || e.validation !== undefined) continue; "
+                      "let sent = null; for (const s of sends) { if (s.at >= e.at) break; "
+                      "if (s.linear === e.stick[0] && s.angular === e.stick[1]) sent = s.at; } "
+                      "if (sent !== null && sent > t) return e.at - t; } return null;")
                 got = None
                 deadline = time.monotonic() + 2.0
                 while got is None and time.monotonic() < deadline:
                     time.sleep(0.05)
-                    got = driver.execute_script(js, t_key, down)
+                    got = driver.execute_script(js, t_key)
                 if got is not None:
                     lat.append(got)
                 # the frame rate through the pause: a sample every 0.1 s
