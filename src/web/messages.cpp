@@ -7,6 +7,7 @@
 
 #include "experiment/figures.h"
 #include "render/snapshot.h"
+#include "world/mesh.h"
 
 namespace fuselab::web {
 
@@ -22,6 +23,22 @@ nlohmann::json behavior_colors(const std::vector<std::string>& behaviors) {
   for (std::size_t i = 0; i < behaviors.size(); ++i) j[behaviors[i]] = hex_color(overlay_color(static_cast<int>(i)));
   j["fused"] = hex_color(Rgba{0, 0, 0, 1});
   return j;
+}
+
+/// The colour a visual is drawn in: its own colour, times its mesh's diffuse colour when the mesh
+/// file gives one (as the renderer multiplies them; the mean over the mesh's vertices, which is the
+/// material's Kd for a mesh of one material, as every mesh in models/ is).
+Rgba drawn_color(const VisualDesc& v) {
+  Rgba c = v.color;
+  if (v.geometry.type != GeometryType::kMesh || v.geometry.mesh_path.empty()) return c;
+  const auto mesh = load_mesh(v.geometry.mesh_path);
+  if (!mesh->has_material_color || mesh->colors.empty()) return c;
+  double sum[3] = {0, 0, 0};
+  for (const Rgba& k : mesh->colors)
+    for (int i = 0; i < 3; ++i) sum[i] += k[static_cast<std::size_t>(i)];
+  for (int i = 0; i < 3; ++i)
+    c[static_cast<std::size_t>(i)] *= static_cast<float>(sum[i] / static_cast<double>(mesh->colors.size()));
+  return c;
 }
 
 nlohmann::json geometry_message(const WorldDesc& world, const RobotModel& robot, const RobotConfig& config, const Pose2& start,
@@ -41,13 +58,13 @@ nlohmann::json geometry_message(const WorldDesc& world, const RobotModel& robot,
   j["start"] = {{"x", start.x}, {"y", start.y}, {"yaw_rad", start.yaw}};
   const Eigen::AlignedBox2d f = robot.footprint();
   j["footprint"] = {{f.min().x(), f.min().y()}, {f.max().x(), f.min().y()}, {f.max().x(), f.max().y()}, {f.min().x(), f.max().y()}};
-  // the robot's colours: each link's first visual colour (the URDF's material or its mesh's), the
-  // root link's as "body"
+  // the robot's colours: each link's first visual as drawn (the URDF's material times its mesh's
+  // diffuse colour), the root link's as "body"
   nlohmann::json colors = nlohmann::json::object();
   for (std::size_t i = 0; i < robot.links.size(); ++i) {
     const auto& l = robot.links[i];
     if (l.visuals.empty()) continue;
-    colors[l.name] = hex_color(l.visuals.front().color);
+    colors[l.name] = hex_color(drawn_color(l.visuals.front()));
     if (static_cast<int>(i) == robot.root) colors["body"] = colors[l.name];
   }
   if (!colors.contains("body")) colors["body"] = hex_color(Rgba{0.1f, 0.1f, 0.1f, 1});

@@ -3,6 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
 #include "robot/robot_model.h"
 
 namespace fuselab::web {
@@ -83,6 +88,47 @@ TEST(Geometry, ABoxWallAndACylinderAsPolygonsInTheWorldFrame) {
   EXPECT_EQ(g["start"]["yaw_rad"], 0.25);
   EXPECT_EQ(g["laser"]["angles_rad"].size(), static_cast<std::size_t>(rc.sensors.laser.samples));
   EXPECT_NEAR(g["laser"]["angles_rad"].back().get<double>(), rc.sensors.laser.fov_rad / 2, 1e-12);
+}
+
+// A mesh's diffuse colour (its .mtl's Kd) times the visual's own, as the renderer draws it: a mesh
+// written here with Kd 0.5 0.25 1.0 under a visual of colour (0.8, 1, 1) is #6640ff
+// (0.4·255 = 102, 0.25·255 = 63.75, 255); a link whose visual is a box keeps the visual's colour.
+TEST(Geometry, RobotColoursAreTheMeshesDiffuseColoursTimesTheVisuals) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("fuselab-colours-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "part.mtl") << "newmtl part\nKd 0.5 0.25 1.0\n";
+  std::ofstream(dir / "part.obj") << "mtllib part.mtl\nusemtl part\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  RobotModel robot;
+  RobotLink meshed;
+  meshed.name = "shell";
+  VisualDesc v;
+  v.geometry.type = GeometryType::kMesh;
+  v.geometry.mesh_path = (dir / "part.obj").string();
+  v.color = {0.8f, 1.0f, 1.0f, 1.0f};
+  meshed.visuals.push_back(v);
+  RobotLink boxed;
+  boxed.name = "block";
+  VisualDesc b;
+  b.geometry.type = GeometryType::kBox;
+  b.color = {0.2f, 0.4f, 0.6f, 1.0f};
+  boxed.visuals.push_back(b);
+  robot.links = {meshed, boxed};
+  robot.root = 0;
+  const nlohmann::json g = geometry_message(WorldDesc{}, robot, RobotConfig{}, Pose2{}, std::nullopt);
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(g["robot_colors"]["shell"], "#6640ff");
+  EXPECT_EQ(g["robot_colors"]["body"], "#6640ff");  // the root link's
+  EXPECT_EQ(g["robot_colors"]["block"], "#336699");
+}
+
+// The shipped Pioneer: its chassis is drawn in chassis.mtl's Kd (0.72 0.08 0.06: #b8140f) and its
+// laser in lms200.mtl's (0.2 0.3 0.75: #334dbf), the colours the overhead snapshots show.
+TEST(Geometry, TheShippedPioneersColoursAreItsMeshMaterials) {
+  const std::string src = FUSELAB_SOURCE_DIR;
+  const RobotModel robot = load_urdf(src + "/models/pioneer3dx/pioneer3dx.urdf", {src + "/models"});
+  const nlohmann::json g = geometry_message(WorldDesc{}, robot, RobotConfig{}, Pose2{}, std::nullopt);
+  EXPECT_EQ(g["robot_colors"]["chassis"], "#b8140f");
+  EXPECT_EQ(g["robot_colors"]["laser"], "#334dbf");
 }
 
 }  // namespace
