@@ -1,5 +1,6 @@
-"""`fuselab view` in headless Chromium: a demonstration's slider shows its trajectory.csv rows, a
-paper run's validation cell plays its unit's path_m, and the page keeps teach's rules.
+"""`fuselab view` in headless Chromium: on a folder that a `fuselab teach` session driven from the page
+left, a try's slider shows its trajectory.csv rows; on a paper run, a validation cell plays its unit's
+path_m; and the page keeps teach's rules.
 
 Usage: view_test.py FUSELAB_BINARY SOURCE_DIR [SCREENSHOT_DIR]
 """
@@ -86,14 +87,43 @@ def check_rules(url):
         B.check(status(url, p + q) == 404, f"{p}: 404")
 
 
-def demo_part(binary, src, tmp, shots):
-    out = os.path.join(tmp, "demo")
-    subprocess.run([binary, "demo", "config/scenario1.yaml", "--demo", "medium", "--out", out], cwd=src, check=True,
-                   stdout=subprocess.DEVNULL)
-    # a teach-like folder: <teacher>/<demo>-<n>/ holding the demo's files
+def teach_folder(binary, src, tmp):
+    """A teach folder as a person leaves it: `fuselab teach --teacher anna` driven from Chromium
+    (Start, ArrowUp 8 s, ArrowLeft 1 s, Finish), then Quit while the validation runs. Returns the
+    folder (<teacher>/<demo>-<n>/ below it)."""
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.keys import Keys
     teach = os.path.join(tmp, "teach")
-    shutil.copytree(out, os.path.join(teach, "anna", "medium-1"))
-    rows = read_csv(os.path.join(teach, "anna", "medium-1", "trajectory.csv"))
+    server = driver = None
+    try:
+        server = B.Server(binary, ["config/scenario1.yaml", "--demo", "medium", "--teacher", "anna", "--port", "0",
+                                   "--out", teach], cwd=src)
+        print(f"teach pid {server.pid}: {server.url}", flush=True)
+        driver = B.chromium(os.path.join(tmp, "profile-teach"))
+        driver.get(server.url)
+        B.wait_state(driver, "ready", 60)
+        driver.find_element("id", "start").click()
+        B.wait_state(driver, "driving", 20)
+        ActionChains(driver).key_down(Keys.ARROW_UP).perform()
+        time.sleep(8.0)
+        ActionChains(driver).key_up(Keys.ARROW_UP).key_down(Keys.ARROW_LEFT).perform()
+        time.sleep(1.0)
+        ActionChains(driver).key_up(Keys.ARROW_LEFT).perform()
+        driver.find_element("id", "finish").click()
+        B.wait_for(driver, "['validating', 'done'].includes(document.body.dataset.state)", 60, "the try finished")
+        driver.find_element("id", "quit").click()
+        B.check(server.wait(30) == 0, "teach exits 0 on Quit")
+    finally:
+        B.shut_down(server, driver)
+    return teach
+
+
+def demo_part(binary, src, tmp, shots):
+    teach = teach_folder(binary, src, tmp)
+    try_dir = os.path.join(teach, "anna", "medium-1")
+    with open(os.path.join(try_dir, "outcome.json")) as f:
+        B.check(json.load(f)["end"] == "finished", "the teach try ended by Finish")
+    rows = read_csv(os.path.join(try_dir, "trajectory.csv"))
     server = driver = None
     try:
         server = B.Server(binary, [teach, "--port", "0"], cwd=src, command="view")
@@ -111,7 +141,7 @@ def demo_part(binary, src, tmp, shots):
         end = float(rows[-1]["t_s"])
         B.check(abs(float(driver.execute_script("return document.getElementById('time').max")) - end) < 1e-9,
                 f"#time runs to the trajectory's end ({end} s)")
-        for t in [0, 1.0, 3.7, 10.2, round(end / 2, 1), end]:
+        for t in [0, 1.0, 3.7, 8.6, round(end / 2, 1), end]:
             set_time(driver, t)
             pose, shown_t, view = dom_pose(driver)
             r = row_at(rows, shown_t)
