@@ -354,7 +354,7 @@ nlohmann::json run_fingerprint(const std::vector<LoadedExperiment>& xs, const Sw
                      c.controller.omega_turn_radps, c.controller.k_omega, c.controller.epsilon, c.controller.omega_max_radps,
                      c.outcome.stall_window_s, c.outcome.stall_distance_m, c.outcome.tip_angle_rad, l.outlier_bound,
                      l.parallel_tolerance, l.lsq_bound, l.knee_grid_min, l.knee_fraction, l.knee_min_drop, l.knee_tolerance,
-                     l.knee_margin, l.knee_kappa})
+                     l.knee_margin, l.knee_kappa, l.knee_shallow_drop})
       settings.add_double(v);
     for (long long v : {static_cast<long long>(l.lsq_random_starts), static_cast<long long>(l.knee_grid_steps),
                         static_cast<long long>(l.knee_max_sweeps), static_cast<long long>(l.bootstrap_resamples),

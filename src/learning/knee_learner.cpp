@@ -117,32 +117,42 @@ bool axis_rule(const std::vector<double>& grid, const std::vector<double>& jg, c
   const double drop = out.j0 - out.j_min;
   out.lim = out.j_min + cfg.knee_fraction * drop;
   if (!(drop > 0.0) || drop < cfg.knee_min_drop) return false;
+  // the knee: the first grid point with J ≤ lim (J(0) = J_min + drop > lim, so past G[0]; J(G[imin]) =
+  // J_min ≤ lim ends it), bisected in log w (linear from 0) or, without `ax`, interpolated in log w
+  std::size_t i = 1;
+  while (jg[i] > out.lim) ++i;
+  double lo = grid[i - 1], hi = grid[i];
+  if (!ax) {
+    const double f = (jg[i - 1] - out.lim) / (jg[i - 1] - jg[i]);
+    out.w_knee = lo > 0.0 ? lo * std::pow(hi / lo, f) : lo + f * (hi - lo);
+  } else {
+    while (hi - lo > cfg.knee_tolerance * hi) {
+      const double mid = lo > 0.0 ? std::sqrt(lo * hi) : 0.5 * (lo + hi);
+      if (!(mid > lo && mid < hi)) break;  // no double between them
+      if (ax->j(mid) <= out.lim) hi = mid;
+      else lo = mid;
+    }
+    out.w_knee = hi;
+  }
   if (out.j_bound - out.j_min >= cfg.knee_kappa * drop) {
-    out.rule = KneeWeight::Rule::kArgmin;
+    out.rule = drop < cfg.knee_shallow_drop * out.j0 ? KneeWeight::Rule::kShallow : KneeWeight::Rule::kArgmin;
     out.w_raw = ax ? golden_min(*ax, grid[imin == 0 ? 0 : imin - 1], grid[std::min(imin + 1, last)]) : grid[imin];
     return true;
   }
   out.rule = KneeWeight::Rule::kKnee;
-  std::size_t i = 1;  // J(0) = J_min + drop > lim, so the crossing is past G[0]
-  while (jg[i] > out.lim) ++i;  // J(G[imin]) = J_min ≤ lim ends it
-  double lo = grid[i - 1], hi = grid[i];
-  if (!ax) {
-    const double f = (jg[i - 1] - out.lim) / (jg[i - 1] - jg[i]);
-    out.w_raw = lo > 0.0 ? lo * std::pow(hi / lo, f) : lo + f * (hi - lo);
-    return true;
-  }
-  while (hi - lo > cfg.knee_tolerance * hi) {
-    const double mid = lo > 0.0 ? std::sqrt(lo * hi) : 0.5 * (lo + hi);
-    if (!(mid > lo && mid < hi)) break;  // no double between them
-    if (ax->j(mid) <= out.lim) hi = mid;
-    else lo = mid;
-  }
-  out.w_raw = hi;
+  out.w_raw = out.w_knee;
   return true;
 }
 
+// kKnee: the margin on the knee. kArgmin: the minimum. kShallow: the knee's weight, never past the
+// minimum (docs/learning.md, "Shallow minima").
 double final_weight(const KneeWeight& k, const LearnerConfig& cfg) {
-  return k.rule == KneeWeight::Rule::kKnee ? std::min(cfg.knee_margin * k.w_raw, cfg.lsq_bound) : k.w_raw;
+  switch (k.rule) {
+    case KneeWeight::Rule::kKnee: return std::min(cfg.knee_margin * k.w_raw, cfg.lsq_bound);
+    case KneeWeight::Rule::kArgmin: return k.w_raw;
+    case KneeWeight::Rule::kShallow: return std::min(cfg.knee_margin * k.w_knee, k.w_raw);
+  }
+  return k.w_raw;
 }
 
 LearnResult no_estimate(LearnResult res, const std::string& why) {
@@ -184,7 +194,8 @@ LearnResult learn_knee(const std::vector<std::string>& names, const std::vector<
   std::vector<double> w(n, 0.0);
   w[0] = 1.0;
   std::vector<std::vector<double>> tables(n);
-  // With several free weights, the lsq optimum when every axis through it has a proper minimum.
+  // With several free weights, the lsq optimum when every axis through it has a proper minimum
+  // (shallow or not; a shallow one's weight is then its rule's).
   bool all_argmin = false;
   if (n > 2) {
     LearnerConfig lc = cfg;
@@ -195,7 +206,7 @@ LearnResult learn_knee(const std::vector<std::string>& names, const std::vector<
       const Axis ax = axis_of(p, opt.weights, k);
       tables[k] = axis_table(ax, grid);
       KneeWeight kw;
-      all_argmin = axis_rule(grid, grid_sums(tables[k], grid.size(), {}), cfg, nullptr, kw) && kw.rule == KneeWeight::Rule::kArgmin;
+      all_argmin = axis_rule(grid, grid_sums(tables[k], grid.size(), {}), cfg, &ax, kw) && kw.rule != KneeWeight::Rule::kKnee;
       res.knee[k] = kw;
       res.knee[k].w_raw = opt.weights[k];
     }

@@ -11,7 +11,14 @@
 
 namespace fuselab {
 
-const char* knee_rule_name(KneeWeight::Rule r) { return r == KneeWeight::Rule::kKnee ? "knee" : "argmin"; }
+const char* knee_rule_name(KneeWeight::Rule r) {
+  switch (r) {
+    case KneeWeight::Rule::kKnee: return "knee";
+    case KneeWeight::Rule::kArgmin: return "argmin";
+    case KneeWeight::Rule::kShallow: return "shallow";
+  }
+  return "knee";
+}
 
 const char* drop_reason_name(DropReason r) {
   switch (r) {
@@ -152,6 +159,7 @@ nlohmann::json learn_json(const LearnResult& r, bool per_record) {
       per[r.names[i]] = {{"rule", knee_rule_name(w.rule)}, {"J0", number_or_null(w.j0)}, {"Jmin", number_or_null(w.j_min)},
                          {"J_bound", number_or_null(w.j_bound)}, {"lim", number_or_null(w.lim)},
                          {w.rule == KneeWeight::Rule::kKnee ? "w_knee" : "w_min", number_or_null(w.w_raw)}};
+      if (w.rule == KneeWeight::Rule::kShallow) per[r.names[i]]["w_knee"] = number_or_null(w.w_knee);
     }
     k["weights"] = per;
     j["knee"] = k;

@@ -57,15 +57,18 @@ struct RecordOutcome {
 /// How the knee method set one free weight (docs/learning.md).
 struct KneeWeight {
   /// kKnee: J along this weight's axis falls to a plateau, the weight is knee_margin × the knee;
-  /// kArgmin: J has a proper minimum (J(bound) − J_min ≥ knee_kappa · drop), the weight is that minimum.
-  enum class Rule { kKnee, kArgmin } rule = Rule::kKnee;
+  /// kArgmin: J has a proper minimum (J(bound) − J_min ≥ knee_kappa · drop), the weight is that minimum;
+  /// kShallow: a proper minimum whose drop is under knee_shallow_drop · J(0), which the records place
+  /// only loosely: the weight is the knee's, knee_margin × the knee, but never past the minimum.
+  enum class Rule { kKnee, kArgmin, kShallow } rule = Rule::kKnee;
   double j0 = 0.0;       ///< J at this weight 0, the others held (unit: rad²)
   double j_min = 0.0;    ///< the grid's smallest J along the axis (unit: rad²)
   double j_bound = 0.0;  ///< J at lsq_bound (unit: rad²)
   double lim = 0.0;      ///< J_min + knee_fraction · (J0 − J_min) (unit: rad²)
-  double w_raw = 0.0;    ///< the knee (kKnee) or the minimum (kArgmin), before the margin
+  double w_raw = 0.0;    ///< the knee (kKnee) or the minimum (kArgmin, kShallow), before the margin
+  double w_knee = 0.0;   ///< the knee: where J first falls to lim from weight 0 (every rule)
 };
-/// "knee" or "argmin".
+/// "knee", "argmin" or "shallow".
 const char* knee_rule_name(KneeWeight::Rule r);
 
 /// The result of one learning method on one set of records.

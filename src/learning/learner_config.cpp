@@ -54,6 +54,7 @@ LearnerConfig LearnerConfig::from_yaml(const YAML::Node& node, const std::string
   if (!(c.knee_tolerance > 0.0)) throw m.error("knee_tolerance", "must be > 0");
   get_opt(m, "knee_margin", c.knee_margin, 1.0, 1e6);
   get_opt(m, "knee_kappa", c.knee_kappa, 0.0, 1e6);
+  get_opt(m, "knee_shallow_drop", c.knee_shallow_drop, 0.0, 1.0);
   get_opt(m, "knee_max_sweeps", c.knee_max_sweeps, 1, 10000);
   get_opt(m, "bootstrap_resamples", c.bootstrap_resamples, 0, 1000000);
   unsigned long long seed = c.seed;
@@ -78,6 +79,7 @@ void LearnerConfig::validate(const std::string& file, int line) const {
   if (!(knee_tolerance > 0.0 && knee_tolerance <= 0.1)) throw InputError(file, line, "knee_tolerance must be in (0, 0.1]");
   if (!(knee_margin >= 1.0) || !std::isfinite(knee_margin)) throw InputError(file, line, "knee_margin must be ≥ 1");
   if (!(knee_kappa >= 0.0) || !std::isfinite(knee_kappa)) throw InputError(file, line, "knee_kappa must be ≥ 0");
+  if (!(knee_shallow_drop >= 0.0 && knee_shallow_drop <= 1.0)) throw InputError(file, line, "knee_shallow_drop must be in [0, 1]");
   if (knee_max_sweeps < 1) throw InputError(file, line, "knee_max_sweeps must be ≥ 1");
   if (bootstrap_resamples < 0) throw InputError(file, line, "bootstrap_resamples must be ≥ 0");
 }

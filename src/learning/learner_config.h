@@ -50,6 +50,12 @@ struct LearnerConfig {
   /// knee: a weight whose J has a proper minimum, J(bound) − J_min ≥ knee_kappa · (J(0) − J_min) along
   /// its own axis, takes that minimum (no margin) instead of the knee (unit: fraction, ≥ 0).
   double knee_kappa = 0.05;
+  /// knee: a proper minimum whose drop J(0) − J_min is under knee_shallow_drop · J(0) is shallow: the
+  /// records place it only loosely, and the weight is min(knee_margin × the knee, the minimum). The
+  /// default is measured on six forks that no experiment judges (docs/learning.md, "Shallow minima"):
+  /// every shallow axis there dropped by 0.2–18 % of J(0), every other by 85–99 %; 0.4 is near the
+  /// geometric middle of that gap (unit: fraction, in [0, 1]).
+  double knee_shallow_drop = 0.4;
   /// knee with two or more free weights: at most this many sweeps over the weights, each weight's rule
   /// applied along its own axis with the others held.
   int knee_max_sweeps = 50;

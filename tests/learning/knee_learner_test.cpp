@@ -191,6 +191,79 @@ TEST(KneeLearner, ExactFusionGivesBackKnownWeightsForTwoThreeFourBehaviors) {
   }
 }
 
+// A shallow proper minimum. The teacher drives straight ahead (d = (1, 0)) through three kinds of record:
+// - 100 cliff records, in which the reference pushes back with A_t and the second behavior forward with
+//   1, so w > A_t explains each (A_t uniform in [4, 6]);
+// - 30 records in which the teacher drives on past the second behavior's sideways pull (0, 0.05): more
+//   weight explains less, so J has a proper minimum just past the cliff;
+// - 900 records that no weight explains: both vectors point back, a residual of π each, whatever w.
+// J(0) ≈ 1030 π², the drop ≈ 100 π², about a tenth of J(0): shallow. The weight is the knee (about the
+// cliff's 90th percentile) with the margin, never past the minimum; with knee_shallow_drop 0 the
+// same J is an ordinary proper minimum and the weight is its argmin.
+std::vector<Record> shallow_records(std::vector<double>& a) {
+  Rng rng(31);
+  std::vector<Record> rs;
+  for (int i = 0; i < 100; ++i) {
+    a.push_back(rng.uniform(4.0, 6.0));
+    rs.push_back(record_of(0.1 * i, {{-a.back(), 0.01}, {1.0, 0.0}}, 0.0));
+  }
+  for (int i = 0; i < 30; ++i) rs.push_back(record_of(10.0 + 0.1 * i, {{1.0, 0.0}, {0.0, 0.05}}, 0.0));
+  for (int i = 0; i < 900; ++i) rs.push_back(record_of(13.0 + 0.1 * i, {{-1.0, 0.0}, {-1.0, 0.0}}, 0.0));
+  return rs;
+}
+
+TEST(KneeLearner, AShallowMinimumTakesTheKneeNeverPastTheMinimum) {
+  std::vector<double> a;
+  const std::vector<Record> rs = shallow_records(a);
+  const double a_max = *std::max_element(a.begin(), a.end());
+  LearnerConfig one = margin_one();
+  const LearnResult r = learn_knee(names_of(2), rs, one);
+  ASSERT_TRUE(r.estimated) << r.no_estimate;
+  const KneeWeight& k = r.knee[1];
+  ASSERT_EQ(k.rule, KneeWeight::Rule::kShallow);
+  EXPECT_LT(k.j0 - k.j_min, 0.4 * k.j0);
+  EXPECT_GT(k.j0 - k.j_min, 0.05 * k.j0);
+  // the minimum lies just past the cliff: every cliff record explained, the sideways pull still small
+  EXPECT_GT(k.w_raw, a_max);
+  EXPECT_LT(k.w_raw, a_max + 0.5);
+  // the knee: the cliff's 90th percentile within two records (near its own A_t a record's residual is
+  // between 0 and π, the reference's 0.01 sideways; the 30 sideways records add a little)
+  std::vector<double> sorted = a;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_GE(k.w_knee, sorted[87]);
+  EXPECT_LE(k.w_knee, sorted[91]);
+  EXPECT_EQ(r.weights[1], k.w_knee);  // margin 1: the knee, below the minimum
+  // the shipped margin would put it past the minimum (1.26 × 5.8 > 6): the minimum caps it
+  LearnerConfig shipped;
+  shipped.bootstrap_resamples = 0;
+  const LearnResult m = learn_knee(names_of(2), rs, shipped);
+  ASSERT_EQ(m.knee[1].rule, KneeWeight::Rule::kShallow);
+  ASSERT_GT(shipped.knee_margin * m.knee[1].w_knee, m.knee[1].w_raw);
+  EXPECT_EQ(m.weights[1], m.knee[1].w_raw);
+  // with the rule off, the same J is an ordinary proper minimum, taken as it is
+  LearnerConfig off = margin_one();
+  off.knee_shallow_drop = 0.0;
+  const LearnResult o = learn_knee(names_of(2), rs, off);
+  ASSERT_EQ(o.knee[1].rule, KneeWeight::Rule::kArgmin);
+  EXPECT_EQ(o.weights[1], o.knee[1].w_raw);
+  EXPECT_EQ(o.knee[1].w_raw, k.w_raw);
+  EXPECT_GT(o.weights[1], r.weights[1]);
+}
+
+// Exact fusion's minima are sharp: the drop is nearly all of J(0), so the shallow rule leaves them.
+TEST(KneeLearner, ExactFusionMinimaAreNotShallow) {
+  for (const auto& w : std::vector<std::vector<double>>{{1.0, 3.3}, {1.0, 0.5, 7.0}}) {
+    LearnerConfig cfg;
+    cfg.bootstrap_resamples = 0;
+    const LearnResult r = learn_knee(names_of(w.size()), fused_records(w, 1000, deg_to_rad(2.0), 17), cfg);
+    ASSERT_TRUE(r.estimated) << r.no_estimate;
+    for (std::size_t k = 1; k < w.size(); ++k) {
+      EXPECT_GT(r.knee[k].j0 - r.knee[k].j_min, 0.9 * r.knee[k].j0) << w.size() << " behaviors, weight " << k;
+      EXPECT_EQ(r.weights[k], r.knee[k].w_raw);
+    }
+  }
+}
+
 // One cliff per free weight: records of group k move only behavior k (forward, 1) against the
 // reference (backward, A_t). J separates into one cliff per weight; each weight's knee is its own
 // group's 90th percentile, none at the bound.
@@ -262,13 +335,14 @@ namespace {
 LearnerConfig config_of(const std::string& yaml) { return LearnerConfig::from_yaml(YAML::Load(yaml), "exp.yaml"); }
 
 TEST(KneeConfig, KeysAreReadAndBadValuesNameTheirLine) {
-  const LearnerConfig c = config_of("knee_fraction: 0.2\nknee_margin: 1.5\nknee_kappa: 0.1\nknee_grid_steps: 600\n");
+  const LearnerConfig c = config_of("knee_fraction: 0.2\nknee_margin: 1.5\nknee_kappa: 0.1\nknee_grid_steps: 600\nknee_shallow_drop: 0.25\n");
   EXPECT_EQ(c.knee_fraction, 0.2);
   EXPECT_EQ(c.knee_margin, 1.5);
   EXPECT_EQ(c.knee_kappa, 0.1);
   EXPECT_EQ(c.knee_grid_steps, 600);
+  EXPECT_EQ(c.knee_shallow_drop, 0.25);
   for (const char* bad : {"knee_fraction: 0\n", "knee_fraction: 1\n", "knee_fraction: 1.5\n", "knee_margin: 0.9\n",
-                          "knee_kappa: -1\n", "knee_grid_steps: 5\n", "knee_tolerance: 0\n", "knee_grid_min: 0\n"}) {
+                          "knee_kappa: -1\n", "knee_shallow_drop: 1.5\n", "knee_shallow_drop: -0.1\n", "knee_grid_steps: 5\n", "knee_tolerance: 0\n", "knee_grid_min: 0\n"}) {
     const std::string key(bad, std::string(bad).find(':'));
     EXPECT_INPUT_ERROR(config_of(std::string("outlier_bound: 1000\n") + bad), "exp.yaml", 2, key) << bad;
   }
