@@ -18,7 +18,6 @@ seed: 1
 repetitions: 3
 behaviors: [avoid, wander]
 methods: [paper, median, lsq, knee]
-default_method: knee
 learning:
   outlier_bound: 1000
   bootstrap_resamples: 200

@@ -18,7 +18,6 @@ seed: 2
 repetitions: 3
 behaviors: [avoid, attract]
 methods: [paper, median, lsq, knee]
-default_method: knee
 learning:
   outlier_bound: 1000
   bootstrap_resamples: 200

@@ -23,7 +23,6 @@ seed: 3
 repetitions: 3
 behaviors: [avoid, wander, attract]   # avoid is the reference: the learner finds wander's and attract's weights
 methods: [knee, lsq]                   # paper and median learn pairs only
-default_method: lsq
 learning:
   bootstrap_resamples: 200
 teacher:

@@ -1,4 +1,4 @@
-// fuselab learn RECORDING.csv --behaviors avoid,wander [--method paper|median|lsq] [--json] [--per-record]
+// fuselab learn RECORDING.csv --behaviors avoid,wander [--method paper|median|lsq|knee] [--json] [--per-record]
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -20,7 +20,7 @@ namespace fuselab::app {
 namespace {
 
 struct LearnOptions {
-  std::string recording, behaviors, method = "paper";
+  std::string recording, behaviors, method = method_name(kDefaultMethod);
   bool json = false, per_record = false, recompute = false;
   std::string perception, behavior_config;
   LearnerConfig cfg;
@@ -79,7 +79,7 @@ void register_learn(CLI::App& app, Action& action) {
   CLI::App* c = app.add_subcommand("learn", "learn behavior weights from a recording (reference = first behavior)");
   c->add_option("recording", o->recording, "recording CSV of a demonstration")->required();
   c->add_option("--behaviors", o->behaviors, "behaviors, the reference first, e.g. avoid,wander")->required();
-  c->add_option("--method", o->method, "paper (mean of per-record ratios), median, lsq or knee (N behaviors)");
+  c->add_option("--method", o->method, "paper (mean of per-record ratios), median, lsq or knee (N behaviors; the default)");
   c->add_option("--knee-fraction", o->cfg.knee_fraction, "knee: J's share of its drop left at the knee, in (0, 1) (default 0.1)");
   c->add_option("--knee-margin", o->cfg.knee_margin, "knee: weight = margin × knee, ≥ 1 (default: the calibrated one, docs/learning.md)");
   c->add_option("--outlier-bound", o->cfg.outlier_bound, "paper/median: per-record weights above this are dropped");

@@ -322,7 +322,12 @@ void read_methods(YamlMap& m, const std::string& path, Experiment& e) {
     }
   }
   std::string default_method = method_name(e.default_method);
+  const bool named = m.node("default_method") ? true : false;
   m.get("default_method", default_method);
+  // an experiment that names no default runs the default, after its own methods when they lack it
+  // (appended, so that their validation seeds, which follow the method's index, stay as they were)
+  if (!named && std::find(e.methods.begin(), e.methods.end(), kDefaultMethod) == e.methods.end())
+    e.methods.push_back(kDefaultMethod);
   const auto d = std::find_if(e.methods.begin(), e.methods.end(), [&](Method x) { return default_method == method_name(x); });
   if (d == e.methods.end()) throw m.error("default_method", "'" + default_method + "' is not one of the experiment's methods");
   e.default_method = *d;

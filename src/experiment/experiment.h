@@ -103,8 +103,8 @@ struct Experiment {
   int behaviors_line = 0;  ///< the line of `behaviors` in the file
   YAML::Node behavior_config;  ///< map name → settings (may be null)
   LearnerConfig learning;
-  std::vector<Method> methods{Method::kPaper, Method::kMedian, Method::kLsq};
-  Method default_method = Method::kLsq;
+  std::vector<Method> methods{Method::kPaper, Method::kMedian, Method::kLsq, kDefaultMethod};
+  Method default_method = kDefaultMethod;
   std::vector<Demonstration> demonstrations;
   double validation_duration_s = 60.0;
   std::vector<ValidationStart> validation;

@@ -126,6 +126,10 @@ LearnResult learn(Method method, const std::vector<std::string>& names, const st
   throw RunError("unknown learning method");
 }
 
+LearnResult learn(const std::vector<std::string>& names, const std::vector<Record>& records, const LearnerConfig& cfg) {
+  return learn(kDefaultMethod, names, records, cfg);
+}
+
 namespace {
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 }  // namespace

@@ -101,6 +101,8 @@ struct LearnResult {
 /// (paper, median, lsq); knee then returns estimated = false.
 LearnResult learn(Method method, const std::vector<std::string>& names, const std::vector<Record>& records,
                   const LearnerConfig& cfg = {});
+/// The same with the default method, kDefaultMethod.
+LearnResult learn(const std::vector<std::string>& names, const std::vector<Record>& records, const LearnerConfig& cfg = {});
 
 /// `learn --json`: {"method", "reference", "weights": {name: w}, "used_records", "dropped_records",
 /// "dropped_by_reason": {reason: n}, "spread": {name: sd}, "spread_kind": "bootstrap_sd",

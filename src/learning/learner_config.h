@@ -11,6 +11,11 @@ namespace fuselab {
 /// the knee of least squares' objective (N behaviors; docs/learning.md).
 enum class Method { kPaper, kMedian, kLsq, kKnee };
 
+/// The default method everywhere: every shipped scenario, an experiment that names none (and runs it
+/// even when its `methods` lack it), `fuselab learn` without --method, and learn() without a method.
+/// The knee: it validates best in every scenario (docs/learning.md, "The default method, and why").
+inline constexpr Method kDefaultMethod = Method::kKnee;
+
 /// "paper", "median", "lsq" or "knee".
 const char* method_name(Method m);
 /// Parses a method name; unknown names throw InputError(flag, 0, "unknown method 'x' (known: ...)").

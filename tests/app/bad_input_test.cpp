@@ -179,7 +179,7 @@ const std::vector<BadCase>& cases() {
       // every wander vector parallel to avoid's: the fused direction never depends on the weight
       {"learn_knee_flat_objective", learn("@bad/rec_knee_flat.csv", {"--method", "knee"}), "@bad/rec_knee_flat.csv: no estimate (knee): J is flat"},
       // both records turn the other way than the fusion can (non_positive): the paper's learner keeps none
-      {"learn_paper_no_usable_record", learn("@bad/rec_knee_flat.csv", {}),
+      {"learn_paper_no_usable_record", learn("@bad/rec_knee_flat.csv", {"--method", "paper"}),
        "@bad/rec_knee_flat.csv: no estimate (paper): no usable record among 2 (dropped: 2 non_positive)"},
       {"exp_generalization_too_narrow", {"run", "@bad/exp_generalization_too_narrow.yaml", "--out", "out"},
        "@bad/exp_generalization_too_narrow.yaml:51: generalization.widths_m: the robot (0.381 m across) does not fit a 0.45 m corridor"},

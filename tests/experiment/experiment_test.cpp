@@ -229,7 +229,7 @@ TEST(LoadExperiment, Scenario3ViaStarts) {
   EXPECT_EQ(e.repetitions, 3);
   EXPECT_EQ(e.behaviors, (std::vector<std::string>{"avoid", "wander", "attract"}));
   EXPECT_EQ(method_names(e.methods), (std::vector<std::string>{"knee", "lsq"}));
-  EXPECT_STREQ(method_name(e.default_method), "lsq");
+  EXPECT_STREQ(method_name(e.default_method), "knee");  // the one default (kDefaultMethod)
   ASSERT_EQ(e.demonstrations.size(), 2u);
   EXPECT_EQ(e.demonstrations[0].name, "direct");
   EXPECT_EQ(e.demonstrations[1].name, "detour");
