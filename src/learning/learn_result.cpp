@@ -4,6 +4,8 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/format.h"
+#include "learning/identifiability.h"
 #include "learning/knee_learner.h"
 #include "learning/learn_internal.h"
 #include "learning/lsq_learner.h"
@@ -12,6 +14,8 @@
 namespace fuselab {
 
 const char* knee_rule_name(KneeWeight::Rule r) { return r == KneeWeight::Rule::kKnee ? "knee" : "argmin"; }
+
+bool reaches_bound(double w, const LearnerConfig& cfg) { return w >= (1.0 - kAtBoundShare) * cfg.lsq_bound; }
 
 const char* drop_reason_name(DropReason r) {
   switch (r) {
@@ -108,8 +112,10 @@ double standard_deviation(const std::vector<double>& v) {
   return std::sqrt(ss / static_cast<double>(v.size() - 1));
 }
 
-LearnResult learn(Method method, const std::vector<std::string>& names, const std::vector<Record>& records,
-                  const LearnerConfig& cfg) {
+namespace {
+
+LearnResult run_method(Method method, const std::vector<std::string>& names, const std::vector<Record>& records,
+                       const LearnerConfig& cfg) {
   switch (method) {
     case Method::kPaper: return learn_paper(names, records, cfg);
     case Method::kMedian: return learn_median(names, records, cfg);
@@ -117,6 +123,34 @@ LearnResult learn(Method method, const std::vector<std::string>& names, const st
     case Method::kKnee: return learn_knee(names, records, cfg);
   }
   throw RunError("unknown learning method");
+}
+
+// The bound rule (docs/learning.md "At the bound"): every weight at or within kAtBoundShare of the
+// bound is listed; the knee gives no estimate for it.
+void apply_bound_rule(LearnResult& r, const LearnerConfig& cfg) {
+  std::string why;
+  for (std::size_t k = 1; k < r.names.size() && k < r.weights.size(); ++k) {
+    if (!reaches_bound(r.weights[k], cfg)) continue;
+    r.at_bound.push_back(r.names[k]);
+    if (r.method != Method::kKnee) continue;
+    why += (why.empty() ? "" : "; ") + r.names[k] + "'s weight would reach the search bound (" + format_double(r.weights[k]) +
+           ", lsq_bound " + format_double(cfg.lsq_bound) + "): the demonstration gives it no upper limit";
+    r.weights[k] = std::numeric_limits<double>::quiet_NaN();
+    if (k < r.spread.size()) r.spread[k] = std::numeric_limits<double>::quiet_NaN();
+  }
+  if (!why.empty()) {
+    r.estimated = false;
+    r.no_estimate = why;
+  }
+}
+
+}  // namespace
+
+LearnResult learn(Method method, const std::vector<std::string>& names, const std::vector<Record>& records,
+                  const LearnerConfig& cfg) {
+  LearnResult r = run_method(method, names, records, cfg);
+  apply_bound_rule(r, cfg);
+  return r;
 }
 
 namespace {
@@ -156,6 +190,8 @@ nlohmann::json learn_json(const LearnResult& r, bool per_record) {
     k["weights"] = per;
     j["knee"] = k;
   }
+  j["at_bound"] = r.at_bound;
+  if (!r.identifiability.empty()) j["identifiability"] = identifiability_json(r);
   if (per_record) {
     nlohmann::json rows = nlohmann::json::array();
     const char* value_key = (r.method == Method::kLsq || r.method == Method::kKnee) ? "residual_rad" : "weight";

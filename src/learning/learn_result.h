@@ -68,6 +68,20 @@ struct KneeWeight {
 /// "knee" or "argmin".
 const char* knee_rule_name(KneeWeight::Rule r);
 
+/// A weight "reaches" the search bound when it is at or within this share of lsq_bound (docs/learning.md
+/// "At the bound") (unit: fraction).
+inline constexpr double kAtBoundShare = 0.01;
+/// w ≥ (1 − kAtBoundShare) · lsq_bound (false for NaN).
+bool reaches_bound(double w, const LearnerConfig& cfg);
+
+/// What the demonstration tells about one weight (docs/learning.md "What each weight is known to"):
+/// J along the weight's axis, every other weight held at its learned value, on the identifiability grid.
+struct WeightIdentifiability {
+  double lo = 0.0, hi = 0.0;  ///< the interval: smallest and largest weight with J ≤ J_min + knee_fraction · drop
+  double drop = 0.0;          ///< max J − min J along the axis (unit: rad²)
+  bool weak = false;          ///< drop < kWeakDrop_rad2 (learning/identifiability.h)
+};
+
 /// The result of one learning method on one set of records.
 struct LearnResult {
   Method method = Method::kPaper;
@@ -91,18 +105,27 @@ struct LearnResult {
   std::vector<KneeWeight> knee;
   double knee_margin = 1.0;
   int knee_sweeps = 0;
+  /// Behaviors whose weight reached the search bound (reaches_bound), in behavior order. lsq, paper and
+  /// median keep the number; knee's weight is then NaN (no estimate for it, learn() applies the rule).
+  std::vector<std::string> at_bound;
+  /// Per behavior (the reference's entry unused), filled by identify() (learning/identifiability.h);
+  /// empty when not computed, nullopt for a weight whose axis is not defined (another weight is NaN).
+  std::vector<std::optional<WeightIdentifiability>> identifiability;
 };
 
 /// Runs `method` on `records` (each with names.size() vectors). paper and median need exactly two
 /// behaviors (InputError("--behaviors", 0, ...) otherwise). Throws RunError when no record is usable
-/// (paper, median, lsq); knee then returns estimated = false.
+/// (paper, median, lsq); knee then returns estimated = false. Every weight that reaches the bound is
+/// listed in at_bound; for knee it becomes NaN (its spread too), estimated = false and no_estimate says
+/// which weight would have reached the bound.
 LearnResult learn(Method method, const std::vector<std::string>& names, const std::vector<Record>& records,
                   const LearnerConfig& cfg = {});
 
 /// `learn --json`: {"method", "reference", "weights": {name: w}, "used_records", "dropped_records",
 /// "dropped_by_reason": {reason: n}, "spread": {name: sd}, "spread_kind": "bootstrap_sd",
 /// "bootstrap_resamples", "objective" (lsq), for knee "estimated", "no_estimate" and "knee": {"margin",
-/// "fraction", "sweeps", "weights": {name: {"rule", "J0", "Jmin", "J_bound", "lim", "w_knee"}}}, and with `per_record` "per_record": [{"t_s",
+/// "fraction", "sweeps", "weights": {name: {"rule", "J0", "Jmin", "J_bound", "lim", "w_knee"}}}, "at_bound": [name],
+/// when computed "identifiability": {name: {"interval": [lo, hi], "drop", "weak"} or null}, and with `per_record` "per_record": [{"t_s",
 /// "weight" (paper/median) or "residual_rad" (lsq), "dropped": reason or null}]}. NaN becomes null.
 nlohmann::json learn_json(const LearnResult& result, bool per_record = false);
 
