@@ -25,7 +25,7 @@ namespace fuselab {
 inline constexpr int kIdentifiabilityGridSteps = 240;
 /// A weight is weakly identified when J's drop along its axis is below this (unit: rad²). Measured on
 /// the shipped scenarios' demonstrations (docs/learning.md "What each weight is known to").
-inline constexpr double kWeakDrop_rad2 = 50.0;
+inline constexpr double kWeakDrop_rad2 = 250.0;
 
 /// One weight's identifiability: J along behavior k's axis through `weights` (all finite but k's,
 /// which is not read). names.size() = weights.size() ≥ 2, 1 ≤ k < names.size().
