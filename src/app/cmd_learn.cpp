@@ -1,4 +1,5 @@
 // fuselab learn RECORDING.csv --behaviors avoid,wander [--method paper|median|lsq] [--json] [--per-record]
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include "app/common.h"
 #include "core/error.h"
 #include "core/format.h"
+#include "learning/identifiability.h"
 #include "learning/learn_result.h"
 #include "learning/recording.h"
 #include "sim/recompute.h"
@@ -42,6 +44,7 @@ int run_learn(const LearnOptions& o) {
     throw InputError("--knee-margin", 0, "must be ≥ 1, got " + format_double(o.cfg.knee_margin));
   o.cfg.validate("--outlier-bound");
   LearnResult r;
+  std::vector<Record> records;
   try {
     if (o.recompute) {
       const Recording rec = read_recording(o.recording, {});
@@ -49,25 +52,33 @@ int run_learn(const LearnOptions& o) {
           !o.perception.empty() ? o.perception : (std::filesystem::path(o.recording).parent_path() / "perception.csv").string();
       YAML::Node bc;
       if (!o.behavior_config.empty()) bc = load_yaml_file(o.behavior_config);
-      r = learn(m, names, recompute_records(rec, pc, names, bc, o.behavior_config.empty() ? "--behaviors" : o.behavior_config), o.cfg);
+      records = recompute_records(rec, pc, names, bc, o.behavior_config.empty() ? "--behaviors" : o.behavior_config);
     } else {
       if (!o.perception.empty() || !o.behavior_config.empty())
         throw InputError(o.perception.empty() ? "--behavior-config" : "--perception", 0, "goes with --recompute");
-      const Recording rec = read_recording(o.recording, names);
-      r = learn(m, names, rec.records, o.cfg);
+      records = read_recording(o.recording, names).records;
     }
+    r = learn(m, names, records, o.cfg);
   } catch (const NoUsableRecord& e) {  // the recording gives this method nothing to learn from
     throw InputError(o.recording, 0, "no estimate (" + e.method() + "): " + e.detail());
   }
   if (!r.estimated) throw InputError(o.recording, 0, std::string("no estimate (") + method_name(r.method) + "): " + r.no_estimate);
+  identify(r, records, o.cfg);
   if (o.json) {
     std::cout << learn_json(r, o.per_record).dump(2) << "\n";
   } else {
     std::cout << "method " << method_name(r.method) << ", reference " << names[0] << " = 1\n";
-    for (std::size_t i = 1; i < names.size(); ++i)
-      std::cout << names[i] << " = " << format_double(r.weights[i]) << " (spread " << format_double(r.spread[i]) << ")\n";
+    for (std::size_t i = 1; i < names.size(); ++i) {
+      const bool at_bound = std::find(r.at_bound.begin(), r.at_bound.end(), names[i]) != r.at_bound.end();
+      std::cout << names[i] << " = " << format_double(r.weights[i]) << " (spread " << format_double(r.spread[i]) << ")"
+                << (at_bound ? " at bound" : "") << "\n";
+    }
     std::cout << "records used " << r.used_records << ", dropped " << r.dropped_records << "\n";
     if (r.objective) std::cout << "objective J = " << format_double(*r.objective) << " rad²\n";
+    for (std::size_t i = 1; i < names.size(); ++i)
+      if (const auto& x = r.identifiability[i])
+        std::cout << names[i] << " known to [" << format_double(x->lo) << ", " << format_double(x->hi) << "], J's drop "
+                  << format_double(x->drop) << " rad²" << (x->weak ? ", weak" : "") << "\n";
   }
   return 0;
 }
