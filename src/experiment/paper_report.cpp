@@ -14,6 +14,7 @@
 #include "experiment/figures.h"
 #include "experiment/report.h"
 #include "experiment/runner.h"
+#include "learning/identifiability.h"
 
 namespace fuselab {
 namespace {
@@ -29,8 +30,39 @@ const std::map<std::string, std::vector<double>>& paper_table1() { return kPaper
 
 namespace {
 
-// "no estimate" for a weight that has none.
-std::string weight_text(const std::optional<double>& x) { return x ? format_fixed(*x, 2) : "no estimate"; }
+// "no estimate" for a weight that has none; " (at bound)" after a weight that reached the bound.
+std::string weight_text(const std::optional<double>& x, bool at_bound = false) {
+  return (x ? format_fixed(*x, 2) : "no estimate") + (at_bound ? " (at bound)" : "");
+}
+
+// Whether behavior `b` is in a unit's at_bound list.
+bool listed(const nlohmann::json& at_bound, const std::string& b) {
+  for (const auto& x : at_bound)
+    if (x == b) return true;
+  return false;
+}
+bool listed(const std::vector<std::string>& at_bound, const std::string& b) {
+  return std::find(at_bound.begin(), at_bound.end(), b) != at_bound.end();
+}
+
+// One cell of report.md's identifiability table: every free weight's interval and drop, weak ones flagged.
+std::string identifiability_cell(const nlohmann::json& id, const std::vector<std::string>& behaviors) {
+  if (!id.is_object()) return "–";
+  std::string cell;
+  for (std::size_t b = 1; b < behaviors.size(); ++b) {
+    const auto it = id.find(behaviors[b]);
+    std::string t = behaviors[b] + " ";
+    if (it == id.end() || !it->is_object()) {
+      t += "–";
+    } else {
+      const auto& iv = it->at("interval");
+      t += "[" + format_fixed(iv.at(0).get<double>(), 2) + ", " + format_fixed(iv.at(1).get<double>(), 2) + "], drop " +
+           format_fixed(it->at("drop").get<double>(), 1) + (it->at("weak").get<bool>() ? " **weak**" : "");
+    }
+    cell += (cell.empty() ? "" : "; ") + t;
+  }
+  return cell;
+}
 
 // The mean of the numbers of a list (a repetition without an estimate is null); NaN when none.
 double mean(const nlohmann::json& a) {
@@ -175,14 +207,17 @@ void finish_outputs(const std::string& dir, const std::vector<RunManifest>& mani
   nlohmann::json j = nlohmann::json::object();
   nlohmann::json by_method = nlohmann::json::object();
   nlohmann::json success = nlohmann::json::object();
+  nlohmann::json at_bound = nlohmann::json::object(), identifiability = nlohmann::json::object();
   const Method default_method = sums.front().experiment.default_method;
   for (const auto& s : sums) {
-    const nlohmann::json w = s.weights();
+    const nlohmann::json w = s.weights(), ab = s.at_bound(), id = s.identifiability();
     const auto& methods = s.experiment.methods;
     const bool has_paper = std::find(methods.begin(), methods.end(), Method::kPaper) != methods.end();
     for (const auto& [name, per] : w.items()) {
       const Method method = parse_method(name);
       by_method[name][s.name()] = per;
+      at_bound[name][s.name()] = ab[name];
+      identifiability[name][s.name()] = id[name];
       if (method == Method::kPaper || (!has_paper && method == s.experiment.default_method)) j[s.name()] = per;
       nlohmann::json sj = s.success_count(method).to_json();
       nlohmann::json cells = nlohmann::json::object();
@@ -205,6 +240,8 @@ void finish_outputs(const std::string& dir, const std::vector<RunManifest>& mani
   j["corridor_width_m"] = widths;
   j["default_method"] = method_name(default_method);
   j["by_method"] = by_method;
+  j["at_bound"] = at_bound;
+  j["identifiability"] = identifiability;
   j["validation_success"] = success;
   for (const auto& s : sums)
     if (gen.count(s.name())) j["generalization"][s.name()] = generalization_table_json(s, gen.at(s.name()));
@@ -216,7 +253,7 @@ void finish_outputs(const std::string& dir, const std::vector<RunManifest>& mani
   md += paper ? "# Table 1: behavior weights learned through demonstration (avoid fixed at 1)\n\n"
               : "# Results: behavior weights learned through demonstration (reference fixed at 1)\n\n";
   for (const auto& s : sums) {
-    const nlohmann::json w = s.weights();
+    const nlohmann::json w = s.weights(), ab = s.at_bound();
     const auto& behaviors = s.experiment.behaviors;
     for (const Method m : s.experiment.methods) {
       const std::string method = method_name(m);
@@ -235,17 +272,21 @@ void finish_outputs(const std::string& dir, const std::vector<RunManifest>& mani
                                   : widths.contains(s.name()) ? format_fixed(widths[s.name()].get<double>(), 2)
                                                               : "";
         md += "| " + d + " | " + width + " |";
-        for (const auto& v : w[method][d]) {
-          if (v.is_number()) md += " " + format_fixed(v.get<double>(), 1) + " |";
+        for (std::size_t rep = 0; rep < w[method][d].size(); ++rep) {
+          const auto& v = w[method][d][rep];
+          const nlohmann::json& bound = ab[method][d][rep];
+          const std::string mark = behaviors.size() == 2 && listed(bound, behaviors[1]) ? " (at bound)" : "";
+          if (v.is_number()) md += " " + format_fixed(v.get<double>(), 1) + mark + " |";
           else if (v.is_object()) {  // several free weights: each but the reference's
             std::string cell;
             for (std::size_t b = 1; b < behaviors.size(); ++b) {
               const auto& x = v[behaviors[b]];
-              cell += (cell.empty() ? "" : ", ") + behaviors[b] + " " + (x.is_number() ? format_fixed(x.get<double>(), 2) : "no estimate");
+              cell += (cell.empty() ? "" : ", ") + behaviors[b] + " " + (x.is_number() ? format_fixed(x.get<double>(), 2) : "no estimate") +
+                      (listed(bound, behaviors[b]) ? " (at bound)" : "");
             }
             md += " " + cell + " |";
           } else {
-            md += " no estimate |";
+            md += " no estimate" + mark + " |";
           }
         }
         md += behaviors.size() == 2 ? " " + format_fixed(mean(w[method][d]), 1) + " |" : " |";
@@ -334,11 +375,39 @@ void finish_outputs(const std::string& dir, const std::vector<RunManifest>& mani
           const std::size_t k = static_cast<std::size_t>(std::find(m.begin(), m.end(), rp.method) - m.begin());
           const auto& weights = u.learned.at(k).weights;
           const auto x = weights.find(behaviors[b]);
-          w += (w.empty() ? "" : ", ") + behaviors[b] + " " + weight_text(x == weights.end() ? std::nullopt : x->second);
+          w += (w.empty() ? "" : ", ") + behaviors[b] + " " +
+               weight_text(x == weights.end() ? std::nullopt : x->second, listed(u.learned.at(k).at_bound, behaviors[b]));
         }
         cells += (cells.empty() ? "" : "; ") + w + ": " + std::to_string(rp.successes) + "/" + std::to_string(rp.starts);
       }
       r += "| " + d + " (" + method_name(s.experiment.default_method) + ") | " + cells + " |\n";
+    }
+    r += "\n";
+  }
+  r += "\n## What each weight is known to\n\nPer repetition, every learned weight's interval: the range over which J (the "
+       "angle objective of lsq and the knee) stays within the knee's fraction (`knee_fraction` of the "
+       "experiment's learning settings, 10 % by default) of its drop along that weight's axis, every other weight held at its learned value, and J's drop along the axis (rad²); "
+       "a drop under " + format_fixed(kWeakDrop_rad2, 0) + " rad² is **weak**: the demonstration barely constrains that weight "
+       "(docs/learning.md). With two behaviors the axis is the same for every method.\n\n";
+  for (const auto& s : sums) {
+    const auto& behaviors = s.experiment.behaviors;
+    const nlohmann::json id = s.identifiability();
+    r += "| " + s.name() + ": demonstration | methods |";
+    const int reps = s.experiment.demos.empty() ? 0 : static_cast<int>(id[method_name(s.experiment.methods[0])][s.experiment.demos[0]].size());
+    for (int k = 0; k < reps; ++k) r += " Exp. " + std::to_string(k + 1) + " |";
+    r += "\n|---|---|";
+    for (int k = 0; k < reps; ++k) r += "---|";
+    r += "\n";
+    for (const auto& d : s.experiment.demos) {
+      // consecutive methods with the same cells share a row
+      std::vector<std::pair<std::string, std::string>> rows;
+      for (const Method m : s.experiment.methods) {
+        std::string cells;
+        for (const auto& x : id[method_name(m)][d]) cells += " " + identifiability_cell(x, behaviors) + " |";
+        if (!rows.empty() && rows.back().second == cells) rows.back().first += ", " + std::string(method_name(m));
+        else rows.emplace_back(method_name(m), cells);
+      }
+      for (const auto& [ms, cells] : rows) r += "| " + d + " | " + ms + " |" + cells + "\n";
     }
     r += "\n";
   }

@@ -177,6 +177,8 @@ UnitRecord UnitRecord::from_json(const nlohmann::json& j, const std::string& fil
       Learned x;
       x.method = method_of(l.at("method"));
       for (const auto& [b, w] : l.at("weights").items()) x.weights[b] = number_or_none(w);
+      if (l.contains("at_bound")) x.at_bound = l.at("at_bound").get<std::vector<std::string>>();
+      if (l.contains("identifiability")) x.identifiability = l.at("identifiability");
       u.learned.push_back(std::move(x));
     }
     for (const auto& v : j.at("validations")) {
@@ -250,6 +252,28 @@ nlohmann::json ExperimentSummary::weights() const {
     w[method_name(experiment.methods[m])] = per;
   }
   return w;
+}
+
+nlohmann::json ExperimentSummary::at_bound() const {
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t m = 0; m < experiment.methods.size(); ++m) {
+    nlohmann::json per = nlohmann::json::object();
+    for (const auto& d : experiment.demos) per[d] = nlohmann::json::array();
+    for (const auto& u : units) per[u.demo].push_back(u.learned.at(m).at_bound);
+    j[method_name(experiment.methods[m])] = per;
+  }
+  return j;
+}
+
+nlohmann::json ExperimentSummary::identifiability() const {
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t m = 0; m < experiment.methods.size(); ++m) {
+    nlohmann::json per = nlohmann::json::object();
+    for (const auto& d : experiment.demos) per[d] = nlohmann::json::array();
+    for (const auto& u : units) per[u.demo].push_back(u.learned.at(m).identifiability);
+    j[method_name(experiment.methods[m])] = per;
+  }
+  return j;
 }
 
 nlohmann::json SuccessCount::to_json() const {

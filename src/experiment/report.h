@@ -74,6 +74,9 @@ struct UnitRecord {
   struct Learned {
     Method method = Method::kKnee;
     std::map<std::string, std::optional<double>> weights;  ///< per behavior; nullopt: no estimate
+    std::vector<std::string> at_bound;  ///< behaviors whose weight reached the bound (learn_json's "at_bound")
+    /// learn_json's "identifiability" ({behavior: {"interval", "drop", "weak"} or null}); null when absent
+    nlohmann::json identifiability;
   };
   struct Validation {
     Method method = Method::kKnee;
@@ -127,6 +130,11 @@ struct ExperimentSummary {
   const std::string& name() const { return experiment.name; }
   /// weights[method][demo] = per repetition, the weight of behaviors[1] (pairs) in rep order
   nlohmann::json weights() const;
+  /// at_bound[method][demo] = per repetition, the list of behaviors whose weight reached the bound
+  nlohmann::json at_bound() const;
+  /// identifiability[method][demo] = per repetition, {behavior: {"interval", "drop", "weak"} or null}
+  /// (null for a unit file without it)
+  nlohmann::json identifiability() const;
   /// success rate of a method over its validation rows with an expectation (unit: fraction)
   double success_rate(Method method) const;
   int validation_rows(Method method) const;

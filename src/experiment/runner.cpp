@@ -1,5 +1,7 @@
 #include "experiment/runner.h"
 
+#include "learning/identifiability.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -202,6 +204,13 @@ DemoResult demonstration_result(const LoadedExperiment& x, std::size_t demo_inde
         none.no_estimate = err.what();
         r.learned.push_back(std::move(none));
       }
+    }
+    // what each weight is known to (learning/identifiability.h); with two behaviors J's axis is the
+    // same for every method, so it is computed once
+    const std::vector<Record>& records = sim.learner()->records();
+    for (std::size_t i = 0; i < r.learned.size(); ++i) {
+      if (e.behaviors.size() == 2 && i > 0) r.learned[i].identifiability = r.learned[0].identifiability;
+      else identify(r.learned[i], records, e.learning);
     }
   }
   timer.emplace(Part::kDemonstration);
