@@ -341,8 +341,11 @@ nlohmann::json Teach::result_message(const DemoResult& r, int n, const std::stri
   std::vector<std::string> methods = {method_name(e.methods[def])};
   for (std::size_t i = 0; i < e.methods.size(); ++i)
     if (i != def) methods.push_back(method_name(e.methods[i]));
-  nlohmann::json weights = nlohmann::json::object();
-  for (const auto& l : r.learned) weights[method_name(l.method)] = weights_json(e.behaviors, l.weights);
+  nlohmann::json weights = nlohmann::json::object(), at_bound = nlohmann::json::object();
+  for (const auto& l : r.learned) {
+    weights[method_name(l.method)] = weights_json(e.behaviors, l.weights);
+    at_bound[method_name(l.method)] = l.at_bound;
+  }
   nlohmann::json teacher;
   if (const auto w = teacher_weights()) teacher = weights_json(e.behaviors, *w);
   nlohmann::json paper;
@@ -354,7 +357,7 @@ nlohmann::json Teach::result_message(const DemoResult& r, int n, const std::stri
     paper = weights_json(e.behaviors, {1.0, sum / static_cast<double>(trials.size())});
   }
   return {{"type", "result"}, {"try", n},          {"dir", dir},          {"end", end},       {"default_method", methods.front()},
-          {"methods", methods}, {"weights", weights}, {"teacher_weights", teacher}, {"paper_weights", paper}};
+          {"methods", methods}, {"weights", weights}, {"at_bound", at_bound}, {"teacher_weights", teacher}, {"paper_weights", paper}};
 }
 
 bool Teach::end_try(const std::string& end, bool then_validate) {

@@ -221,7 +221,7 @@ function showWeights(r) {
   const methods = [...(r.methods || Object.keys(r.weights || {}))];
   const dm = r.default_method;
   if (dm && methods.includes(dm)) { methods.splice(methods.indexOf(dm), 1); methods.unshift(dm); }
-  const row = (method, kind, label, weights) => {
+  const row = (method, kind, label, weights, atBound) => {
     const tr = body.insertRow();
     tr.dataset.method = method;
     tr.dataset.kind = kind;
@@ -232,11 +232,13 @@ function showWeights(r) {
       const w = weights ? weights[b] : null;
       td.dataset.behavior = b;
       td.dataset.value = w === null || w === undefined ? 'null' : String(w);
-      td.textContent = fmtWeight(w);
+      const bound = (atBound || []).includes(b);
+      td.dataset.atBound = String(bound);
+      td.textContent = fmtWeight(w) + (bound ? ' (at bound)' : '');
       td.title = td.dataset.value;
     }
   };
-  for (const m of methods) row(m, 'learned', m === dm ? `${m} (default)` : m, (r.weights || {})[m]);
+  for (const m of methods) row(m, 'learned', m === dm ? `${m} (default)` : m, (r.weights || {})[m], (r.at_bound || {})[m]);
   if (r.teacher_weights) row('teacher', 'teacher', "scripted teacher", r.teacher_weights);
   if (r.paper_weights) row('paper', 'paper', "paper's", r.paper_weights);
 }
