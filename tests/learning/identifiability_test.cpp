@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 
 #include "core/angles.h"
 #include "core/rng.h"
@@ -80,6 +81,8 @@ TEST(Identifiability, ExactFusionWithTwoDegreeNoisePinsTheWeight) {
     EXPECT_GT(x.hi, w) << w;
     EXPECT_LE(x.hi - x.lo, 0.2 * w) << "[" << x.lo << ", " << x.hi << "] for " << w;
     EXPECT_FALSE(x.weak) << x.drop;
+    std::cerr << "[measured] true weight " << w << ": interval [" << x.lo << ", " << x.hi << "], width "
+              << (x.hi - x.lo) / w << " of it, drop " << x.drop << " rad²\n";
     // the ends are where lsq's J crosses J_min + 10 % of the drop, J_min at most J(w true)
     const double lim_upper = (j_at(recs, w) + 0.1 * x.drop) * (1.0 + 1e-12);
     EXPECT_LE(j_at(recs, x.lo), lim_upper);
