@@ -6,6 +6,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <set>
 #include <tuple>
 #include <nlohmann/json.hpp>
 
@@ -92,19 +93,23 @@ std::vector<TeacherRow> compare_tries(const std::string& dir) {
         ++runs;
         successes += v.success;
       }
+      std::set<std::string> at_bound;
+      if (o["learned"].contains(method) && o["learned"][method].contains("at_bound") && o["learned"][method]["at_bound"].is_array())
+        for (const auto& name : o["learned"][method]["at_bound"])
+          if (name.is_string()) at_bound.insert(name.get<std::string>());
       for (std::size_t b = 0; b < e.behaviors.size(); ++b)
-        rows.push_back({t.teacher, t.demo, t.number, method, e.behaviors[b], weights[b], successes, runs});
+        rows.push_back({t.teacher, t.demo, t.number, method, e.behaviors[b], weights[b], successes, runs, at_bound.count(e.behaviors[b]) > 0});
     }
   }
   return rows;
 }
 
 std::string teachers_csv(const std::vector<TeacherRow>& rows) {
-  std::string out = "teacher,demo,try,method,behavior,weight,validation_successes,validation_runs\n";
+  std::string out = "teacher,demo,try,method,behavior,weight,validation_successes,validation_runs,at_bound\n";
   for (const auto& r : rows)
     out += r.teacher + "," + r.demo + "," + std::to_string(r.try_number) + "," + r.method + "," + r.behavior + "," +
            (std::isfinite(r.weight) ? format_double(r.weight) : "") + "," + std::to_string(r.validation_successes) + "," +
-           std::to_string(r.validation_runs) + "\n";
+           std::to_string(r.validation_runs) + "," + (r.at_bound ? "1" : "0") + "\n";
   return out;
 }
 

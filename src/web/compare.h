@@ -14,6 +14,7 @@ struct TeacherRow {
   std::string method, behavior;
   double weight = 0.0;  ///< NaN: no estimate (an empty cell)
   int validation_successes = 0, validation_runs = 0;
+  bool at_bound = false;  ///< the weight reached the search bound (the try's learned "at_bound")
 };
 
 /// The rows of every try DIR/<teacher>/<demo>-<n>/outcome.json: teachers, demonstrations and tries
@@ -23,7 +24,7 @@ struct TeacherRow {
 /// InputError naming the file for a try whose outcome.json is not a teach try's, RunError when DIR holds none.
 std::vector<TeacherRow> compare_tries(const std::string& dir);
 
-/// teachers.csv text: `teacher,demo,try,method,behavior,weight,validation_successes,validation_runs`.
+/// teachers.csv text: `teacher,demo,try,method,behavior,weight,validation_successes,validation_runs,at_bound`.
 std::string teachers_csv(const std::vector<TeacherRow>& rows);
 
 /// Writes DIR/teachers.csv and, when some weight can be drawn, DIR/teachers.png (PLplot: one panel

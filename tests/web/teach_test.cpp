@@ -2,6 +2,7 @@
 // WebSocket client: the protocol, the security rules, pausing, signals, the try's files and replay.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -569,7 +570,7 @@ TEST_F(Teach, CompareLaysEveryTrySideBySide) {
   const auto rows = csv_rows(out() / "teachers.csv");
   ASSERT_EQ(rows.size(), 1u + 2 * 4 * 2);  // header, 2 tries × 4 methods × 2 behaviors
   EXPECT_EQ(rows[0], (std::vector<std::string>{"teacher", "demo", "try", "method", "behavior", "weight", "validation_successes",
-                                                "validation_runs"}));
+                                                "validation_runs", "at_bound"}));
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const auto& row = rows[i];
     EXPECT_EQ(row[0], i <= 8 ? "ada" : "bob");
@@ -583,6 +584,8 @@ TEST_F(Teach, CompareLaysEveryTrySideBySide) {
       EXPECT_EQ(std::stod(row[5]), w.get<double>()) << row[3] << " " << row[4];
     }
     EXPECT_EQ(row[7], "3");  // the three starts, each with an expectation for medium
+    const nlohmann::json& bound = o["learned"][row[3]]["at_bound"];
+    EXPECT_EQ(row[8], std::find(bound.begin(), bound.end(), row[4]) != bound.end() ? "1" : "0") << row[3] << " " << row[4];
     if (row[3] == "knee") {
       EXPECT_EQ(std::stoi(row[6]), streamed_successes[row[0]]) << row[0];  // the session's own
     }
