@@ -113,7 +113,7 @@ def check_validation_by_drive(binary, src, tmp, experiment, outcome, result, val
     (the unit seed is outcome.json's provenance seed)."""
     behaviors = experiment["behaviors"]
     methods = experiment["methods"]
-    default = experiment.get("default_method", "lsq")
+    default = experiment.get("default_method", "knee")  # FuseLab's one default (docs/learning.md, "The default method, and why")
     B.check(result["default_method"] == default, f"the result's default method is the experiment's ({default})")
     weights = outcome["learned"][default]["weights"]
     unit_seed = int(outcome["provenance"]["seed"])
