@@ -8,43 +8,6 @@
 namespace fuselab {
 namespace {
 
-// J along weight k: row t's fused vector projected on d is (c0[t] + x·ak[t], s0[t] + x·bk[t]).
-struct Profile {
-  std::vector<double> c0, s0, ak, bk;
-  double j(double x) const {
-    double sum = 0.0;  // in row (record) order
-    for (std::size_t t = 0; t < ak.size(); ++t) {
-      const double c = c0[t] + x * ak[t], s = s0[t] + x * bk[t];
-      if (c == 0.0 && s == 0.0) continue;
-      const double e = std::atan2(c, s);
-      sum += e * e;
-    }
-    return sum;
-  }
-};
-
-Profile profile_of(const AngleProblem& p, const std::vector<double>& w, std::size_t k) {
-  Profile a;
-  const std::size_t m = p.rows();
-  a.c0.resize(m);
-  a.s0.resize(m);
-  a.ak.resize(m);
-  a.bk.resize(m);
-  for (std::size_t t = 0; t < m; ++t) {
-    double c = 0.0, s = 0.0;
-    for (std::size_t j = 0; j < p.n; ++j) {
-      if (j == k) continue;
-      c += w[j] * p.a[t * p.n + j];
-      s += w[j] * p.b[t * p.n + j];
-    }
-    a.c0[t] = c;
-    a.s0[t] = s;
-    a.ak[t] = p.a[t * p.n + k];
-    a.bk[t] = p.b[t * p.n + k];
-  }
-  return a;
-}
-
 std::vector<double> identifiability_grid(const LearnerConfig& cfg) {
   std::vector<double> g = {0.0};
   const double ratio = cfg.lsq_bound / cfg.knee_grid_min;
@@ -55,7 +18,7 @@ std::vector<double> identifiability_grid(const LearnerConfig& cfg) {
 
 // The crossing of J = lim between `in` (J ≤ lim) and `out` (J > lim), bisected in log w (linear when
 // one end is 0) until the two are within 1e-9 of the larger; returns the last point with J ≤ lim.
-double crossing(const Profile& pr, double in, double out, double lim) {
+double crossing(const AngleAxis& pr, double in, double out, double lim) {
   for (int i = 0; i < 200 && std::abs(out - in) > 1e-9 * std::max(in, out); ++i) {
     const double mid = (in > 0.0 && out > 0.0) ? std::sqrt(in * out) : 0.5 * (in + out);
     if (!(mid > std::min(in, out) && mid < std::max(in, out))) break;  // no double between them
@@ -65,7 +28,7 @@ double crossing(const Profile& pr, double in, double out, double lim) {
 }
 
 // Golden-section search for the smallest J in [lo, hi]; returns that J.
-double golden_min_j(const Profile& pr, double lo, double hi) {
+double golden_min_j(const AngleAxis& pr, double lo, double hi) {
   const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
   double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
   double f1 = pr.j(x1), f2 = pr.j(x2);
@@ -87,7 +50,7 @@ double golden_min_j(const Profile& pr, double lo, double hi) {
   return std::min(f1, f2);
 }
 
-WeightIdentifiability on_profile(const Profile& pr, const LearnerConfig& cfg) {
+WeightIdentifiability on_profile(const AngleAxis& pr, const LearnerConfig& cfg) {
   const std::vector<double> grid = identifiability_grid(cfg);
   const std::size_t end = grid.size() - 1;
   std::vector<double> jg(grid.size());
@@ -113,7 +76,7 @@ WeightIdentifiability weight_identifiability(const std::vector<Record>& records,
                                              std::size_t k, const LearnerConfig& cfg) {
   LearnResult scratch;
   const AngleProblem p = angle_rows(records, weights.size(), scratch);
-  return on_profile(profile_of(p, weights, k), cfg);
+  return on_profile(angle_axis(p, weights, k), cfg);
 }
 
 void identify(LearnResult& res, const std::vector<Record>& records, const LearnerConfig& cfg) {
@@ -126,7 +89,7 @@ void identify(LearnResult& res, const std::vector<Record>& records, const Learne
   for (std::size_t k = 1; k < n; ++k) {
     bool defined = true;
     for (std::size_t j = 0; j < n; ++j) defined = defined && (j == k || std::isfinite(res.weights[j]));
-    if (defined) res.identifiability[k] = on_profile(profile_of(p, res.weights, k), cfg);
+    if (defined) res.identifiability[k] = on_profile(angle_axis(p, res.weights, k), cfg);
   }
 }
 

@@ -14,48 +14,8 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// J along one free weight k, the others held: row t's fused vector, projected on its direction d, is
-// (c0[t] + x·ak[t], s0[t] + x·bk[t]) (d × f, d · f).
-struct Axis {
-  std::vector<double> c0, s0, ak, bk;
-  std::size_t rows() const { return ak.size(); }
-  double e2(std::size_t t, double x) const {
-    const double c = c0[t] + x * ak[t], s = s0[t] + x * bk[t];
-    if (c == 0.0 && s == 0.0) return 0.0;
-    const double e = std::atan2(c, s);
-    return e * e;
-  }
-  double j(double x) const {
-    double sum = 0.0;
-    for (std::size_t t = 0; t < rows(); ++t) sum += e2(t, x);
-    return sum;
-  }
-};
-
-Axis axis_of(const AngleProblem& p, const std::vector<double>& w, std::size_t k) {
-  Axis a;
-  const std::size_t m = p.rows();
-  a.c0.resize(m);
-  a.s0.resize(m);
-  a.ak.resize(m);
-  a.bk.resize(m);
-  for (std::size_t t = 0; t < m; ++t) {
-    double c = 0.0, s = 0.0;
-    for (std::size_t j = 0; j < p.n; ++j) {
-      if (j == k) continue;
-      c += w[j] * p.a[t * p.n + j];
-      s += w[j] * p.b[t * p.n + j];
-    }
-    a.c0[t] = c;
-    a.s0[t] = s;
-    a.ak[t] = p.a[t * p.n + k];
-    a.bk[t] = p.b[t * p.n + k];
-  }
-  return a;
-}
-
 // Every row's squared angle at every grid point, row-major (rows × grid).
-std::vector<double> axis_table(const Axis& ax, const std::vector<double>& grid) {
+std::vector<double> axis_table(const AngleAxis& ax, const std::vector<double>& grid) {
   std::vector<double> table(ax.rows() * grid.size());
   for (std::size_t t = 0; t < ax.rows(); ++t)
     for (std::size_t g = 0; g < grid.size(); ++g) table[t * grid.size() + g] = ax.e2(t, grid[g]);
@@ -80,7 +40,7 @@ std::vector<double> grid_sums(const std::vector<double>& table, std::size_t poin
 }
 
 // Golden-section search for a minimum of J along the axis in [lo, hi].
-double golden_min(const Axis& ax, double lo, double hi) {
+double golden_min(const AngleAxis& ax, double lo, double hi) {
   const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
   double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
   double f1 = ax.j(x1), f2 = ax.j(x2);
@@ -105,7 +65,7 @@ double golden_min(const Axis& ax, double lo, double hi) {
 // One axis's rule on the grid values `jg`. `ax` refines the result (bisection for a knee, golden
 // section for a minimum); without it (bootstrap) the knee's crossing is interpolated in log w and a
 // minimum is the grid's. Returns false when J is flat.
-bool axis_rule(const std::vector<double>& grid, const std::vector<double>& jg, const LearnerConfig& cfg, const Axis* ax,
+bool axis_rule(const std::vector<double>& grid, const std::vector<double>& jg, const LearnerConfig& cfg, const AngleAxis* ax,
                KneeWeight& out) {
   const std::size_t last = grid.size() - 1;
   std::size_t imin = 0;
@@ -203,7 +163,7 @@ LearnResult learn_knee(const std::vector<std::string>& names, const std::vector<
     const LearnResult opt = learn_lsq(names, records, lc);
     all_argmin = true;
     for (std::size_t k = 1; k < n && all_argmin; ++k) {
-      const Axis ax = axis_of(p, opt.weights, k);
+      const AngleAxis ax = angle_axis(p, opt.weights, k);
       tables[k] = axis_table(ax, grid);
       KneeWeight kw;
       all_argmin = axis_rule(grid, grid_sums(tables[k], grid.size(), {}), cfg, &ax, kw) && kw.rule != KneeWeight::Rule::kKnee;
@@ -217,7 +177,7 @@ LearnResult learn_knee(const std::vector<std::string>& names, const std::vector<
       res.knee_sweeps = sweep;
       bool moved = false;
       for (std::size_t k = 1; k < n; ++k) {
-        const Axis ax = axis_of(p, w, k);
+        const AngleAxis ax = angle_axis(p, w, k);
         tables[k] = axis_table(ax, grid);
         KneeWeight kw;
         if (!axis_rule(grid, grid_sums(tables[k], grid.size(), {}), cfg, &ax, kw))
@@ -231,7 +191,7 @@ LearnResult learn_knee(const std::vector<std::string>& names, const std::vector<
     // the tables the spread needs: every axis at the final point (the last sweep's are current only
     // for the last weight)
     if (n > 2 && cfg.bootstrap_resamples > 0)
-      for (std::size_t k = 1; k < n; ++k) tables[k] = axis_table(axis_of(p, w, k), grid);
+      for (std::size_t k = 1; k < n; ++k) tables[k] = axis_table(angle_axis(p, w, k), grid);
   }
   res.weights.assign(n, 1.0);
   for (std::size_t k = 1; k < n; ++k) res.weights[k] = final_weight(res.knee[k], cfg);

@@ -1,5 +1,6 @@
 #pragma once
 /// \file Helpers shared by the learners' sources (not part of the public API).
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,28 @@ struct AngleProblem {
 /// and only one other non-zero) as no_information. Fills res.per_record (t_s, value NaN, reason),
 /// dropped_by_reason, used_records and dropped_records.
 AngleProblem angle_rows(const std::vector<Record>& records, std::size_t n, LearnResult& res);
+/// J along one free weight k of an AngleProblem, the others held: row t's fused vector, projected on
+/// its direction d, is (c0[t] + x·ak[t], s0[t] + x·bk[t]) (d × f, d · f). The knee's and the
+/// identifiability's J.
+struct AngleAxis {
+  std::vector<double> c0, s0, ak, bk;
+  std::size_t rows() const { return ak.size(); }
+  /// Row t's squared angle at weight x (0 where the fused vector is zero) (unit: rad²).
+  double e2(std::size_t t, double x) const {
+    const double c = c0[t] + x * ak[t], s = s0[t] + x * bk[t];
+    if (c == 0.0 && s == 0.0) return 0.0;
+    const double e = std::atan2(c, s);
+    return e * e;
+  }
+  /// J at weight x, summed in row (record) order (unit: rad²).
+  double j(double x) const {
+    double sum = 0.0;
+    for (std::size_t t = 0; t < rows(); ++t) sum += e2(t, x);
+    return sum;
+  }
+};
+/// The axis of weight k through `w` (w[k] itself unused).
+AngleAxis angle_axis(const AngleProblem& p, const std::vector<double>& w, std::size_t k);
 /// Sample standard deviation (n − 1); NaN for an empty list, 0 for one value.
 double standard_deviation(const std::vector<double>& v);
 

@@ -108,6 +108,28 @@ AngleProblem angle_rows(const std::vector<Record>& records, std::size_t n, Learn
   return p;
 }
 
+AngleAxis angle_axis(const AngleProblem& p, const std::vector<double>& w, std::size_t k) {
+  AngleAxis a;
+  const std::size_t m = p.rows();
+  a.c0.resize(m);
+  a.s0.resize(m);
+  a.ak.resize(m);
+  a.bk.resize(m);
+  for (std::size_t t = 0; t < m; ++t) {
+    double c = 0.0, s = 0.0;
+    for (std::size_t j = 0; j < p.n; ++j) {
+      if (j == k) continue;
+      c += w[j] * p.a[t * p.n + j];
+      s += w[j] * p.b[t * p.n + j];
+    }
+    a.c0[t] = c;
+    a.s0[t] = s;
+    a.ak[t] = p.a[t * p.n + k];
+    a.bk[t] = p.b[t * p.n + k];
+  }
+  return a;
+}
+
 double standard_deviation(const std::vector<double>& v) {
   if (v.empty()) return std::nan("");
   if (v.size() == 1) return 0.0;
