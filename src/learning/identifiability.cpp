@@ -27,29 +27,6 @@ double crossing(const AngleAxis& pr, double in, double out, double lim) {
   return in;
 }
 
-// Golden-section search for the smallest J in [lo, hi]; returns that J.
-double golden_min_j(const AngleAxis& pr, double lo, double hi) {
-  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
-  double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
-  double f1 = pr.j(x1), f2 = pr.j(x2);
-  for (int i = 0; i < 100 && hi - lo > 1e-9 * hi; ++i) {
-    if (f1 <= f2) {
-      hi = x2;
-      x2 = x1;
-      f2 = f1;
-      x1 = hi - phi * (hi - lo);
-      f1 = pr.j(x1);
-    } else {
-      lo = x1;
-      x1 = x2;
-      f1 = f2;
-      x2 = lo + phi * (hi - lo);
-      f2 = pr.j(x2);
-    }
-  }
-  return std::min(f1, f2);
-}
-
 WeightIdentifiability on_profile(const AngleAxis& pr, const LearnerConfig& cfg) {
   const std::vector<double> grid = identifiability_grid(cfg);
   const std::size_t end = grid.size() - 1;
@@ -57,7 +34,7 @@ WeightIdentifiability on_profile(const AngleAxis& pr, const LearnerConfig& cfg) 
   for (std::size_t g = 0; g < grid.size(); ++g) jg[g] = pr.j(grid[g]);
   const std::size_t imin = static_cast<std::size_t>(std::min_element(jg.begin(), jg.end()) - jg.begin());
   // a sharp minimum falls between grid points: refined between the neighbours of the grid's
-  const double j_min = std::min(jg[imin], golden_min_j(pr, grid[imin == 0 ? 0 : imin - 1], grid[std::min(imin + 1, end)]));
+  const double j_min = std::min(jg[imin], pr.j(golden_min(pr, grid[imin == 0 ? 0 : imin - 1], grid[std::min(imin + 1, end)])));
   WeightIdentifiability out;
   out.drop = *std::max_element(jg.begin(), jg.end()) - j_min;
   const double lim = j_min + cfg.knee_fraction * out.drop;

@@ -51,6 +51,8 @@ struct AngleAxis {
 };
 /// The axis of weight k through `w` (w[k] itself unused).
 AngleAxis angle_axis(const AngleProblem& p, const std::vector<double>& w, std::size_t k);
+/// Golden-section search for a minimum of J along `ax` in [lo, hi] (to 1e-12 of 1 + hi); the weight.
+double golden_min(const AngleAxis& ax, double lo, double hi);
 /// Sample standard deviation (n − 1); NaN for an empty list, 0 for one value.
 double standard_deviation(const std::vector<double>& v);
 

@@ -130,6 +130,29 @@ AngleAxis angle_axis(const AngleProblem& p, const std::vector<double>& w, std::s
   return a;
 }
 
+// Golden-section search for a minimum of J along the axis in [lo, hi].
+double golden_min(const AngleAxis& ax, double lo, double hi) {
+  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+  double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
+  double f1 = ax.j(x1), f2 = ax.j(x2);
+  for (int i = 0; i < 200 && hi - lo > 1e-12 * (1.0 + hi); ++i) {
+    if (f1 <= f2) {
+      hi = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = hi - phi * (hi - lo);
+      f1 = ax.j(x1);
+    } else {
+      lo = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = lo + phi * (hi - lo);
+      f2 = ax.j(x2);
+    }
+  }
+  return f1 <= f2 ? x1 : x2;
+}
+
 double standard_deviation(const std::vector<double>& v) {
   if (v.empty()) return std::nan("");
   if (v.size() == 1) return 0.0;
