@@ -232,48 +232,41 @@ ExperimentSummary summarize(const ExperimentDescriptor& experiment, std::vector<
   return s;
 }
 
+namespace {
+// method → demonstration → one value per unit (in unit order): value(unit, method index).
+template <class Value>
+nlohmann::json per_method_and_demo(const ExperimentSummary& s, Value value) {
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t m = 0; m < s.experiment.methods.size(); ++m) {
+    nlohmann::json per = nlohmann::json::object();
+    for (const auto& d : s.experiment.demos) per[d] = nlohmann::json::array();
+    for (const auto& u : s.units) per[u.demo].push_back(value(u, m));
+    j[method_name(s.experiment.methods[m])] = per;
+  }
+  return j;
+}
+}  // namespace
+
 nlohmann::json ExperimentSummary::weights() const {
   const auto& behaviors = experiment.behaviors;
-  nlohmann::json w = nlohmann::json::object();
-  for (std::size_t m = 0; m < experiment.methods.size(); ++m) {
-    nlohmann::json per = nlohmann::json::object();
-    for (const auto& d : experiment.demos) per[d] = nlohmann::json::array();
-    for (const auto& u : units) {
-      const auto& l = u.learned.at(m).weights;
-      if (behaviors.size() == 2) {
-        const auto it = l.find(behaviors[1]);
-        per[u.demo].push_back(it == l.end() ? nlohmann::json(nullptr) : to_json(it->second));
-      } else {
-        nlohmann::json all = nlohmann::json::object();
-        for (const auto& [b, x] : l) all[b] = to_json(x);
-        per[u.demo].push_back(all);
-      }
+  return per_method_and_demo(*this, [&](const UnitRecord& u, std::size_t m) {
+    const auto& l = u.learned.at(m).weights;
+    if (behaviors.size() == 2) {
+      const auto it = l.find(behaviors[1]);
+      return it == l.end() ? nlohmann::json(nullptr) : to_json(it->second);
     }
-    w[method_name(experiment.methods[m])] = per;
-  }
-  return w;
+    nlohmann::json all = nlohmann::json::object();
+    for (const auto& [b, x] : l) all[b] = to_json(x);
+    return all;
+  });
 }
 
 nlohmann::json ExperimentSummary::at_bound() const {
-  nlohmann::json j = nlohmann::json::object();
-  for (std::size_t m = 0; m < experiment.methods.size(); ++m) {
-    nlohmann::json per = nlohmann::json::object();
-    for (const auto& d : experiment.demos) per[d] = nlohmann::json::array();
-    for (const auto& u : units) per[u.demo].push_back(u.learned.at(m).at_bound);
-    j[method_name(experiment.methods[m])] = per;
-  }
-  return j;
+  return per_method_and_demo(*this, [](const UnitRecord& u, std::size_t m) { return nlohmann::json(u.learned.at(m).at_bound); });
 }
 
 nlohmann::json ExperimentSummary::identifiability() const {
-  nlohmann::json j = nlohmann::json::object();
-  for (std::size_t m = 0; m < experiment.methods.size(); ++m) {
-    nlohmann::json per = nlohmann::json::object();
-    for (const auto& d : experiment.demos) per[d] = nlohmann::json::array();
-    for (const auto& u : units) per[u.demo].push_back(u.learned.at(m).identifiability);
-    j[method_name(experiment.methods[m])] = per;
-  }
-  return j;
+  return per_method_and_demo(*this, [](const UnitRecord& u, std::size_t m) { return nlohmann::json(u.learned.at(m).identifiability); });
 }
 
 nlohmann::json SuccessCount::to_json() const {

@@ -16,18 +16,12 @@
 #include "learning/knee_learner.h"
 #include "learning/lsq_learner.h"
 #include "learning/online_learner.h"
+#include "support/learning_records.h"
 
 namespace fuselab {
 namespace {
 
-Record record_of(double t, std::vector<Vec2> v, double angle) {
-  Record r;
-  r.t_s = t;
-  r.cmd_v_mps = 0.3;
-  r.cmd_angle_rad = angle;
-  r.vectors_R = std::move(v);
-  return r;
-}
+using test::record_of;
 
 // Exact fusion at a balance, as in a passage: the teacher steers along f = v₁ + w·v₂ (angle perturbed
 // by 2°, σ), where the reference v₁ = f − w·v₂ all but cancels the free behavior (|f| is 5–30 % of

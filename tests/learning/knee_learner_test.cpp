@@ -15,6 +15,7 @@
 #include "core/rng.h"
 #include "learning/online_learner.h"
 #include "support/expect_input_error.h"
+#include "support/learning_records.h"
 
 namespace fuselab {
 namespace {
@@ -24,14 +25,7 @@ std::vector<std::string> names_of(std::size_t n) {
   return {all.begin(), all.begin() + static_cast<long>(n)};
 }
 
-Record record_of(double t, std::vector<Vec2> v, double angle) {
-  Record r;
-  r.t_s = t;
-  r.cmd_v_mps = 0.3;
-  r.cmd_angle_rad = angle;
-  r.vectors_R = std::move(v);
-  return r;
-}
+using test::record_of;
 
 // The cliff: the teacher drives straight ahead (d = (1, 0)); the reference pushes back with A_t and
 // the second behavior forward with 1, so a weight w explains record t iff w > A_t.
