@@ -427,7 +427,9 @@ TEST_F(Teach, SigtermWhenIdleExits143AndQuitExits0) {
 }
 
 TEST_F(Teach, TriesAreAddedNumberedAndDiscardWritesNothing) {
-  auto s = start({"--duration", "1"});
+  // 600 s of simulated time is 30 s of wall time at --speed 20: no try runs out before the page's
+  // discard or finish arrives, however loaded the machine (the duration's end has its own tests)
+  auto s = start({"--duration", "600"});
   ASSERT_TRUE(s->ok());
   WsClient c(s->port(), ws(*s));
   ASSERT_TRUE(greet(c));
@@ -436,15 +438,22 @@ TEST_F(Teach, TriesAreAddedNumberedAndDiscardWritesNothing) {
   c.send(nlohmann::json{{"type", "discard"}});
   EXPECT_EQ(c.next("phase")["state"], "ready");
   EXPECT_FALSE(fs::exists(out() / "anonymous" / "medium-1"));
-  c.send(nlohmann::json{{"type", "start"}});
-  EXPECT_EQ(c.next("result")["try"], 1);
-  c.send(nlohmann::json{{"type", "again"}});
-  nlohmann::json p;
-  do p = c.next("phase");
-  while (!p.is_null() && p["state"] != "ready");
-  c.send(nlohmann::json{{"type", "start"}});
-  EXPECT_EQ(c.next("result")["try"], 2);
-  EXPECT_TRUE(fs::exists(out() / "anonymous" / "medium-2" / "outcome.json"));
+  for (const long n : {1L, 2L}) {
+    if (n > 1) {
+      c.send(nlohmann::json{{"type", "again"}});
+      nlohmann::json p;
+      do p = c.next("phase");
+      while (!p.is_null() && p["state"] != "ready");
+    }
+    c.send(nlohmann::json{{"type", "start"}});
+    next_state(c);
+    c.send(nlohmann::json{{"type", "finish"}});
+    const nlohmann::json r = c.next("result");
+    EXPECT_EQ(r["try"], n) << r;
+    EXPECT_EQ(r["end"], "finished") << r;
+    EXPECT_TRUE(fs::exists(out() / "anonymous" / ("medium-" + std::to_string(n)) / "outcome.json")) << n;
+  }
+  EXPECT_FALSE(fs::exists(out() / "anonymous" / "medium-3"));
 }
 
 TEST_F(Teach, AFullDiskIsOneLineAndAnErrorToThePageAndNothingHalfWritten) {
