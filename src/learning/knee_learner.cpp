@@ -6,6 +6,7 @@
 
 #include "core/format.h"
 #include "core/rng.h"
+#include "learning/axis_grid.h"
 #include "learning/learn_internal.h"
 #include "learning/lsq_learner.h"
 
@@ -131,6 +132,9 @@ LearnResult learn_knee(const std::vector<std::string>& names, const std::vector<
   std::vector<double> w(n, 0.0);
   w[0] = 1.0;
   std::vector<std::vector<double>> tables(n);
+  // J on the grid where the rule reads it (learning/axis_grid.h): the same values, and the same rule,
+  // as the full table's sums, from a fraction of the angles
+  const auto axis_j = [&](const AngleAxis& ax) { return axis_grid_j(ax, grid, cfg.knee_fraction, cfg.knee_min_drop); };
   // With several free weights, the lsq optimum when every axis through it has a proper minimum
   // (shallow or not; a shallow one's weight is then its rule's).
   bool all_argmin = false;
@@ -141,9 +145,8 @@ LearnResult learn_knee(const std::vector<std::string>& names, const std::vector<
     all_argmin = true;
     for (std::size_t k = 1; k < n && all_argmin; ++k) {
       const AngleAxis ax = angle_axis(p, opt.weights, k);
-      tables[k] = axis_table(ax, grid);
       KneeWeight kw;
-      all_argmin = axis_rule(grid, grid_sums(tables[k], grid.size(), {}), cfg, &ax, kw) && kw.rule != KneeWeight::Rule::kKnee;
+      all_argmin = axis_rule(grid, axis_j(ax), cfg, &ax, kw) && kw.rule != KneeWeight::Rule::kKnee;
       res.knee[k] = kw;
       res.knee[k].w_raw = opt.weights[k];
     }
@@ -155,9 +158,8 @@ LearnResult learn_knee(const std::vector<std::string>& names, const std::vector<
       bool moved = false;
       for (std::size_t k = 1; k < n; ++k) {
         const AngleAxis ax = angle_axis(p, w, k);
-        tables[k] = axis_table(ax, grid);
         KneeWeight kw;
-        if (!axis_rule(grid, grid_sums(tables[k], grid.size(), {}), cfg, &ax, kw))
+        if (!axis_rule(grid, axis_j(ax), cfg, &ax, kw))
           return no_estimate(res, flat_reason(res, k, kw, cfg));
         moved = moved || std::abs(kw.w_raw - w[k]) > 1e-6 * std::abs(kw.w_raw);
         w[k] = kw.w_raw;
@@ -165,11 +167,10 @@ LearnResult learn_knee(const std::vector<std::string>& names, const std::vector<
       }
       if (!moved || n == 2) break;
     }
-    // the tables the spread needs: every axis at the final point (the last sweep's are current only
-    // for the last weight)
-    if (n > 2 && cfg.bootstrap_resamples > 0)
-      for (std::size_t k = 1; k < n; ++k) tables[k] = axis_table(angle_axis(p, w, k), grid);
   }
+  // the tables the spread needs: every axis at the final point
+  if (cfg.bootstrap_resamples > 0)
+    for (std::size_t k = 1; k < n; ++k) tables[k] = axis_table(angle_axis(p, w, k), grid);
   res.weights.assign(n, 1.0);
   for (std::size_t k = 1; k < n; ++k) res.weights[k] = final_weight(res.knee[k], cfg);
 
