@@ -3,12 +3,15 @@
 /// (docs/learning.md, "The knee's cost"). Internal to the learners; in its own header for its tests.
 ///
 /// The rule (knee_learner.h) reads, of J on the grid G: J(G[0]), J(G[last]), the smallest value and the
-/// first index holding it, and the first index with J ≤ lim = J_min + knee_fraction · (J(0) − J_min).
-/// Every row's angle moves monotonically with the weight (the row's fused vector moves on a straight
-/// line, c0 + x·ak, s0 + x·bk), so over an interval of the grid a row's squared angle is at least the
-/// smaller of its endpoints' when their angles have the same sign, and at least 0 otherwise. Summed
-/// over the rows that bounds J on the interval from below; an interval whose bound is above the best
-/// value found (or above lim) holds neither the minimum nor the crossing and is not evaluated.
+/// first index holding it, and the first index with J ≤ lim = J_min + knee_fraction · (J(0) − J_min)
+/// (for the bootstrap's interpolation, the point before it too). Every row's angle moves monotonically
+/// with the weight (the row's fused vector moves on a straight line, c0 + x·ak, s0 + x·bk), so between
+/// two grid points a row's squared angle is at least the smaller of theirs when their angles have the
+/// same sign, and at least 0 otherwise. Summed over the rows (with their bootstrap multiplicities) that
+/// bounds J on the interval from below. J is evaluated at every kStride-th point (and the last); an
+/// interval between two of them is evaluated whole only where its bound is not above the smallest J
+/// found (for the minimum) or lim (for the crossing, from the left, up to the first point at or below).
+#include <cstddef>
 #include <limits>
 #include <vector>
 
@@ -16,9 +19,37 @@
 
 namespace fuselab {
 
-/// J at every grid point the rule can read, each summed in row order exactly as AngleAxis::j (the same
-/// bits); +infinity at the points it cannot read. `knee_fraction` and `knee_min_drop` are the rule's
-/// (LearnerConfig). `evaluated`, when given, receives the number of grid points evaluated.
+/// One axis on one grid, for any number of evaluations (a sweep's one, or a bootstrap's resamples):
+/// every row's angle at a grid point is computed once, when first needed.
+class AxisGrid {
+ public:
+  AxisGrid(const AngleAxis& ax, const std::vector<double>& grid);
+  /// J at every grid point the rule can read, +infinity at the others. `weight` is each row's
+  /// multiplicity (1 for every row, or a bootstrap resample's counts). Each value is Σₜ weight[t] ·
+  /// angle²ₜ in row order, the bits of the full table's sums (weight 0 adds +0, as leaving the row out).
+  /// `knee_fraction`, `knee_min_drop`: the rule's (LearnerConfig). `interpolate` also evaluates the point
+  /// before the first crossing of lim (the bootstrap interpolates between the two).
+  std::vector<double> j(const std::vector<double>& weight, double knee_fraction, double knee_min_drop, bool interpolate);
+  /// Row t's angle at G[g]: atan2(c0 + x·ak, s0 + x·bk), 0 where both are 0 (unit: rad).
+  const std::vector<double>& angles(std::size_t g);
+  const std::vector<double>& grid() const { return grid_; }
+  std::size_t rows() const { return ax_.rows(); }
+  /// Grid points whose angles were computed so far.
+  std::size_t computed() const { return computed_; }
+
+ private:
+  void evaluate_between(std::size_t a, std::size_t b, const std::vector<double>& weight, std::vector<double>& jg);
+  const AngleAxis& ax_;
+  const std::vector<double>& grid_;
+  std::vector<std::vector<double>> angle_;
+  std::size_t computed_ = 0;
+  std::vector<std::size_t> coarse_;
+  std::vector<double> coarse_e2_;  ///< rows × coarse, row-major: the coarse points' squared angles
+  std::vector<double> bound_;      ///< rows × (coarse − 1): each row's lower bound between coarse points
+};
+
+/// J at the points the rule reads, every row once, on a fresh AxisGrid; `evaluated`, when given,
+/// receives the number of grid points evaluated.
 std::vector<double> axis_grid_j(const AngleAxis& ax, const std::vector<double>& grid, double knee_fraction, double knee_min_drop,
                                 std::size_t* evaluated = nullptr);
 

@@ -15,31 +15,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Every row's squared angle at every grid point, row-major (rows × grid).
-std::vector<double> axis_table(const AngleAxis& ax, const std::vector<double>& grid) {
-  std::vector<double> table(ax.rows() * grid.size());
-  for (std::size_t t = 0; t < ax.rows(); ++t)
-    for (std::size_t g = 0; g < grid.size(); ++g) table[t * grid.size() + g] = ax.e2(t, grid[g]);
-  return table;
-}
-
-// Σ over rows of count[t] · table[t][g] (count empty: every row once), rows in order.
-std::vector<double> grid_sums(const std::vector<double>& table, std::size_t points, const std::vector<int>& count) {
-  std::vector<double> j(points, 0.0);
-  const std::size_t rows = table.size() / points;
-  for (std::size_t t = 0; t < rows; ++t) {
-    const double c = count.empty() ? 1.0 : static_cast<double>(count[t]);
-    if (c == 0.0) continue;
-    const double* row = &table[t * points];
-    if (count.empty()) {
-      for (std::size_t g = 0; g < points; ++g) j[g] += row[g];
-    } else {
-      for (std::size_t g = 0; g < points; ++g) j[g] += c * row[g];
-    }
-  }
-  return j;
-}
-
 // One axis's rule on the grid values `jg`. `ax` refines the result (bisection for a knee, golden
 // section for a minimum); without it (bootstrap) the knee's crossing is interpolated in log w and a
 // minimum is the grid's. Returns false when J is flat.
@@ -131,7 +106,6 @@ LearnResult learn_knee(const std::vector<std::string>& names, const std::vector<
   const std::vector<double> grid = knee_grid(cfg);
   std::vector<double> w(n, 0.0);
   w[0] = 1.0;
-  std::vector<std::vector<double>> tables(n);
   // J on the grid where the rule reads it (learning/axis_grid.h): the same values, and the same rule,
   // as the full table's sums, from a fraction of the angles
   const auto axis_j = [&](const AngleAxis& ax) { return axis_grid_j(ax, grid, cfg.knee_fraction, cfg.knee_min_drop); };
@@ -168,9 +142,6 @@ LearnResult learn_knee(const std::vector<std::string>& names, const std::vector<
       if (!moved || n == 2) break;
     }
   }
-  // the tables the spread needs: every axis at the final point
-  if (cfg.bootstrap_resamples > 0)
-    for (std::size_t k = 1; k < n; ++k) tables[k] = axis_table(angle_axis(p, w, k), grid);
   res.weights.assign(n, 1.0);
   for (std::size_t k = 1; k < n; ++k) res.weights[k] = final_weight(res.knee[k], cfg);
 
@@ -187,16 +158,26 @@ LearnResult learn_knee(const std::vector<std::string>& names, const std::vector<
   }
   res.objective = j;
 
-  // bootstrap: the same multiplicities for every weight's table
+  // bootstrap: the same multiplicities for every weight's axis at the final point, J on its grid where
+  // the rule reads it, from the angles the resamples have asked for (each computed once)
+  std::vector<AngleAxis> axes(n);
+  std::vector<AxisGrid> on_grid;
+  on_grid.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k > 0 && cfg.bootstrap_resamples > 0) axes[k] = angle_axis(p, w, k);
+    on_grid.emplace_back(axes[k], grid);
+  }
   Rng rng(cfg.seed);
   std::vector<std::vector<double>> estimates(n);
   std::vector<int> count(p.rows());
+  std::vector<double> weight(p.rows());
   for (int b = 0; b < cfg.bootstrap_resamples; ++b) {
     std::fill(count.begin(), count.end(), 0);
     for (std::size_t i = 0; i < p.rows(); ++i) ++count[static_cast<std::size_t>(rng.below(p.rows()))];
+    for (std::size_t t = 0; t < p.rows(); ++t) weight[t] = static_cast<double>(count[t]);
     for (std::size_t k = 1; k < n; ++k) {
       KneeWeight kw;
-      if (axis_rule(grid, grid_sums(tables[k], grid.size(), count), cfg, nullptr, kw))
+      if (axis_rule(grid, on_grid[k].j(weight, cfg.knee_fraction, cfg.knee_min_drop, true), cfg, nullptr, kw))
         estimates[k].push_back(final_weight(kw, cfg));
     }
   }

@@ -16,9 +16,12 @@
 /// 1e-6 of itself (at most knee_max_sweeps). J is summed in record order, so the result is the same
 /// bits wherever it is computed (offline, online at the demonstration's end).
 ///
-/// The spread: per free weight, a table of every row's squared angle at every grid point (the others
-/// at their final values); each bootstrap resample sums it with the resample's multiplicities and
-/// applies the same rule on the grid, the crossing interpolated in log w instead of bisected.
+/// The spread: per free weight, its axis with the others at their final values; each bootstrap resample
+/// sums the rows' squared angles with the resample's multiplicities and applies the same rule on the
+/// grid, the crossing interpolated in log w instead of bisected.
+///
+/// J on the grid is evaluated only where the rule reads it (learning/axis_grid.h): the values, and so
+/// the weights and spreads, are those of the whole grid, from a fraction of its angles.
 #include <string>
 #include <vector>
 

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "core/rng.h"
 #include "learning/knee_learner.h"
@@ -72,22 +74,14 @@ Reading read(const std::vector<double>& jg, const LearnerConfig& cfg) {
   return r;
 }
 
-// Checks axis_grid_j against the brute-force grid; returns the share of grid points it evaluated.
-double check(const AngleAxis& ax, const char* what) {
+// One sparse grid against its brute-force one
+void compare(const std::vector<double>& full, const std::vector<double>& sparse, bool interpolate, const std::string& what) {
   const LearnerConfig cfg;
-  const std::vector<double> grid = knee_grid(cfg);
-  std::vector<double> full(grid.size());
-  for (std::size_t g = 0; g < grid.size(); ++g) full[g] = ax.j(grid[g]);
-  std::size_t evaluated = 0;
-  const std::vector<double> sparse = axis_grid_j(ax, grid, cfg.knee_fraction, cfg.knee_min_drop, &evaluated);
-  EXPECT_EQ(sparse.size(), grid.size()) << what;
-  std::size_t finite = 0;
-  for (std::size_t g = 0; g < grid.size(); ++g) {
-    if (sparse[g] == kInf) continue;
-    ++finite;
-    EXPECT_EQ(sparse[g], full[g]) << what << " at grid point " << g;  // the same bits
-  }
-  EXPECT_EQ(finite, evaluated) << what;
+  ASSERT_EQ(sparse.size(), full.size()) << what;
+  for (std::size_t g = 0; g < full.size(); ++g)
+    if (sparse[g] != kInf) {
+      EXPECT_EQ(sparse[g], full[g]) << what << " at grid point " << g;  // the same bits
+    }
   EXPECT_NE(sparse.front(), kInf) << what;
   EXPECT_NE(sparse.back(), kInf) << what;
   const Reading f = read(full, cfg), s = read(sparse, cfg);
@@ -96,7 +90,43 @@ double check(const AngleAxis& ax, const char* what) {
   const double drop = full[0] - f.j_min;
   if (drop > 0.0 && drop >= cfg.knee_min_drop) {
     EXPECT_EQ(s.first, f.first) << what;
+    if (interpolate) {
+      EXPECT_NE(sparse[s.first - 1], kInf) << what;  // the bootstrap interpolates from it
+    }
   }
+}
+
+// Checks axis_grid_j against the brute-force grid, every row once and with bootstrap multiplicities
+// (one AxisGrid for all resamples, as the knee's spread uses it); returns the share of grid points
+// evaluated for the first.
+double check(const AngleAxis& ax, const char* what) {
+  const LearnerConfig cfg;
+  const std::vector<double> grid = knee_grid(cfg);
+  std::vector<double> full(grid.size());
+  for (std::size_t g = 0; g < grid.size(); ++g) full[g] = ax.j(grid[g]);
+  std::size_t evaluated = 0;
+  const std::vector<double> sparse = axis_grid_j(ax, grid, cfg.knee_fraction, cfg.knee_min_drop, &evaluated);
+  compare(full, sparse, false, what);
+  std::size_t finite = 0;
+  for (double j : sparse) finite += j != kInf;
+  EXPECT_EQ(finite, evaluated) << what;
+
+  AxisGrid on_grid(ax, grid);
+  Rng rng(ax.rows());
+  std::vector<int> count(ax.rows());
+  std::vector<double> weight(ax.rows());
+  for (int b = 0; b < 8; ++b) {
+    std::fill(count.begin(), count.end(), 0);
+    for (std::size_t i = 0; i < ax.rows(); ++i) ++count[static_cast<std::size_t>(rng.below(ax.rows()))];
+    std::vector<double> weighted(grid.size(), 0.0);  // the full table's sums: Σ count · angle², in row order
+    for (std::size_t g = 0; g < grid.size(); ++g)
+      for (std::size_t t = 0; t < ax.rows(); ++t)
+        if (count[t] != 0) weighted[g] += static_cast<double>(count[t]) * ax.e2(t, grid[g]);
+    for (std::size_t t = 0; t < ax.rows(); ++t) weight[t] = static_cast<double>(count[t]);
+    compare(weighted, on_grid.j(weight, cfg.knee_fraction, cfg.knee_min_drop, true), true,
+            std::string(what) + ", resample " + std::to_string(b));
+  }
+  EXPECT_LE(on_grid.computed(), grid.size());
   return static_cast<double>(evaluated) / static_cast<double>(grid.size());
 }
 
