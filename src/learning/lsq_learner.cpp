@@ -28,6 +28,42 @@ double residual(const Problem& p, std::size_t t, const double* w, double& c, dou
   return (c == 0.0 && s == 0.0) ? 0.0 : std::atan2(c, s);
 }
 
+// The rows an objective sums, in their order; a bootstrap sample repeats some. Each distinct row's
+// residual is computed once per weight vector and used at each of its places, the sums still in the
+// rows' order (the same bits as computing it at every place).
+class RowSet {
+ public:
+  RowSet(const std::vector<std::size_t>& rows, std::size_t total) : rows_(rows), slot_(rows.size()) {
+    std::vector<std::size_t> at(total, total);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      std::size_t& a = at[rows[i]];
+      if (a == total) {
+        a = distinct_.size();
+        distinct_.push_back(rows[i]);
+      }
+      slot_[i] = a;
+    }
+  }
+  const std::vector<std::size_t>& rows() const { return rows_; }
+  const std::vector<std::size_t>& distinct() const { return distinct_; }
+  std::size_t slot(std::size_t i) const { return slot_[i]; }
+
+ private:
+  std::vector<std::size_t> rows_, distinct_, slot_;
+};
+
+double cost(const Problem& p, const RowSet& set, const std::vector<double>& w, std::vector<double>& scratch) {
+  double c, s;
+  scratch.resize(set.distinct().size());
+  for (std::size_t d = 0; d < set.distinct().size(); ++d) scratch[d] = residual(p, set.distinct()[d], w.data(), c, s);
+  double j = 0.0;
+  for (std::size_t i = 0; i < set.rows().size(); ++i) {
+    const double r = scratch[set.slot(i)];
+    j += r * r;
+  }
+  return j;
+}
+
 double cost(const Problem& p, const std::vector<std::size_t>& rows, const std::vector<double>& w) {
   double j = 0.0, c, s;
   for (std::size_t t : rows) {
@@ -38,21 +74,29 @@ double cost(const Problem& p, const std::vector<std::size_t>& rows, const std::v
 }
 
 // Residuals and their Jacobian with respect to the free weights w[1..n-1].
-void evaluate(const Problem& p, const std::vector<std::size_t>& rows, const std::vector<double>& w,
-              Eigen::VectorXd& r, Eigen::MatrixXd& jac) {
-  const std::size_t m = p.n - 1;
-  r.resize(static_cast<Eigen::Index>(rows.size()));
-  jac.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(m));
+void evaluate(const Problem& p, const RowSet& set, const std::vector<double>& w, Eigen::VectorXd& r, Eigen::MatrixXd& jac,
+              std::vector<double>& scratch) {
+  const std::size_t m = p.n - 1, nd = set.distinct().size();
+  scratch.resize(nd * p.n);  // per distinct row: the residual, then its m derivatives
   double c, s;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const std::size_t t = rows[i];
-    const auto ii = static_cast<Eigen::Index>(i);
-    r(ii) = residual(p, t, w.data(), c, s);
+  for (std::size_t d = 0; d < nd; ++d) {
+    const std::size_t t = set.distinct()[d];
+    double* out = &scratch[d * p.n];
+    out[0] = residual(p, t, w.data(), c, s);
     const double den = c * c + s * s;
     for (std::size_t k = 1; k < p.n; ++k) {
       // d atan2(c, s) = (s dc − c ds) / (c² + s²)
-      jac(ii, static_cast<Eigen::Index>(k - 1)) = den > 0.0 ? (s * p.a[t * p.n + k] - c * p.b[t * p.n + k]) / den : 0.0;
+      out[k] = den > 0.0 ? (s * p.a[t * p.n + k] - c * p.b[t * p.n + k]) / den : 0.0;
     }
+  }
+  const std::vector<std::size_t>& rows = set.rows();
+  r.resize(static_cast<Eigen::Index>(rows.size()));
+  jac.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(m));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const double* in = &scratch[set.slot(i) * p.n];
+    const auto ii = static_cast<Eigen::Index>(i);
+    r(ii) = in[0];
+    for (std::size_t k = 1; k < p.n; ++k) jac(ii, static_cast<Eigen::Index>(k - 1)) = in[k];
   }
 }
 
@@ -60,14 +104,16 @@ void evaluate(const Problem& p, const std::vector<std::size_t>& rows, const std:
 // gradient pushes outward is held there for the step.
 double levenberg_marquardt(const Problem& p, const std::vector<std::size_t>& rows, std::vector<double>& w, double bound) {
   const std::size_t m = p.n - 1;
+  const RowSet set(rows, p.rows());
+  std::vector<double> scratch;
   for (std::size_t k = 1; k < p.n; ++k) w[k] = std::clamp(w[k], 0.0, bound);
-  double j = cost(p, rows, w);
+  double j = cost(p, set, w, scratch);
   double lambda = 1e-3;
   Eigen::VectorXd r;
   Eigen::MatrixXd jac;
   std::vector<double> trial(w);
   for (int iter = 0; iter < 200 && j > 1e-300; ++iter) {
-    evaluate(p, rows, w, r, jac);
+    evaluate(p, set, w, r, jac, scratch);
     const Eigen::VectorXd g = jac.transpose() * r;
     const Eigen::MatrixXd h = jac.transpose() * jac;
     std::vector<Eigen::Index> free;
@@ -109,7 +155,7 @@ double levenberg_marquardt(const Problem& p, const std::vector<std::size_t>& row
         converged = true;
         break;
       }
-      const double jt = cost(p, rows, trial);
+      const double jt = cost(p, set, trial, scratch);
       if (jt < j) {
         converged = (j - jt) <= 1e-15 * j;
         w.swap(trial);
