@@ -52,10 +52,35 @@ class RowSet {
   std::vector<std::size_t> rows_, distinct_, slot_;
 };
 
-double cost(const Problem& p, const RowSet& set, const std::vector<double>& w, std::vector<double>& scratch) {
+// Every row's residual and its derivatives with respect to w[1..n-1] at one weight vector `w`: row t's
+// are at[t·n], at[t·n + k]. The bootstrap's resamples all start at the full-data optimum and read it there.
+struct Residuals {
+  std::vector<double> w, at;
+};
+
+void residual_and_derivatives(const Problem& p, std::size_t t, const std::vector<double>& w, double* out) {
+  double c, s;
+  out[0] = residual(p, t, w.data(), c, s);
+  const double den = c * c + s * s;
+  for (std::size_t k = 1; k < p.n; ++k) {
+    // d atan2(c, s) = (s dc − c ds) / (c² + s²)
+    out[k] = den > 0.0 ? (s * p.a[t * p.n + k] - c * p.b[t * p.n + k]) / den : 0.0;
+  }
+}
+
+Residuals residuals_at(const Problem& p, const std::vector<double>& w) {
+  Residuals r{w, std::vector<double>(p.rows() * p.n)};
+  for (std::size_t t = 0; t < p.rows(); ++t) residual_and_derivatives(p, t, w, &r.at[t * p.n]);
+  return r;
+}
+
+double cost(const Problem& p, const RowSet& set, const std::vector<double>& w, std::vector<double>& scratch,
+            const Residuals* known) {
   double c, s;
   scratch.resize(set.distinct().size());
-  for (std::size_t d = 0; d < set.distinct().size(); ++d) scratch[d] = residual(p, set.distinct()[d], w.data(), c, s);
+  const bool read = known && known->w == w;
+  for (std::size_t d = 0; d < set.distinct().size(); ++d)
+    scratch[d] = read ? known->at[set.distinct()[d] * p.n] : residual(p, set.distinct()[d], w.data(), c, s);
   double j = 0.0;
   for (std::size_t i = 0; i < set.rows().size(); ++i) {
     const double r = scratch[set.slot(i)];
@@ -75,19 +100,14 @@ double cost(const Problem& p, const std::vector<std::size_t>& rows, const std::v
 
 // Residuals and their Jacobian with respect to the free weights w[1..n-1].
 void evaluate(const Problem& p, const RowSet& set, const std::vector<double>& w, Eigen::VectorXd& r, Eigen::MatrixXd& jac,
-              std::vector<double>& scratch) {
+              std::vector<double>& scratch, const Residuals* known) {
   const std::size_t m = p.n - 1, nd = set.distinct().size();
   scratch.resize(nd * p.n);  // per distinct row: the residual, then its m derivatives
-  double c, s;
+  const bool read = known && known->w == w;
   for (std::size_t d = 0; d < nd; ++d) {
     const std::size_t t = set.distinct()[d];
-    double* out = &scratch[d * p.n];
-    out[0] = residual(p, t, w.data(), c, s);
-    const double den = c * c + s * s;
-    for (std::size_t k = 1; k < p.n; ++k) {
-      // d atan2(c, s) = (s dc − c ds) / (c² + s²)
-      out[k] = den > 0.0 ? (s * p.a[t * p.n + k] - c * p.b[t * p.n + k]) / den : 0.0;
-    }
+    if (read) std::copy_n(&known->at[t * p.n], p.n, &scratch[d * p.n]);
+    else residual_and_derivatives(p, t, w, &scratch[d * p.n]);
   }
   const std::vector<std::size_t>& rows = set.rows();
   r.resize(static_cast<Eigen::Index>(rows.size()));
@@ -102,18 +122,20 @@ void evaluate(const Problem& p, const RowSet& set, const std::vector<double>& w,
 
 // Projected Levenberg–Marquardt on the box [0, bound]^m with an active set: a weight on a bound whose
 // gradient pushes outward is held there for the step.
-double levenberg_marquardt(const Problem& p, const std::vector<std::size_t>& rows, std::vector<double>& w, double bound) {
+// `known`: the rows' residuals at one weight vector, read instead of computed wherever w is that vector.
+double levenberg_marquardt(const Problem& p, const std::vector<std::size_t>& rows, std::vector<double>& w, double bound,
+                           const Residuals* known = nullptr) {
   const std::size_t m = p.n - 1;
   const RowSet set(rows, p.rows());
   std::vector<double> scratch;
   for (std::size_t k = 1; k < p.n; ++k) w[k] = std::clamp(w[k], 0.0, bound);
-  double j = cost(p, set, w, scratch);
+  double j = cost(p, set, w, scratch, known);
   double lambda = 1e-3;
   Eigen::VectorXd r;
   Eigen::MatrixXd jac;
   std::vector<double> trial(w);
   for (int iter = 0; iter < 200 && j > 1e-300; ++iter) {
-    evaluate(p, set, w, r, jac, scratch);
+    evaluate(p, set, w, r, jac, scratch, known);
     const Eigen::VectorXd g = jac.transpose() * r;
     const Eigen::MatrixXd h = jac.transpose() * jac;
     std::vector<Eigen::Index> free;
@@ -155,7 +177,7 @@ double levenberg_marquardt(const Problem& p, const std::vector<std::size_t>& row
         converged = true;
         break;
       }
-      const double jt = cost(p, set, trial, scratch);
+      const double jt = cost(p, set, trial, scratch, known);
       if (jt < j) {
         converged = (j - jt) <= 1e-15 * j;
         w.swap(trial);
@@ -315,10 +337,11 @@ LearnResult learn_lsq(const std::vector<std::string>& names, const std::vector<R
   Rng rng(cfg.seed);
   std::vector<std::vector<double>> estimates(p.n);
   std::vector<std::size_t> sample(p.rows());
+  const Residuals at_best = cfg.bootstrap_resamples > 0 ? residuals_at(p, best.w) : Residuals{};
   for (int b = 0; b < cfg.bootstrap_resamples; ++b) {
     for (std::size_t& t : sample) t = static_cast<std::size_t>(rng.below(p.rows()));
     std::vector<double> w = best.w;
-    levenberg_marquardt(p, sample, w, cfg.lsq_bound);
+    levenberg_marquardt(p, sample, w, cfg.lsq_bound, &at_best);
     for (std::size_t k = 0; k < p.n; ++k) estimates[k].push_back(w[k]);
   }
   res.spread.assign(p.n, 0.0);
