@@ -52,38 +52,32 @@ class RowSet {
   std::vector<std::size_t> rows_, distinct_, slot_;
 };
 
-// Every row's residual and its derivatives with respect to w[1..n-1] at one weight vector `w`: row t's
-// are at[t·n], at[t·n + k]. The bootstrap's resamples all start at the full-data optimum and read it there.
+// Every row's residual and fused projections (r, c, s of `residual`) at one weight vector `w`: row t's
+// at at[3t …]. The bootstrap's resamples all start at the full-data optimum and read it there.
 struct Residuals {
   std::vector<double> w, at;
 };
 
-void residual_and_derivatives(const Problem& p, std::size_t t, const std::vector<double>& w, double* out) {
-  double c, s;
-  out[0] = residual(p, t, w.data(), c, s);
-  const double den = c * c + s * s;
-  for (std::size_t k = 1; k < p.n; ++k) {
-    // d atan2(c, s) = (s dc − c ds) / (c² + s²)
-    out[k] = den > 0.0 ? (s * p.a[t * p.n + k] - c * p.b[t * p.n + k]) / den : 0.0;
-  }
-}
-
 Residuals residuals_at(const Problem& p, const std::vector<double>& w) {
-  Residuals r{w, std::vector<double>(p.rows() * p.n)};
-  for (std::size_t t = 0; t < p.rows(); ++t) residual_and_derivatives(p, t, w, &r.at[t * p.n]);
+  Residuals r{w, std::vector<double>(p.rows() * 3)};
+  for (std::size_t t = 0; t < p.rows(); ++t) r.at[3 * t] = residual(p, t, w.data(), r.at[3 * t + 1], r.at[3 * t + 2]);
   return r;
 }
 
-double cost(const Problem& p, const RowSet& set, const std::vector<double>& w, std::vector<double>& scratch,
-            const Residuals* known) {
-  double c, s;
-  scratch.resize(set.distinct().size());
+// J over the set at w; fills `at` with each distinct row's r, c, s there (as Residuals), read from
+// `known` where w is its vector.
+double cost(const Problem& p, const RowSet& set, const std::vector<double>& w, std::vector<double>& at, const Residuals* known) {
+  const std::size_t nd = set.distinct().size();
+  at.resize(nd * 3);
   const bool read = known && known->w == w;
-  for (std::size_t d = 0; d < set.distinct().size(); ++d)
-    scratch[d] = read ? known->at[set.distinct()[d] * p.n] : residual(p, set.distinct()[d], w.data(), c, s);
+  for (std::size_t d = 0; d < nd; ++d) {
+    const std::size_t t = set.distinct()[d];
+    if (read) std::copy_n(&known->at[3 * t], 3, &at[3 * d]);
+    else at[3 * d] = residual(p, t, w.data(), at[3 * d + 1], at[3 * d + 2]);
+  }
   double j = 0.0;
   for (std::size_t i = 0; i < set.rows().size(); ++i) {
-    const double r = scratch[set.slot(i)];
+    const double r = at[3 * set.slot(i)];
     j += r * r;
   }
   return j;
@@ -98,25 +92,29 @@ double cost(const Problem& p, const std::vector<std::size_t>& rows, const std::v
   return j;
 }
 
-// Residuals and their Jacobian with respect to the free weights w[1..n-1].
-void evaluate(const Problem& p, const RowSet& set, const std::vector<double>& w, Eigen::VectorXd& r, Eigen::MatrixXd& jac,
-              std::vector<double>& scratch, const Residuals* known) {
+// The residuals and their Jacobian with respect to the free weights w[1..n-1], in the set's order,
+// from the distinct rows' r, c, s (cost's `at`).
+void evaluate(const Problem& p, const RowSet& set, const std::vector<double>& at, Eigen::VectorXd& r, Eigen::MatrixXd& jac,
+              std::vector<double>& derivatives) {
   const std::size_t m = p.n - 1, nd = set.distinct().size();
-  scratch.resize(nd * p.n);  // per distinct row: the residual, then its m derivatives
-  const bool read = known && known->w == w;
+  derivatives.resize(nd * m);
   for (std::size_t d = 0; d < nd; ++d) {
     const std::size_t t = set.distinct()[d];
-    if (read) std::copy_n(&known->at[t * p.n], p.n, &scratch[d * p.n]);
-    else residual_and_derivatives(p, t, w, &scratch[d * p.n]);
+    const double c = at[3 * d + 1], s = at[3 * d + 2];
+    const double den = c * c + s * s;
+    for (std::size_t k = 1; k < p.n; ++k) {
+      // d atan2(c, s) = (s dc − c ds) / (c² + s²)
+      derivatives[d * m + k - 1] = den > 0.0 ? (s * p.a[t * p.n + k] - c * p.b[t * p.n + k]) / den : 0.0;
+    }
   }
   const std::vector<std::size_t>& rows = set.rows();
   r.resize(static_cast<Eigen::Index>(rows.size()));
   jac.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(m));
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const double* in = &scratch[set.slot(i) * p.n];
+    const std::size_t d = set.slot(i);
     const auto ii = static_cast<Eigen::Index>(i);
-    r(ii) = in[0];
-    for (std::size_t k = 1; k < p.n; ++k) jac(ii, static_cast<Eigen::Index>(k - 1)) = in[k];
+    r(ii) = at[3 * d];
+    for (std::size_t k = 0; k < m; ++k) jac(ii, static_cast<Eigen::Index>(k)) = derivatives[d * m + k];
   }
 }
 
@@ -127,15 +125,15 @@ double levenberg_marquardt(const Problem& p, const std::vector<std::size_t>& row
                            const Residuals* known = nullptr) {
   const std::size_t m = p.n - 1;
   const RowSet set(rows, p.rows());
-  std::vector<double> scratch;
+  std::vector<double> at_w, at_trial, derivatives;  // the distinct rows' r, c, s at w and at the trial
   for (std::size_t k = 1; k < p.n; ++k) w[k] = std::clamp(w[k], 0.0, bound);
-  double j = cost(p, set, w, scratch, known);
+  double j = cost(p, set, w, at_w, known);
   double lambda = 1e-3;
   Eigen::VectorXd r;
   Eigen::MatrixXd jac;
   std::vector<double> trial(w);
   for (int iter = 0; iter < 200 && j > 1e-300; ++iter) {
-    evaluate(p, set, w, r, jac, scratch, known);
+    evaluate(p, set, at_w, r, jac, derivatives);
     const Eigen::VectorXd g = jac.transpose() * r;
     const Eigen::MatrixXd h = jac.transpose() * jac;
     std::vector<Eigen::Index> free;
@@ -177,10 +175,11 @@ double levenberg_marquardt(const Problem& p, const std::vector<std::size_t>& row
         converged = true;
         break;
       }
-      const double jt = cost(p, set, trial, scratch, known);
+      const double jt = cost(p, set, trial, at_trial, known);
       if (jt < j) {
         converged = (j - jt) <= 1e-15 * j;
         w.swap(trial);
+        at_w.swap(at_trial);
         j = jt;
         lambda = std::max(lambda * 0.3, 1e-12);
         accepted = true;
