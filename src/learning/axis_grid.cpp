@@ -15,6 +15,9 @@ constexpr std::size_t kStride = 16;
 // of each cannot close a gap of 1e-9 of the threshold (plus 1e-12 rad² when it is 0).
 bool above(double lb, double threshold) { return lb > threshold + 1e-9 * threshold + 1e-12; }
 
+// Row t's lower bound of its squared angle strictly between two grid points with angles u and v.
+double row_bound(double u, double v) { return ((u > 0.0 && v > 0.0) || (u < 0.0 && v < 0.0)) ? std::min(u * u, v * v) : 0.0; }
+
 // out[c] = Σₜ weight[t] · table[t][c], rows in order (each column its own sum)
 void column_sums(const std::vector<double>& table, std::size_t cols, const std::vector<double>& weight, std::vector<double>& out) {
   out.assign(cols, 0.0);
@@ -27,11 +30,15 @@ void column_sums(const std::vector<double>& table, std::size_t cols, const std::
 
 }  // namespace
 
-AxisGrid::AxisGrid(const AngleAxis& ax, const std::vector<double>& grid) : ax_(ax), grid_(grid), angle_(grid.size()) {
-  const std::size_t last = grid.size() - 1;
+AxisGrid::AxisGrid(const AngleAxis& ax, const std::vector<double>& grid) : ax_(ax), grid_(grid), angle_(grid.size()) {}
+
+// The coarse points' squared angles and the bounds between them, at the first j()
+void AxisGrid::prepare() {
+  if (!coarse_.empty()) return;
+  const std::size_t last = grid_.size() - 1;
   for (std::size_t g = 0; g < last; g += kStride) coarse_.push_back(g);
   coarse_.push_back(last);
-  const std::size_t nc = coarse_.size(), rows = ax.rows();
+  const std::size_t nc = coarse_.size(), rows = ax_.rows();
   coarse_e2_.resize(rows * nc);
   bound_.resize(rows * (nc - 1));
   for (std::size_t c = 0; c < nc; ++c) {
@@ -41,10 +48,7 @@ AxisGrid::AxisGrid(const AngleAxis& ax, const std::vector<double>& grid) : ax_(a
   for (std::size_t c = 0; c + 1 < nc; ++c) {
     const std::vector<double>& ea = angles(coarse_[c]);
     const std::vector<double>& eb = angles(coarse_[c + 1]);
-    for (std::size_t t = 0; t < rows; ++t) {
-      const double u = ea[t], v = eb[t];
-      bound_[t * (nc - 1) + c] = ((u > 0.0 && v > 0.0) || (u < 0.0 && v < 0.0)) ? std::min(u * u, v * v) : 0.0;
-    }
+    for (std::size_t t = 0; t < rows; ++t) bound_[t * (nc - 1) + c] = row_bound(ea[t], eb[t]);
   }
 }
 
@@ -62,20 +66,24 @@ const std::vector<double>& AxisGrid::angles(std::size_t g) {
   return e;
 }
 
-// Every grid point strictly between a and b, summed together (one chain per point).
+// Every grid point strictly between a and b (at most kStride − 1 of them), summed together: one chain
+// per point, the chains in registers.
 void AxisGrid::evaluate_between(std::size_t a, std::size_t b, const std::vector<double>& weight, std::vector<double>& jg) {
+  constexpr std::size_t kMax = kStride - 1;
+  const std::size_t points = b - a - 1;
   if (b - a <= 1) return;
-  std::vector<const double*> e;
-  for (std::size_t g = a + 1; g < b; ++g) e.push_back(angles(g).data());
-  std::vector<double> sum(e.size(), 0.0);
+  const double* e[kMax];
+  for (std::size_t i = 0; i < kMax; ++i) e[i] = angles(a + 1 + std::min(i, points - 1)).data();
+  double sum[kMax] = {};
   for (std::size_t t = 0; t < weight.size(); ++t) {
     const double w = weight[t];
-    for (std::size_t i = 0; i < e.size(); ++i) sum[i] += w * (e[i][t] * e[i][t]);
+    for (std::size_t i = 0; i < kMax; ++i) sum[i] += w * (e[i][t] * e[i][t]);
   }
-  for (std::size_t i = 0; i < e.size(); ++i) jg[a + 1 + i] = sum[i];
+  for (std::size_t i = 0; i < points; ++i) jg[a + 1 + i] = sum[i];
 }
 
 std::vector<double> AxisGrid::j(const std::vector<double>& weight, double knee_fraction, double knee_min_drop, bool interpolate) {
+  prepare();
   const std::size_t nc = coarse_.size();
   std::vector<double> jg(grid_.size(), kInf), jc, lb;
   column_sums(coarse_e2_, nc, weight, jc);
@@ -121,12 +129,87 @@ std::vector<double> AxisGrid::j(const std::vector<double>& weight, double knee_f
   return jg;
 }
 
+namespace {
+
+// One evaluation of an axis's J (a sweep's): every point evaluated costs the rows' angles, so the grid is
+// read from every kOnceStride-th point and the stretches between are bisected where their bound allows.
+constexpr std::size_t kOnceStride = 128;
+
+class Bisected {
+ public:
+  explicit Bisected(AxisGrid& grid) : grid_(grid), j_(grid.grid().size(), kInf) {}
+
+  double eval(std::size_t g) {
+    if (j_[g] != kInf) return j_[g];
+    const std::vector<double>& e = grid_.angles(g);
+    double sum = 0.0;
+    for (std::size_t t = 0; t < e.size(); ++t) sum += e[t] * e[t];  // AngleAxis::j's sum
+    return j_[g] = sum;
+  }
+
+  double bound(std::size_t a, std::size_t b) {
+    const std::vector<double>& ea = grid_.angles(a);
+    const std::vector<double>& eb = grid_.angles(b);
+    double lb = 0.0;
+    for (std::size_t t = 0; t < ea.size(); ++t) lb += row_bound(ea[t], eb[t]);
+    return lb;
+  }
+
+  // [a, b]'s interior as the minimum needs it; `best` only falls, so what is left is left for good
+  void refine_min(std::size_t a, std::size_t b, double& best) {
+    if (b - a <= 1 || above(bound(a, b), best)) return;
+    const std::size_t m = a + (b - a) / 2;
+    best = std::min(best, eval(m));
+    refine_min(a, m, best);
+    refine_min(m, b, best);
+  }
+
+  // [a, b]'s interior as the first point with J ≤ lim needs it; true once one is found
+  bool refine_first(std::size_t a, std::size_t b, double lim) {
+    if (b - a <= 1 || above(bound(a, b), lim)) return false;
+    const std::size_t m = a + (b - a) / 2;
+    const double jm = eval(m);  // the halves' bounds need its angles
+    if (refine_first(a, m, lim)) return true;
+    return jm <= lim || refine_first(m, b, lim);
+  }
+
+  std::vector<double>& j() { return j_; }
+
+ private:
+  AxisGrid& grid_;
+  std::vector<double> j_;
+};
+
+}  // namespace
+
 std::vector<double> axis_grid_j(const AngleAxis& ax, const std::vector<double>& grid, double knee_fraction, double knee_min_drop,
                                 std::size_t* evaluated) {
-  AxisGrid a(ax, grid);
-  const std::vector<double> j = a.j(std::vector<double>(ax.rows(), 1.0), knee_fraction, knee_min_drop, false);
-  if (evaluated) *evaluated = static_cast<std::size_t>(std::count_if(j.begin(), j.end(), [](double v) { return v != kInf; }));
-  return j;
+  AxisGrid angles(ax, grid);
+  Bisected s(angles);
+  const std::size_t last = grid.size() - 1;
+  std::vector<std::size_t> coarse;
+  for (std::size_t g = 0; g < last; g += kOnceStride) coarse.push_back(g);
+  coarse.push_back(last);
+  double best = kInf;
+  for (std::size_t g : coarse) best = std::min(best, s.eval(g));
+  for (std::size_t i = 0; i + 1 < coarse.size(); ++i) s.refine_min(coarse[i], coarse[i + 1], best);
+  std::vector<double>& jg = s.j();
+  std::size_t imin = 0;
+  for (std::size_t g = 1; g <= last; ++g)
+    if (jg[g] < jg[imin]) imin = g;
+  const double drop = jg[0] - jg[imin];
+  if (drop > 0.0 && !(drop < knee_min_drop)) {
+    const double lim = jg[imin] + knee_fraction * drop;
+    std::vector<std::size_t> known;  // the evaluated points up to imin, in order
+    for (std::size_t g = 0; g <= imin; ++g)
+      if (jg[g] != kInf) known.push_back(g);
+    for (std::size_t i = 0; i + 1 < known.size(); ++i) {
+      if (known[i] > 0 && jg[known[i]] <= lim) break;
+      if (s.refine_first(known[i], known[i + 1], lim)) break;
+    }
+  }
+  if (evaluated) *evaluated = angles.computed();
+  return std::move(jg);
 }
 
 }  // namespace fuselab

@@ -8,9 +8,9 @@
 /// with the weight (the row's fused vector moves on a straight line, c0 + x·ak, s0 + x·bk), so between
 /// two grid points a row's squared angle is at least the smaller of theirs when their angles have the
 /// same sign, and at least 0 otherwise. Summed over the rows (with their bootstrap multiplicities) that
-/// bounds J on the interval from below. J is evaluated at every kStride-th point (and the last); an
-/// interval between two of them is evaluated whole only where its bound is not above the smallest J
-/// found (for the minimum) or lim (for the crossing, from the left, up to the first point at or below).
+/// bounds J on the interval from below. An interval is evaluated only where its bound is not above the
+/// smallest J found (for the minimum) or lim (for the crossing, from the left, up to the first point at
+/// or below).
 #include <cstddef>
 #include <limits>
 #include <vector>
@@ -38,6 +38,7 @@ class AxisGrid {
   std::size_t computed() const { return computed_; }
 
  private:
+  void prepare();
   void evaluate_between(std::size_t a, std::size_t b, const std::vector<double>& weight, std::vector<double>& jg);
   const AngleAxis& ax_;
   const std::vector<double>& grid_;
@@ -48,8 +49,10 @@ class AxisGrid {
   std::vector<double> bound_;      ///< rows × (coarse − 1): each row's lower bound between coarse points
 };
 
-/// J at the points the rule reads, every row once, on a fresh AxisGrid; `evaluated`, when given,
-/// receives the number of grid points evaluated.
+/// J at the points the rule reads, every row once, for one evaluation of an axis (a sweep's): read at
+/// every 128th point first, the stretches between bisected where their bound allows, since every point
+/// costs the rows' angles. The same values as AxisGrid::j's. `evaluated`, when given, receives the
+/// number of grid points evaluated.
 std::vector<double> axis_grid_j(const AngleAxis& ax, const std::vector<double>& grid, double knee_fraction, double knee_min_drop,
                                 std::size_t* evaluated = nullptr);
 
