@@ -70,9 +70,9 @@ const std::vector<double>& AxisGrid::angles(std::size_t g) {
 // per point, the chains in registers.
 void AxisGrid::evaluate_between(std::size_t a, std::size_t b, const std::vector<double>& weight, std::vector<double>& jg) {
   constexpr std::size_t kMax = kStride - 1;
-  const std::size_t points = b - a - 1;
   if (b - a <= 1) return;
-  const double* e[kMax];
+  const std::size_t points = b - a - 1;
+  const double* e[kMax];  // a shorter stretch repeats its last point in the spare chains
   for (std::size_t i = 0; i < kMax; ++i) e[i] = angles(a + 1 + std::min(i, points - 1)).data();
   double sum[kMax] = {};
   for (std::size_t t = 0; t < weight.size(); ++t) {
@@ -111,8 +111,8 @@ std::vector<double> AxisGrid::j(const std::vector<double>& weight, double knee_f
   const double drop = jg[0] - jg[imin];
   if (!(drop > 0.0) || drop < knee_min_drop) return jg;
   const double lim = jg[imin] + knee_fraction * drop;
-  // the first point with J ≤ lim, from the left: an interval is evaluated whole (its left end then
-  // evaluated too, for the interpolation) unless its bound is above lim
+  // the first point with J ≤ lim, from the left: an interval is evaluated whole unless its bound is
+  // above lim
   for (std::size_t c = 0; c + 1 < nc && coarse_[c] < imin; ++c) {
     if (coarse_[c] > 0 && jg[coarse_[c]] <= lim) break;
     if (above(lb[c], lim)) continue;
@@ -121,7 +121,7 @@ std::vector<double> AxisGrid::j(const std::vector<double>& weight, double knee_f
     for (std::size_t g = coarse_[c] + 1; g < coarse_[c + 1] && !found; ++g) found = jg[g] <= lim;
     if (found) break;
   }
-  if (interpolate) {
+  if (interpolate) {  // the point before the crossing, which the bootstrap interpolates from
     std::size_t i = 1;
     while (jg[i] > lim) ++i;
     if (jg[i - 1] == kInf) whole(static_cast<std::size_t>(std::upper_bound(coarse_.begin(), coarse_.end(), i - 1) - coarse_.begin()) - 1);
