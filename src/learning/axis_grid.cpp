@@ -18,6 +18,14 @@ bool above(double lb, double threshold) { return lb > threshold + 1e-9 * thresho
 // Row t's lower bound of its squared angle strictly between two grid points with angles u and v.
 double row_bound(double u, double v) { return ((u > 0.0 && v > 0.0) || (u < 0.0 && v < 0.0)) ? std::min(u * u, v * v) : 0.0; }
 
+// Every stride-th index of a grid of `points`, and its last
+std::vector<std::size_t> coarse_points(std::size_t points, std::size_t stride) {
+  std::vector<std::size_t> c;
+  for (std::size_t g = 0; g + 1 < points; g += stride) c.push_back(g);
+  c.push_back(points - 1);
+  return c;
+}
+
 // out[c] = Σₜ weight[t] · table[t][c], rows in order (each column its own sum)
 void column_sums(const std::vector<double>& table, std::size_t cols, const std::vector<double>& weight, std::vector<double>& out) {
   out.assign(cols, 0.0);
@@ -30,14 +38,21 @@ void column_sums(const std::vector<double>& table, std::size_t cols, const std::
 
 }  // namespace
 
+bool knee_reading(const std::vector<double>& jg, double knee_fraction, double knee_min_drop, std::size_t& imin, double& lim) {
+  imin = 0;
+  for (std::size_t g = 1; g < jg.size(); ++g)
+    if (jg[g] < jg[imin]) imin = g;
+  const double drop = jg[0] - jg[imin];
+  lim = jg[imin] + knee_fraction * drop;
+  return drop > 0.0 && !(drop < knee_min_drop);
+}
+
 AxisGrid::AxisGrid(const AngleAxis& ax, const std::vector<double>& grid) : ax_(ax), grid_(grid), angle_(grid.size()) {}
 
 // The coarse points' squared angles and the bounds between them, at the first j()
 void AxisGrid::prepare() {
   if (!coarse_.empty()) return;
-  const std::size_t last = grid_.size() - 1;
-  for (std::size_t g = 0; g < last; g += kStride) coarse_.push_back(g);
-  coarse_.push_back(last);
+  coarse_ = coarse_points(grid_.size(), kStride);
   const std::size_t nc = coarse_.size(), rows = ax_.rows();
   coarse_e2_.resize(rows * nc);
   bound_.resize(rows * (nc - 1));
@@ -104,13 +119,9 @@ std::vector<double> AxisGrid::j(const std::vector<double>& weight, double knee_f
     whole(c);
     for (std::size_t g = coarse_[c] + 1; g < coarse_[c + 1]; ++g) best = std::min(best, jg[g]);
   }
-  // the rule's own reading of the minimum and lim (knee_learner.cpp's axis_rule)
-  std::size_t imin = 0;
-  for (std::size_t g = 1; g < jg.size(); ++g)
-    if (jg[g] < jg[imin]) imin = g;
-  const double drop = jg[0] - jg[imin];
-  if (!(drop > 0.0) || drop < knee_min_drop) return jg;
-  const double lim = jg[imin] + knee_fraction * drop;
+  std::size_t imin;
+  double lim;
+  if (!knee_reading(jg, knee_fraction, knee_min_drop, imin, lim)) return jg;
   // the first point with J ≤ lim, from the left: an interval is evaluated whole unless its bound is
   // above lim
   for (std::size_t c = 0; c + 1 < nc && coarse_[c] < imin; ++c) {
@@ -186,20 +197,14 @@ std::vector<double> axis_grid_j(const AngleAxis& ax, const std::vector<double>& 
                                 std::size_t* evaluated) {
   AxisGrid angles(ax, grid);
   Bisected s(angles);
-  const std::size_t last = grid.size() - 1;
-  std::vector<std::size_t> coarse;
-  for (std::size_t g = 0; g < last; g += kOnceStride) coarse.push_back(g);
-  coarse.push_back(last);
+  const std::vector<std::size_t> coarse = coarse_points(grid.size(), kOnceStride);
   double best = kInf;
   for (std::size_t g : coarse) best = std::min(best, s.eval(g));
   for (std::size_t i = 0; i + 1 < coarse.size(); ++i) s.refine_min(coarse[i], coarse[i + 1], best);
   std::vector<double>& jg = s.j();
-  std::size_t imin = 0;
-  for (std::size_t g = 1; g <= last; ++g)
-    if (jg[g] < jg[imin]) imin = g;
-  const double drop = jg[0] - jg[imin];
-  if (drop > 0.0 && !(drop < knee_min_drop)) {
-    const double lim = jg[imin] + knee_fraction * drop;
+  std::size_t imin;
+  double lim;
+  if (knee_reading(jg, knee_fraction, knee_min_drop, imin, lim)) {
     std::vector<std::size_t> known;  // the evaluated points up to imin, in order
     for (std::size_t g = 0; g <= imin; ++g)
       if (jg[g] != kInf) known.push_back(g);

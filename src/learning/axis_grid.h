@@ -19,6 +19,12 @@
 
 namespace fuselab {
 
+/// The knee rule's reading of J on the grid `jg` (+infinity where not evaluated): `imin`, the first index
+/// of the smallest value, and lim = J_min + knee_fraction · (J(0) − J_min). Returns false when J is flat
+/// (J(0) − J_min not above 0, or below knee_min_drop); imin and lim are set either way. The rule
+/// (knee_learner.cpp) and the sparse evaluations below read the grid through this one function.
+bool knee_reading(const std::vector<double>& jg, double knee_fraction, double knee_min_drop, std::size_t& imin, double& lim);
+
 /// One axis on one grid, for any number of evaluations (a sweep's one, or a bootstrap's resamples):
 /// every row's angle at a grid point is computed once, when first needed.
 class AxisGrid {

@@ -21,15 +21,13 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 bool axis_rule(const std::vector<double>& grid, const std::vector<double>& jg, const LearnerConfig& cfg, const AngleAxis* ax,
                KneeWeight& out) {
   const std::size_t last = grid.size() - 1;
-  std::size_t imin = 0;
-  for (std::size_t g = 1; g < grid.size(); ++g)
-    if (jg[g] < jg[imin]) imin = g;
+  std::size_t imin;
+  const bool informative = knee_reading(jg, cfg.knee_fraction, cfg.knee_min_drop, imin, out.lim);
   out.j0 = jg[0];
   out.j_min = jg[imin];
   out.j_bound = jg[last];
   const double drop = out.j0 - out.j_min;
-  out.lim = out.j_min + cfg.knee_fraction * drop;
-  if (!(drop > 0.0) || drop < cfg.knee_min_drop) return false;
+  if (!informative) return false;
   // the knee: the first grid point with J ≤ lim (J(0) = J_min + drop > lim, so past G[0]; J(G[imin]) =
   // J_min ≤ lim ends it), bisected in log w (linear from 0) or, without `ax`, interpolated in log w
   std::size_t i = 1;
@@ -160,12 +158,12 @@ LearnResult learn_knee(const std::vector<std::string>& names, const std::vector<
 
   // bootstrap: the same multiplicities for every weight's axis at the final point, J on its grid where
   // the rule reads it, from the angles the resamples have asked for (each computed once)
-  std::vector<AngleAxis> axes(n);
+  std::vector<AngleAxis> axes;  // free weight k's at [k − 1]
   std::vector<AxisGrid> on_grid;
-  on_grid.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    if (k > 0 && cfg.bootstrap_resamples > 0) axes[k] = angle_axis(p, w, k);
-    on_grid.emplace_back(axes[k], grid);
+  if (cfg.bootstrap_resamples > 0) {
+    axes.reserve(n - 1);
+    on_grid.reserve(n - 1);
+    for (std::size_t k = 1; k < n; ++k) on_grid.emplace_back(axes.emplace_back(angle_axis(p, w, k)), grid);
   }
   Rng rng(cfg.seed);
   std::vector<std::vector<double>> estimates(n);
@@ -177,7 +175,7 @@ LearnResult learn_knee(const std::vector<std::string>& names, const std::vector<
     for (std::size_t t = 0; t < p.rows(); ++t) weight[t] = static_cast<double>(count[t]);
     for (std::size_t k = 1; k < n; ++k) {
       KneeWeight kw;
-      if (axis_rule(grid, on_grid[k].j(weight, cfg.knee_fraction, cfg.knee_min_drop, true), cfg, nullptr, kw))
+      if (axis_rule(grid, on_grid[k - 1].j(weight, cfg.knee_fraction, cfg.knee_min_drop, true), cfg, nullptr, kw))
         estimates[k].push_back(final_weight(kw, cfg));
     }
   }
