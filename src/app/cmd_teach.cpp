@@ -23,6 +23,7 @@ void register_teach(CLI::App& app, Action& action) {
   c->add_option("--bind", o->bind, "address to listen on (default 127.0.0.1; any other gets a warning)");
   c->add_option("--speed", o->speed, "simulated seconds per wall second while driving (default 1)");
   c->add_option("--duration", o->duration_s, "longest drive in simulated seconds (default: the demonstration's max_duration_s)");
+  add_no_cache_flag(*c);
   c->add_flag("--camera", o->camera, "also send the PTZ camera's frames (camera identification mode)");
   c->add_option("--robot", o->robot, "robot URDF (default: the robot config's urdf)");
   c->add_option("--robot-config", o->robot_config, "robot config YAML (default: the experiment's, else config/pioneer3dx.yaml)");

@@ -9,6 +9,7 @@
 #include "core/format.h"
 #include "core/hash.h"
 #include "world/sdf_loader.h"
+#include "world/world_cache.h"
 
 namespace fuselab::app {
 
@@ -16,6 +17,12 @@ void RobotOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--robot", robot, "robot URDF (default: the robot config's urdf)");
   cmd.add_option("--robot-config", robot_config, "robot config YAML (default: config/pioneer3dx.yaml)");
   cmd.add_option("--seed", seed, "seed of every random number in the run (default 1)")->check(CLI::NonNegativeNumber);
+  add_no_cache_flag(cmd);
+}
+
+void add_no_cache_flag(CLI::App& cmd) {
+  cmd.add_flag_callback("--no-cache", [] { disable_world_cache(); },
+                        "parse every SDF world, neither reading nor writing the world cache (docs/formats.md)");
 }
 
 void load_robot(const RobotOptions& opts, Loaded& out) {

@@ -21,8 +21,11 @@ struct RobotOptions {
   std::string robot;         ///< --robot URDF (default: the robot config's urdf)
   std::string robot_config;  ///< --robot-config YAML (default: config/pioneer3dx.yaml)
   unsigned long long seed = 1;
-  void add_to(CLI::App& cmd);
+  void add_to(CLI::App& cmd);  ///< --robot, --robot-config, --seed and --no-cache
 };
+
+/// `--no-cache`: this process and the ones it starts parse every world file (world/world_cache.h).
+void add_no_cache_flag(CLI::App& cmd);
 
 /// Loaded inputs and the hash of their bytes (for provenance).
 struct Loaded {

@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/format.h"
+#include "world/world_cache.h"
 #include "world/world_check.h"
 #include "world/world_prefetch.h"
 
@@ -187,6 +188,7 @@ struct Context {
   fs::path base_dir;
   std::string text;
   std::map<DescPlace, int>* lines = nullptr;
+  SdfInputs* inputs = nullptr;  ///< what the parse read besides the text, when asked
   InputError error(int line, const std::string& msg) const { return InputError(file, line, msg); }
   void note(DescPlace at, DescPlace::Field field, int line) const {
     at.field = field;
@@ -252,6 +254,7 @@ Geometry convert_geometry(const Context& ctx, const sdf::Geometry& g, const std:
       if (m->Uri().empty()) throw ctx.error(line, owner + ": mesh has no <uri>");
       std::vector<std::string> tried;
       out.mesh_path = resolve_uri(m->Uri(), ctx.base_dir, &tried);
+      if (ctx.inputs) ctx.inputs->mesh_uris.emplace_back(m->Uri(), out.mesh_path);
       if (out.mesh_path.empty()) {
         std::string msg = owner + ": mesh file not found: " + m->Uri() + " (looked for";
         for (std::size_t i = 0; i < tried.size(); ++i) msg += (i ? ", " : " ") + tried[i];
@@ -456,15 +459,32 @@ InputError make_sdf_error(const std::string& file, const sdf::Errors& errors, co
 
 }  // namespace
 
+namespace {
+
+/// The folder a world file's relative URIs start from.
+fs::path base_dir_of(const std::string& file) {
+  std::error_code ec;
+  const fs::path p(file);
+  return p.has_parent_path() ? p.parent_path() : fs::current_path(ec);
+}
+
+}  // namespace
+
+std::string resolve_sdf_uri(const std::string& uri, const std::string& file) {
+  return resolve_uri(uri, base_dir_of(file), nullptr);
+}
+
 WorldDesc parse_sdf_world(const std::string& sdf_text, const std::string& file) {
+  return parse_sdf_world(sdf_text, file, nullptr);
+}
+
+WorldDesc parse_sdf_world(const std::string& sdf_text, const std::string& file, SdfInputs* inputs) {
   Context ctx;
   ctx.file = file;
   ctx.text = sdf_text;
-  {
-    std::error_code ec;
-    const fs::path p(file);
-    ctx.base_dir = p.has_parent_path() ? p.parent_path() : fs::current_path(ec);
-  }
+  ctx.base_dir = base_dir_of(file);
+  ctx.inputs = inputs;
+  if (inputs) *inputs = SdfInputs{};
   if (sdf_text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(file, 0, "empty file");
 
   std::lock_guard<std::mutex> lock(load_mutex());
@@ -477,7 +497,10 @@ WorldDesc parse_sdf_world(const std::string& sdf_text, const std::string& file) 
     // A misspelt element (<laser_retr>) is an error, not a silently ignored warning; namespaced
     // extensions such as <fuselab:fiducial> are still accepted.
     config.SetUnrecognizedElementsPolicy(sdf::EnforcementPolicy::ERR);
-    config.SetFindCallback([base = ctx.base_dir](const std::string& uri) { return resolve_uri(uri, base, nullptr); });
+    config.SetFindCallback([base = ctx.base_dir, inputs](const std::string& uri) {
+      if (inputs) inputs->complete = false;  // an <include>: libsdformat reads files of its own
+      return resolve_uri(uri, base, nullptr);
+    });
     errors = root.LoadSdfString(sdf_text, config);
     console = capture.text.str();
   }
@@ -506,7 +529,12 @@ WorldDesc load_sdf_world(const std::string& path) {
   std::string text = read_file(path);
   if (WorldPrefetch* prefetch = WorldPrefetch::active())
     if (std::optional<WorldDesc> w = prefetch->take(path, text)) return std::move(*w);
-  return parse_sdf_world(text, path);
+  WorldCache& cache = world_cache();
+  if (std::optional<WorldDesc> w = cache.lookup(path, text)) return std::move(*w);
+  SdfInputs inputs;
+  WorldDesc world = parse_sdf_world(text, path, &inputs);
+  cache.store(path, text, world, inputs);
+  return world;
 }
 
 }  // namespace fuselab

@@ -2,6 +2,8 @@
 /// \file SDF worlds through libsdformat (the subset in docs/formats.md): static and dynamic models,
 /// box/cylinder/sphere/plane/mesh geometry, <laser_retro>, <fuselab:fiducial id="N"/>, visual colours.
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "world/world_desc.h"
 
@@ -14,5 +16,16 @@ WorldDesc load_sdf_world(const std::string& path);
 
 /// The same from text; `file` names it in messages and resolves relative mesh paths.
 WorldDesc parse_sdf_world(const std::string& sdf_text, const std::string& file);
+
+/// What a parse read besides the world's text and name: how each mesh URI resolved, in order. With
+/// `complete` false the parse also followed an <include>, whose files libsdformat read itself.
+struct SdfInputs {
+  std::vector<std::pair<std::string, std::string>> mesh_uris;  ///< (URI, resolved path)
+  bool complete = true;
+};
+/// parse_sdf_world that also says, in `inputs` (when not null), what it read (world_cache.h).
+WorldDesc parse_sdf_world(const std::string& sdf_text, const std::string& file, SdfInputs* inputs);
+/// Resolves a mesh URI as parsing `file` would now: the same candidates in the same order.
+std::string resolve_sdf_uri(const std::string& uri, const std::string& file);
 
 }  // namespace fuselab

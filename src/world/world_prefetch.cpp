@@ -11,6 +11,7 @@
 
 #include "core/files.h"
 #include "world/sdf_loader.h"
+#include "world/world_cache.h"
 #include "world/world_codec.h"
 
 namespace fuselab {
@@ -43,6 +44,24 @@ WorldPrefetch::WorldPrefetch(const std::vector<std::string>& paths) {
   for (const auto& p : paths)
     if (std::find(unique.begin(), unique.end(), p) == unique.end()) unique.push_back(p);
   if (g_active == nullptr) g_active = this;
+  // The worlds the cache holds are taken from it here, and only the others are parsed.
+  WorldCache& cache = world_cache();
+  std::vector<std::string> to_parse;
+  for (const auto& path : unique) {
+    std::optional<WorldDesc> w;
+    std::string text;
+    try {
+      text = read_file(path);
+      w = cache.lookup(path, text);
+    } catch (...) {
+      // left to load_sdf_world
+    }
+    if (w)
+      held_.push_back({path, std::move(text), std::move(*w)});
+    else
+      to_parse.push_back(path);
+  }
+  unique = std::move(to_parse);
   if (unique.size() < 2) return;
   own_paths_ = {unique.back()};
   helper_paths_.assign(unique.begin(), unique.end() - 1);
@@ -69,7 +88,10 @@ WorldPrefetch::WorldPrefetch(const std::vector<std::string>& paths) {
     for (const auto& path : helper_paths_) {
       try {
         std::string text = read_file(path);
-        std::string world = encode_world(parse_sdf_world(text, path));
+        SdfInputs inputs;
+        const WorldDesc parsed = parse_sdf_world(text, path, &inputs);
+        cache.store(path, text, parsed, inputs);  // the helper keeps what it parsed, as load_sdf_world would
+        std::string world = encode_world(parsed);
         append_framed(out, path);
         append_framed(out, text);
         append_framed(out, world);
@@ -100,7 +122,9 @@ void WorldPrefetch::parse_here() {
   for (const auto& path : own_paths_) {
     try {
       std::string text = read_file(path);
-      WorldDesc world = parse_sdf_world(text, path);
+      SdfInputs inputs;
+      WorldDesc world = parse_sdf_world(text, path, &inputs);
+      world_cache().store(path, text, world, inputs);
       held_.push_back({path, std::move(text), std::move(world)});
     } catch (...) {
       // left to load_sdf_world

@@ -23,8 +23,10 @@ namespace fuselab {
 /// way: the helper hands them over bit for bit (world_codec.h).
 class WorldPrefetch {
  public:
-  /// `paths` as load_sdf_world will be given them; repeats are parsed once. With fewer than two
-  /// distinct paths there is nothing to share and no helper is started.
+  /// `paths` as load_sdf_world will be given them; repeats are parsed once, and the worlds the cache
+  /// holds (world_cache.h) are taken from it instead. With fewer than two distinct paths left to
+  /// parse there is nothing to share and no helper is started. The helper keeps what it parses in the
+  /// cache, as load_sdf_world does.
   explicit WorldPrefetch(const std::vector<std::string>& paths);
   ~WorldPrefetch();  ///< ends the helper if it is still running, and reaps it
   WorldPrefetch(const WorldPrefetch&) = delete;

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "world/sdf_loader.h"
+#include "world/world_cache.h"
 #include "world/world_codec.h"
 
 namespace fuselab {
@@ -26,8 +27,12 @@ class WorldPrefetchTest : public ::testing::Test {
     dir_ = fs::temp_directory_path() / ("fuselab_prefetch_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
     fs::copy(kData + "/meshes", dir_ / "meshes", fs::copy_options::recursive);
+    world_cache().set_enabled(false);  // what is tested here is the sharing of the parses themselves
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override {
+    world_cache().set_enabled(true);
+    fs::remove_all(dir_);
+  }
   std::string write(const std::string& name, const std::string& text) {
     const std::string p = (dir_ / name).string();
     std::ofstream(p) << text;
@@ -121,6 +126,41 @@ TEST_F(WorldPrefetchTest, ADestroyedPrefetchLeavesNoHelperBehind) {
     helper = prefetch.helper_pid();
   }
   EXPECT_NE(::kill(helper, 0), 0) << "helper " << helper << " still exists";
+}
+
+TEST_F(WorldPrefetchTest, WorldsTheCacheHoldsAreTakenFromItAndOnlyTheOthersParsed) {
+  WorldCacheSettings s;
+  s.dir = dir_ / "cache";
+  s.identity = code_identity();
+  ASSERT_FALSE(s.identity.empty()) << "this build has no build ids";
+  const WorldCacheSettings before = world_cache().settings();
+  world_cache().reconfigure(s);
+  const std::string a = write("a.sdf", world_text("a", 1.5)), b = write("b.sdf", world_text("b", 2.5));
+  const std::string direct_a = encode_world(load_sdf_world(a)), direct_b = encode_world(load_sdf_world(b));
+  ASSERT_EQ(world_cache().stats().stores, 2);
+  {
+    WorldPrefetch prefetch({a, b});
+    EXPECT_FALSE(prefetch.helper_started()) << "a helper parsed worlds the cache holds";
+    EXPECT_EQ(world_cache().stats().hits, 2);
+    const std::optional<WorldDesc> held = prefetch.take(a, read_file(a));
+    ASSERT_TRUE(held.has_value());
+    EXPECT_EQ(encode_world(*held), direct_a);
+    EXPECT_EQ(encode_world(load_sdf_world(b)), direct_b);
+  }
+  // one world changed: the other still comes from the cache, and the changed one is parsed (and kept)
+  const std::string c = write("c.sdf", world_text("c", 3.5));
+  std::ofstream(a) << world_text("a", 4.5);
+  {
+    WorldPrefetch prefetch({a, b, c});
+    EXPECT_TRUE(prefetch.helper_started()) << "two worlds to parse, yet no helper";
+    prefetch.parse_here();
+    EXPECT_EQ(encode_world(load_sdf_world(a)), encode_world(parse_sdf_world(read_file(a), a)));
+    EXPECT_EQ(encode_world(load_sdf_world(b)), direct_b);
+  }
+  const std::optional<WorldDesc> kept = world_cache().lookup(a, read_file(a));
+  EXPECT_TRUE(kept.has_value()) << "the helper's parse was not kept";
+  world_cache().reconfigure(before);
+  world_cache().set_enabled(false);  // as SetUp left it
 }
 
 }  // namespace
