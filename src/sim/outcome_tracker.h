@@ -105,6 +105,7 @@ class OutcomeTracker {
   int collisions_ = 0;
   bool touching_ = false;
   std::optional<double> min_clearance_m_;
+  std::vector<double> bearing_rad_, cos_b_, sin_b_;  // the last scan's bearings and their cosines and sines
 };
 
 }  // namespace fuselab
