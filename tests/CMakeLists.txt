@@ -62,6 +62,14 @@ if(TARGET test_e2e)
   add_dependencies(test_e2e fuselab)
 endif()
 
+# The Python module's tests (tests/python, pytest from Debian's python3-pytest): `import fuselab` from
+# the build folder and from an install prefix, and the module against the command line. Label python.
+if(TARGET fuselab_python)
+  add_test(NAME python COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/python")
+  set_tests_properties(python PROPERTIES LABELS python TIMEOUT 900 ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;FUSELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};FUSELAB_BINARY=$<TARGET_FILE:fuselab>;FUSELAB_BUILD_DIR=${PROJECT_BINARY_DIR};DISPLAY=")
+endif()
+
 # The sweep scripts on real schedulers (docs/reliability.md, Sweeps): tests/tools/*.sh, label `sweep`
 # beside `slurm` / `parallel`. They install Debian packages when missing and the Slurm one runs its own
 # cluster as root, so tools/test and tools/asan leave them out (-LE sweep) and .ci/run runs them as a

@@ -89,6 +89,7 @@ struct PaperOptions {
 struct RunOptions {
   SweepCommand sweep;
   std::string experiment;
+  int reps = 0;  ///< 0: the experiment's own `repetitions`
   bool seed_given = false;
 };
 
@@ -128,9 +129,11 @@ int paper(const PaperOptions& o) {
 }
 
 int run(const RunOptions& o) {
+  if (o.reps < 0 || o.reps > 1000) throw InputError("--reps", 0, "must be between 1 and 1000");
   o.sweep.check();
   std::vector<LoadedExperiment> xs = o.sweep.load({o.experiment});
   if (o.seed_given) xs.back().experiment.seed = o.sweep.ro.seed;
+  if (o.reps > 0) xs.back().experiment.repetitions = o.reps;
   const std::string dir = o.sweep.out.empty() ? default_out("run") : o.sweep.out;
   prepare_sweep_dir(dir, o.sweep.force, o.sweep.resume);
   o.sweep.run(dir, xs, "run");
@@ -153,6 +156,7 @@ void register_experiment(CLI::App& app, Action& action) {
   CLI::App* r = app.add_subcommand("run", "run an experiment YAML: demonstrate, learn, validate, report");
   r->add_option("experiment", ro->experiment, "experiment YAML (schema in docs/experiments.md)")->required();
   r->add_option("--out", ro->sweep.out, "output folder (default runs/run)");
+  r->add_option("--reps", ro->reps, "repetitions of every demonstration (default: the experiment's `repetitions`)");
   ro->sweep.add_to(*r);
   r->callback([&action, ro, r] {
     ro->seed_given = r->count("--seed") > 0;

@@ -61,16 +61,6 @@ Pose2 parse_pose(const std::string& text, const std::string& flag) {
   return Pose2{v[0], v[1], wrap_angle(deg_to_rad(v[2]))};
 }
 
-std::string trajectory_csv(const std::vector<TrajectorySample>& t) {
-  CsvWriter csv{"t_s", "x_m", "y_m", "yaw_rad", "v_mps", "omega_radps"};
-  csv.reserve(t.size() * 80);
-  for (const auto& r : t) {
-    csv.cell(r.t_s).cell(r.X_WR.x).cell(r.X_WR.y).cell(r.X_WR.yaw).cell(r.v_mps).cell(r.omega_radps);
-    csv.end_row();
-  }
-  return csv.str();
-}
-
 std::string default_out(const std::string& command) { return "runs/" + command; }
 
 std::vector<double> parse_number_list(const std::string& text, const std::string& flag) {

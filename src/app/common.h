@@ -11,6 +11,7 @@
 #include "core/provenance.h"
 #include "robot/robot_model.h"
 #include "sim/robot_config.h"
+#include "sim/outcome_json.h"
 #include "sim/simulation.h"
 #include "world/world_desc.h"
 
@@ -48,8 +49,6 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t n, const 
 Pose2 parse_pose(const std::string& text, const std::string& flag);
 
 
-/// trajectory.csv text.
-std::string trajectory_csv(const std::vector<TrajectorySample>& t);
 
 /// The default output folder runs/<command> when --out is not given.
 std::string default_out(const std::string& command);

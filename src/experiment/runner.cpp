@@ -314,14 +314,17 @@ Reproduction reproduce(const LoadedExperiment& x, const DemoResult& d, const std
 
 ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart& start, const std::vector<double>& weights,
                                 std::uint64_t seed, bool snapshot, bool keep_path,
-                                const std::function<void(Simulation&)>& after_step) {
+                                const std::function<void(Simulation&)>& after_step, const Simulation::Controller& controller) {
   const Experiment& e = x.experiment;
   ValidationResult v;
   v.start = start.name;
   v.weights = weights;
   Simulation sim(x.validation_world, x.robot, x.robot_config, start.start, seed);
   add_behaviors(sim, x, weights);
-  sim.command_controller();
+  if (controller)
+    sim.command_callback(controller);
+  else
+    sim.command_controller();
   sim.set_stop_when_stalled(true);
   sim.set_duration(e.validation_duration_s);
   v.observed = judge_run(sim, start, after_step);

@@ -154,9 +154,12 @@ Reproduction reproduce(const LoadedExperiment& x, const DemoResult& d, const std
 /// With `keep_path` the result holds the robot's path (ValidationResult::path_m).
 /// `after_step`, when given, is called with the simulation after each step (`fuselab teach` streams
 /// the run through it); it must not change the run.
+/// `controller`, when given, drives in place of the fused controller (Simulation::command_callback),
+/// the behaviors still computed (with `weights`) for it to read; the run is judged the same way.
 ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart& start, const std::vector<double>& weights,
                                 std::uint64_t seed, bool snapshot, bool keep_path = false,
-                                const std::function<void(Simulation&)>& after_step = {});
+                                const std::function<void(Simulation&)>& after_step = {},
+                                const Simulation::Controller& controller = {});
 /// Validation `k` of a unit whose demonstration gave `demo`: method k / starts with its weights
 /// `weights` (demo.learned[method].weights), from start k % starts. Its result depends only on the
 /// unit (demonstration, repetition, seed), k and the weights, so it may run anywhere once they are known.

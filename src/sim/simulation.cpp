@@ -110,6 +110,11 @@ void Simulation::command_joystick(std::unique_ptr<JoystickSource> source) {
 
 void Simulation::command_controller() { source_ = Source::kController; }
 
+void Simulation::command_callback(Controller controller) {
+  source_ = Source::kCallback;
+  callback_ = std::move(controller);
+}
+
 void Simulation::enable_recording() {
   recorder_ = std::make_unique<RecordingWriter>(names_, std::vector<std::string>{"odom_x_m", "odom_y_m", "odom_yaw_rad"});
   joystick_log_ = std::make_unique<JoystickLog>();
@@ -191,6 +196,12 @@ Simulation::ControlTick Simulation::command() {
       command_ = mapping_.map(f);
       break;
     }
+    case Source::kCallback:
+      command_ = callback_(*this);
+      if (!std::isfinite(command_.v_mps) || !std::isfinite(command_.omega_radps))
+        throw InputError("controller", 0, "the command (v_mps, omega_radps) must be finite, got (" +
+                                               format_double(command_.v_mps) + ", " + format_double(command_.omega_radps) + ")");
+      break;
   }
   return ControlTick{mapping_.inverse(command_), pose(), forward_speed_mps(), turn_rate_radps()};
 }

@@ -25,6 +25,7 @@
 ///                     world's bounds ends the run there, and the trajectory gets one more sample, the
 ///                     pose where the guard found it; else the goal, a stall (when asked to stop), the
 ///                     joystick source finished or the duration ends it.
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -80,6 +81,11 @@ class Simulation {
   void command_joystick(std::unique_ptr<JoystickSource> source);
   /// The command source: the learned controller (fusion of the behaviors + the command mapping).
   void command_controller();
+  /// A controller of the caller's in place of the fused one: asked every control tick, where the fused
+  /// controller would be (after sensing and the behaviors, before the command moves the wheels), for
+  /// the (v, ω) of this tick (unit: m/s, rad/s). A command that is not finite throws InputError("controller", …).
+  using Controller = std::function<Command(const Simulation&)>;
+  void command_callback(Controller controller);
   /// Records one row per tick (recording.csv and joystick.csv columns).
   void enable_recording();
   /// Also keeps the raw perception of every tick (laser ranges and intensities, sonar, fiducials) for
@@ -188,7 +194,8 @@ class Simulation {
   std::vector<Vec2> vectors_;
   CommandMapping mapping_;
 
-  enum class Source { kFixed, kJoystick, kController } source_ = Source::kFixed;
+  enum class Source { kFixed, kJoystick, kController, kCallback } source_ = Source::kFixed;
+  Controller callback_;
   Command fixed_;
   std::unique_ptr<JoystickSource> joystick_;
   StickAxes axes_{0.0, 0.0};

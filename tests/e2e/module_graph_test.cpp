@@ -38,6 +38,9 @@ const std::map<std::string, std::set<std::string>>& may_include() {
     // web (fuselab teach) sits on the top floor beside app: it uses experiment and what that uses
     g["web"] = g["experiment"];
     g["web"].insert("experiment");
+    // python (`import fuselab`) sits on the top floor too: it binds experiment and what that uses
+    g["python"] = g["experiment"];
+    g["python"].insert("experiment");
     g["app"] = g["bench"];
     g["app"].insert({"bench", "web"});
     return g;
