@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <memory>
 
 #include "core/error.h"
@@ -43,9 +44,12 @@ void check_generalization_widths(const LoadedExperiment& x) {
 
 namespace {
 
-// The generated corridor of each width, built once per process (libsdformat's parse is ~45 ms).
+// The generated corridor of each width, built once per process (libsdformat's parse is ~45 ms); the
+// lock lets threads of one process (the Python module's) share it.
 const LoadedExperiment& corridor_of(const LoadedExperiment& x, double width_m) {
   static std::map<std::pair<std::string, double>, std::unique_ptr<LoadedExperiment>> cache;
+  static std::mutex lock;
+  const std::lock_guard<std::mutex> held(lock);
   auto& slot = cache[{x.experiment.file, width_m}];
   if (!slot) slot = std::make_unique<LoadedExperiment>(passage_experiment(x, {Passage::Kind::kCorridor, width_m}));
   return *slot;
@@ -54,7 +58,8 @@ const LoadedExperiment& corridor_of(const LoadedExperiment& x, double width_m) {
 }  // namespace
 
 GeneralizationResult run_unit_generalization(const LoadedExperiment& x, const std::string& demo, int rep,
-                                             std::uint64_t demo_seed, std::size_t i, const std::vector<double>& weights) {
+                                             std::uint64_t demo_seed, std::size_t i, const std::vector<double>& weights,
+                                             const Simulation::Controller& controller) {
   const PartTimer timer(Part::kGeneralization);
   const Experiment& e = x.experiment;
   GeneralizationResult r;
@@ -69,7 +74,8 @@ GeneralizationResult run_unit_generalization(const LoadedExperiment& x, const st
     return r;
   }
   const LoadedExperiment& c = corridor_of(x, r.width_m);
-  const ValidationResult v = run_validation(c, c.experiment.validation.front(), weights, demo_seed + 5000 + i, false);
+  const ValidationResult v =
+      run_validation(c, c.experiment.validation.front(), weights, demo_seed + 5000 + i, false, false, {}, controller);
   r.observed = v.observed;
   r.outcome = v.outcome;
   r.success = r.expected && *r.expected == r.observed;

@@ -23,7 +23,9 @@ std::optional<ValidationOutcome> generalization_expected(const Generalization& g
 void check_generalization_widths(const LoadedExperiment& x);
 /// Run `i` (width i) of a unit whose demonstration `demo` (repetition `rep`, seed `demo_seed`) gave
 /// the default method's `weights`. Not run (observed no_estimate) when the weights are not finite.
+/// `controller`, when given, drives instead of the fused controller (run_validation).
 GeneralizationResult run_unit_generalization(const LoadedExperiment& x, const std::string& demo, int rep,
-                                             std::uint64_t demo_seed, std::size_t i, const std::vector<double>& weights);
+                                             std::uint64_t demo_seed, std::size_t i, const std::vector<double>& weights,
+                                             const Simulation::Controller& controller = {});
 
 }  // namespace fuselab

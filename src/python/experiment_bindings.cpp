@@ -67,6 +67,29 @@ Simulation::Controller python_controller(const py::object& f) {
   };
 }
 
+/// What drives a run: a Python callable (its weights 1, unused), or weights for FuseLab's controller.
+struct Driver {
+  std::vector<double> weights;
+  Simulation::Controller controller;
+  std::string method;  ///< the rows' `method`: "controller" or "weights"
+};
+
+Driver driver(const Experiment& e, const py::object& controller) {
+  Driver d{std::vector<double>(e.behaviors.size(), 1.0), {}, "controller"};
+  if (PyCallable_Check(controller.ptr())) {
+    d.controller = python_controller(controller);
+    return d;
+  }
+  d.weights = controller.cast<std::vector<double>>();
+  if (d.weights.size() != e.behaviors.size())
+    throw InputError("controller", 0, "expected " + std::to_string(e.behaviors.size()) + " weights (one per behavior), got " +
+                                          std::to_string(d.weights.size()));
+  for (double w : d.weights)
+    if (!std::isfinite(w)) throw InputError("controller", 0, "the weights must be finite");
+  d.method = "weights";
+  return d;
+}
+
 /// validation.csv's columns of one run.
 py::dict validation_row(const Experiment& e, const ValidationResult& v, const std::string& method) {
   py::dict r;
@@ -91,20 +114,10 @@ py::list validate(const py::object& experiment, const py::object& controller, co
   const int r = checked_rep(e, rep);
   const std::uint64_t seed = unit_seed(e.seed, d, r);
   const std::size_t m = default_method_index(e);
-  std::vector<double> weights(e.behaviors.size(), 1.0);
-  Simulation::Controller ctrl;
-  std::string method = "controller";
-  if (PyCallable_Check(controller.ptr())) {
-    ctrl = python_controller(controller);
-  } else {
-    weights = controller.cast<std::vector<double>>();
-    if (weights.size() != e.behaviors.size())
-      throw InputError("controller", 0, "expected " + std::to_string(e.behaviors.size()) + " weights (one per behavior: " +
-                                            std::to_string(e.behaviors.size()) + "), got " + std::to_string(weights.size()));
-    for (double w : weights)
-      if (!std::isfinite(w)) throw InputError("controller", 0, "the weights must be finite");
-    method = "weights";
-  }
+  const Driver drv = driver(e, controller);
+  const std::vector<double>& weights = drv.weights;
+  const Simulation::Controller& ctrl = drv.controller;
+  const std::string& method = drv.method;
   py::list rows;
   for (std::size_t s = 0; s < e.validation.size(); ++s) {
     ValidationResult v;
@@ -121,22 +134,74 @@ py::list validate(const py::object& experiment, const py::object& controller, co
   return rows;
 }
 
-/// The recording's text as a dict of arrays, one per column (an empty cell NaN).
+/// The experiment's generalisation runs (or one per width of `widths`) for a robot taught `demo`,
+/// driven by `controller`, judged as `fuselab run` judges them; generalization.csv's columns.
+py::list generalize(const py::object& experiment, const py::object& controller, const std::string& demo,
+                    const std::optional<std::vector<double>>& widths, int rep) {
+  std::shared_ptr<LoadedExperiment> x = as_experiment(experiment);
+  if (generalizations_per_unit(x->experiment) == 0)
+    throw InputError(x->experiment.file, 0, "the experiment has no generalization section: nothing says what a width expects");
+  if (widths) {
+    x = std::make_shared<LoadedExperiment>(*x);
+    x->experiment.generalization.widths_m = *widths;
+    for (double w : *widths)
+      if (!std::isfinite(w)) throw InputError("widths", 0, "the widths must be finite numbers");
+    check_generalization_widths(*x);
+  }
+  const Experiment& e = x->experiment;
+  const std::size_t d = demonstration_index(e, demo, e.file);
+  const int r = checked_rep(e, rep);
+  const Driver drv = driver(e, controller);
+  py::list rows;
+  for (std::size_t i = 0; i < e.generalization.widths_m.size(); ++i) {
+    GeneralizationResult g;
+    {
+      py::gil_scoped_release free;
+      g = run_unit_generalization(*x, demo, r, unit_seed(e.seed, d, r), i, drv.weights, drv.controller);
+    }
+    py::dict row;
+    row["scenario"] = e.name;
+    row["demo"] = demo;
+    row["rep"] = rep;
+    row["method"] = drv.method;
+    row["width_m"] = g.width_m;
+    row["expected"] = outcome_name(g.expected);
+    row["observed"] = g.observed.name();
+    row["success"] = g.success ? 1 : 0;
+    row["judged"] = g.expected ? 1 : 0;
+    rows.append(row);
+  }
+  return rows;
+}
+
+/// A CSV's text as a dict of columns in the file's order: float64 arrays (an empty cell NaN), or a list
+/// of the cells' text for a column that is not numbers (perception.csv's `fiducials`).
 py::dict csv_columns(const std::string& text, const std::string& file) {
   const CsvTable t = parse_csv(text, file);
   py::dict d;
   for (std::size_t c = 0; c < t.header.size(); ++c) {
     py::array_t<double> a(static_cast<py::ssize_t>(t.rows.size()));
     auto m = a.mutable_unchecked<1>();
-    for (std::size_t i = 0; i < t.rows.size(); ++i)
-      m(static_cast<py::ssize_t>(i)) = t.number_or(i, static_cast<int>(c), std::numeric_limits<double>::quiet_NaN());
-    d[py::str(t.header[c])] = a;
+    bool numbers = true;
+    try {
+      for (std::size_t i = 0; i < t.rows.size(); ++i)
+        m(static_cast<py::ssize_t>(i)) = t.number_or(i, static_cast<int>(c), std::numeric_limits<double>::quiet_NaN());
+    } catch (const InputError&) {
+      numbers = false;
+    }
+    if (numbers) {
+      d[py::str(t.header[c])] = a;
+    } else {
+      py::list cells;
+      for (const auto& row : t.rows) cells.append(row[c]);
+      d[py::str(t.header[c])] = cells;
+    }
   }
   return d;
 }
 
 /// Every demonstration of `e` (or only `demo`), repetitions 1..reps, as `fuselab run` records them.
-py::list demonstrations(const py::object& experiment, int reps, const std::optional<std::string>& demo) {
+py::list demonstrations(const py::object& experiment, int reps, const std::optional<std::string>& demo, bool perception) {
   const std::shared_ptr<LoadedExperiment> x = as_experiment(experiment);
   const Experiment& e = x->experiment;
   if (reps < 1) throw InputError("reps", 0, "must be >= 1, got " + std::to_string(reps));
@@ -147,7 +212,7 @@ py::list demonstrations(const py::object& experiment, int reps, const std::optio
       DemoResult res;
       {
         py::gil_scoped_release free;
-        res = run_demonstration(*x, d, r, false);
+        res = run_demonstration(*x, d, r, false, perception);
       }
       py::dict item;
       item["demo"] = res.demo;
@@ -156,6 +221,15 @@ py::list demonstrations(const py::object& experiment, int reps, const std::optio
       item["arrived"] = res.arrived;
       item["recording"] = csv_columns(res.recording_csv, e.demonstrations[d].name + " recording");
       item["recording_csv"] = res.recording_csv;
+      if (perception) {
+        // perception.csv (docs/formats.md), and its laser ranges r0, r1, … as one ticks × readings array
+        const py::dict p = csv_columns(res.perception_csv, e.demonstrations[d].name + " perception");
+        item["perception"] = p;
+        std::vector<py::array_t<double>> ranges;
+        for (int i = 0; p.contains(py::str("r" + std::to_string(i))); ++i)
+          ranges.push_back(p[py::str("r" + std::to_string(i))].cast<py::array_t<double>>());
+        item["laser_ranges"] = py::module_::import("numpy").attr("stack")(ranges, py::arg("axis") = 1);
+      }
       py::dict learned;
       for (std::size_t i = 0; i < res.learned.size(); ++i) learned[py::str(method_name(res.learned[i].method))] = res.learned[i].weights;
       item["weights"] = learned;
@@ -216,7 +290,11 @@ void bind_experiments(py::module_& m) {
   m.def("load_experiment", &load_experiment, py::arg("path"), "an experiment YAML and the files it names");
   m.def("validate", &validate, py::arg("experiment"), py::arg("controller"), py::arg("demo"), py::arg("rep") = 1,
         "drive every validation start with `controller` and judge it as the experiment does");
+  m.def("generalize", &generalize, py::arg("experiment"), py::arg("controller"), py::arg("demo"),
+        py::arg("widths") = py::none(), py::arg("rep") = 1,
+        "drive the experiment's generated corridors (or `widths`, m) with `controller`, judged as the experiment judges them");
   m.def("demonstrations", &demonstrations, py::arg("experiment"), py::arg("reps") = 1, py::arg("demo") = py::none(),
+        py::arg("perception") = false,
         "the experiment's demonstrations, recorded as `fuselab run` records them");
 }
 

@@ -162,3 +162,25 @@ def test_run_experiment_gives_fuselab_runs_results(runs, tmp_path):
     assert (tmp_path / "o" / "validation.csv").is_file()
     with pytest.raises(fuselab.InputError, match="not empty|--force"):
         fuselab.run_experiment(SCENARIO1, reps=1, out=tmp_path / "o")
+
+
+def test_generalize_gives_the_runs_generalization_rows(runs):
+    x = fuselab.load_experiment(SCENARIO1)
+    _, _, folder = runs[SCENARIO1]
+    rows = list(csv.DictReader(io.StringIO((folder / "generalization.csv").read_text())))
+    assert rows, "scenario 1 has a generalization section"
+    d = fuselab.demonstrations(x, reps=1, demo="medium")[0]
+    weights = d["weights"][x.default_method]
+    expected = [r for r in rows if r["demo"] == "medium" and r["rep"] == "1"]
+    got = fuselab.generalize(x, weights, "medium")
+    assert [(g["width_m"], g["expected"], g["observed"], g["success"], g["judged"]) for g in got] == \
+           [(float(e["width_m"]), e["expected"], e["observed"], int(e["success"]), int(e["judged"])) for e in expected]
+    by_python = fuselab.generalize(x, fused_controller(weights), "medium", widths=[0.9, 1.6])
+    by_weights = fuselab.generalize(x, weights, "medium", widths=[0.9, 1.6])
+    assert [g["observed"] for g in by_python] == [g["observed"] for g in by_weights]
+    assert [g["expected"] for g in by_weights] == ["refused", "traversed"]  # demonstrated at 1.2 m, band 0.1 m
+    with pytest.raises(fuselab.InputError):
+        fuselab.generalize(x, weights, "medium", widths=[0.1])  # narrower than the robot
+    with pytest.raises(fuselab.InputError, match="no generalization section"):
+        fuselab.generalize(SCENARIO2, [1.0, 1.0, 1.0][:len(fuselab.load_experiment(SCENARIO2).behaviors)],
+                           fuselab.load_experiment(SCENARIO2).demonstrations[0])

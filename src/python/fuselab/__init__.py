@@ -22,6 +22,7 @@ from ._fuselab import (  # noqa: F401
     default_method,
     demonstration_simulation,
     demonstrations,
+    generalize,
     known_behaviors,
     learn,
     load_experiment,
@@ -33,7 +34,7 @@ from ._fuselab import (  # noqa: F401
 
 __all__ = [
     "Experiment", "InputError", "Laser", "Robot", "RunError", "Simulation", "World", "default_method",
-    "demonstration_simulation", "demonstrations", "envs", "executable", "known_behaviors", "learn", "load_experiment", "load_robot", "load_world",
+    "demonstration_simulation", "demonstrations", "envs", "executable", "generalize", "known_behaviors", "learn", "load_experiment", "load_robot", "load_world",
     "read_recording", "run_experiment", "validate",
 ]
 
