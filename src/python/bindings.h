@@ -17,7 +17,9 @@
 #include "demo/timeline_source.h"
 #include "robot/robot_model.h"
 #include "sensors/perception.h"
+#include "render/renderer.h"
 #include "sim/outcome_json.h"
+#include "sim/scene_builder.h"
 #include "sim/robot_config.h"
 #include "sim/sim_time.h"
 #include "sim/simulation.h"
@@ -36,6 +38,7 @@ YAML::Node to_yaml(const py::handle& v);
 struct PyWorld {
   WorldDesc desc;
   std::string path;
+  std::string sdf;  ///< a generated world's SDF text ("" for one loaded from a file)
 };
 
 /// A robot: its model (URDF) and its config (YAML), as `fuselab drive --robot --robot-config` loads them.
@@ -151,6 +154,11 @@ class PySimulation {
   std::string trajectory_csv_text() const { return trajectory_csv(sim_->trajectory()); }
   py::list fiducials() const;
 
+  /// An overhead snapshot of the run now (sim/scene_builder.h), `width` pixels across, as H × W × 3 uint8.
+  py::array_t<std::uint8_t> overhead(int width);
+  /// The PTZ camera's view now (its pan, tilt and zoom; the robot config's size unless given), H × W × 3 uint8.
+  py::array_t<std::uint8_t> camera_frame(std::optional<int> width, std::optional<int> height);
+
   Simulation& sim() { return *sim_; }
   std::optional<double> duration() const { return duration_s_; }
 
@@ -159,6 +167,9 @@ class PySimulation {
   std::shared_ptr<PyRobot> robot_;
   std::unique_ptr<Simulation> sim_;
   std::optional<double> duration_s_;
+  std::unique_ptr<Renderer> renderer_;  // made at the first picture: a run that draws none never loads OSMesa
+  std::unique_ptr<SimulationScene> scene_;
+  void ready_to_draw();
 };
 
 
@@ -169,5 +180,7 @@ pybind11::array_t<double> vectors_array(const std::vector<Vec2>& v);
 
 /// Experiment, load_experiment, validate, demonstrations (experiment_bindings.cpp).
 void bind_experiments(pybind11::module_& m);
+/// fuselab.world: the generators (world_bindings.cpp).
+void bind_world(pybind11::module_& m);
 
 }  // namespace fuselab::python

@@ -29,6 +29,8 @@
 #include "sim/sim_time.h"
 #include "sim/simulation.h"
 #include "world/sdf_loader.h"
+#include "sensors/ptz_camera.h"
+#include "render/image.h"
 
 namespace py = pybind11;
 
@@ -75,6 +77,34 @@ YAML::Node to_yaml(const py::handle& v) {
 
 py::array_t<double> PySimulation::behavior_vectors() const { return vectors_array(sim_->behavior_vectors()); }
 py::list PySimulation::fiducials() const { return fiducial_list(sim_->perception().fiducials); }
+
+void PySimulation::ready_to_draw() {
+  if (!renderer_) renderer_ = std::make_unique<Renderer>();
+  if (!scene_) scene_ = std::make_unique<SimulationScene>(world_->desc);
+}
+
+namespace {
+py::array_t<std::uint8_t> pixels(const Image& img) {
+  py::array_t<std::uint8_t> a({static_cast<py::ssize_t>(img.height), static_cast<py::ssize_t>(img.width), static_cast<py::ssize_t>(3)});
+  std::copy(img.rgb.begin(), img.rgb.end(), a.mutable_data());
+  return a;
+}
+}  // namespace
+
+py::array_t<std::uint8_t> PySimulation::overhead(int width) {
+  check_snapshot_width(width);
+  ready_to_draw();
+  return pixels(overhead_snapshot_of(*sim_, *scene_, *renderer_, "", overhead_px_per_m_to_fit(world_->desc, width, 0)));
+}
+
+py::array_t<std::uint8_t> PySimulation::camera_frame(std::optional<int> width, std::optional<int> height) {
+  const PtzConfig& c = robot_->config.camera;
+  const int w = width.value_or(c.width), h = height.value_or(c.height);
+  check_image_size(w, h);
+  ready_to_draw();
+  const double hfov = sim_->ptz() ? sim_->ptz()->hfov_rad() : PtzCamera(c).hfov_rad();
+  return pixels(renderer_->render(scene_->update(*sim_), CameraView::perspective(camera_pose(*sim_), hfov, w, h)));
+}
 
 namespace {
 
@@ -161,6 +191,7 @@ PYBIND11_MODULE(_fuselab, m) {
   py::class_<PyWorld, std::shared_ptr<PyWorld>>(m, "World", "a parsed SDF world (load_world)")
       .def_property_readonly("name", [](const PyWorld& w) { return w.desc.name; })
       .def_property_readonly("path", [](const PyWorld& w) { return w.path; })
+      .def_property_readonly("sdf", [](const PyWorld& w) { return w.sdf; }, "a generated world's SDF text")
       .def_property_readonly("bounds", [](const PyWorld& w) {
         const Aabb b = w.desc.bounds();
         return py::make_tuple(b.min.x(), b.min.y(), b.max.x(), b.max.y());
@@ -216,9 +247,14 @@ PYBIND11_MODULE(_fuselab, m) {
       .def_property_readonly("trajectory", &PySimulation::trajectory,
                              "one row a sample: t_s, x_m, y_m, yaw_rad, v_mps, omega_radps")
       .def("trajectory_csv", &PySimulation::trajectory_csv_text, "trajectory.csv's text")
+      .def("overhead", &PySimulation::overhead, py::arg("width") = kDefaultSnapshotWidth_px,
+           "an overhead snapshot of the run now, `width` px across (100..4096), as an H x W x 3 uint8 array")
+      .def("camera_frame", &PySimulation::camera_frame, py::arg("width") = py::none(), py::arg("height") = py::none(),
+           "the PTZ camera's view now, as an H x W x 3 uint8 array")
       .def_property_readonly("state_hash", [](PySimulation& s) { return s.sim().state_hash(); });
 
   bind_experiments(m);
+  bind_world(m);
   m.def("read_recording", &read_recording_py, py::arg("path"), "a recording CSV as a dict of numpy arrays, one per column");
   m.def("learn", &learn_py, py::arg("recording"), py::arg("behaviors"), py::arg("method") = py::none(),
         "learn the weights from a recording (the reference first), as `fuselab learn --json`");

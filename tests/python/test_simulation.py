@@ -142,3 +142,36 @@ def test_a_bad_world_names_its_file_and_line(tmp_path):
     with pytest.raises(fuselab.InputError) as e:
         fuselab.load_world(str(bad))
     assert cli.stderr.strip() == "fuselab: " + str(e.value)
+
+
+def test_pictures_are_height_by_width_by_three_bytes():
+    sim = corridor_sim()
+    sim.step(10)
+    top = sim.overhead(width=400)
+    assert top.dtype == np.uint8 and top.ndim == 3 and top.shape[2] == 3
+    # scenario1.sdf's bounds with the snapshot's 0.5 m margin: 14.2 m x 9.4 m (tests/app/render_cli_test.cpp)
+    assert abs(top.shape[1] - 400) <= 1 and abs(top.shape[0] - 400 * 9.4 / 14.2) <= 2
+    assert len(np.unique(top.reshape(-1, 3), axis=0)) > 10, "a blank snapshot"
+    frame = sim.camera_frame()
+    assert frame.shape == (240, 320, 3) and frame.dtype == np.uint8  # config/pioneer3dx.yaml's camera
+    assert frame.std() > 5, "a blank camera frame"
+    assert sim.camera_frame(width=160, height=120).shape == (120, 160, 3)
+    with pytest.raises(fuselab.InputError):
+        sim.overhead(width=50)
+
+
+def test_generated_worlds_are_the_command_lines(tmp_path):
+    w = fuselab.world.corridors(widths=[0.8, 1.5], out=str(tmp_path / "c.sdf"))
+    r = fuselab_cli("world", "corridors", "--widths", "0.8,1.5", "--out", "cli.sdf", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "c.sdf").read_text() == (tmp_path / "cli.sdf").read_text() == w.sdf
+    assert w.path == str(tmp_path / "c.sdf") and w.name == "corridors"
+    inline = fuselab.world.corridors(widths=[0.8, 1.5])
+    assert inline.path == "<generated corridors>" and inline.sdf == w.sdf
+    for make in (fuselab.world.gap, fuselab.world.fork, lambda: fuselab.world.arena(obstacles=5)):
+        world = make()
+        sim = fuselab.Simulation(world, fuselab.load_robot(), start=(-1.0, 0.0, 0.0) if world.name != "arena" else (0, 0, 0))
+        sim.command(0.2, 0.0)
+        sim.run(1.0)
+    with pytest.raises(fuselab.InputError):
+        fuselab.world.corridors(widths=[-1.0])

@@ -35,7 +35,7 @@ from ._fuselab import (  # noqa: F401
 __all__ = [
     "Experiment", "InputError", "Laser", "Robot", "RunError", "Simulation", "World", "default_method",
     "demonstration_simulation", "demonstrations", "envs", "executable", "generalize", "known_behaviors", "learn", "load_experiment", "load_robot", "load_world",
-    "read_recording", "run_experiment", "validate",
+    "read_recording", "run_experiment", "validate", "world",
 ]
 
 
@@ -86,4 +86,5 @@ def run_experiment(yaml, reps=1, jobs=1, out=None, seed=None):
             return json.load(f)
 
 
+from ._fuselab import world  # noqa: E402,F401  (fuselab.world.corridors, gap, fork, arena)
 from . import envs  # noqa: E402,F401  (envs uses the names above)
