@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -284,8 +285,14 @@ void WorldCache::evict(const fs::path& keep) {
   std::vector<Item> items;
   std::uint64_t total = 0;
   std::error_code ec;
+  const auto now = fs::file_time_type::clock::now();
   for (fs::directory_iterator it(settings_.dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
+    // a temporary an hour old is a killed writer's (a write takes milliseconds): removed
+    std::error_code age_ec;
+    if (name[0] == '.' && name.find(".tmp.") != std::string::npos &&
+        now - fs::last_write_time(it->path(), age_ec) > std::chrono::hours(1) && !age_ec)
+      ::unlink(it->path().c_str());
     if (name.size() <= std::strlen(kSuffix) || name[0] == '.' ||
         name.compare(name.size() - std::strlen(kSuffix), std::string::npos, kSuffix) != 0)
       continue;

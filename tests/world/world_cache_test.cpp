@@ -204,6 +204,16 @@ TEST_F(WorldCacheTest, TheLeastRecentlyUsedEntriesGoFirstWhenTheFolderIsOverItsB
   EXPECT_TRUE(cache.lookup(paths[2], texts[2]).has_value());
   EXPECT_TRUE(cache.lookup(paths[3], texts[3]).has_value());
   EXPECT_EQ(cache.stats().evicted, 1);
+  // what a writer killed mid-write leaves: removed by a later write once an hour old, not before
+  const fs::path stale = dir_ / "cache" / ".0123456789abcdef.world.tmp.99999.0";
+  const fs::path fresh = dir_ / "cache" / ".0123456789abcdef.world.tmp.99998.0";
+  std::ofstream(stale) << "half";
+  std::ofstream(fresh) << "half";
+  fs::last_write_time(stale, fs::file_time_type::clock::now() - std::chrono::hours(2));
+  parse_and_store(cache, paths[1]);
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_TRUE(fs::exists(fresh)) << "a temporary another writer may still be writing was removed";
+  fs::remove(fresh);
   // a bound below one entry keeps nothing
   WorldCache tiny(settings("test identity", entry / 2));
   parse_and_store(tiny, paths[1]);
