@@ -29,9 +29,10 @@ std::shared_ptr<LoadedExperiment> as_experiment(const py::object& e) {
   return e.cast<std::shared_ptr<LoadedExperiment>>();
 }
 
-int checked_rep(const Experiment& e, int rep) {
+/// A repetition as validation.csv counts it (from 1) to the runner's index (from 0). Any repetition
+/// may be asked for: its seeds are a function of the experiment's seed and the indices alone.
+int checked_rep(int rep) {
   if (rep < 1) throw InputError("rep", 0, "repetitions count from 1, got " + std::to_string(rep));
-  (void)e;
   return rep - 1;
 }
 
@@ -111,7 +112,7 @@ py::list validate(const py::object& experiment, const py::object& controller, co
   const std::shared_ptr<LoadedExperiment> x = as_experiment(experiment);
   const Experiment& e = x->experiment;
   const std::size_t d = demonstration_index(e, demo, e.file);
-  const int r = checked_rep(e, rep);
+  const int r = checked_rep(rep);
   const std::uint64_t seed = unit_seed(e.seed, d, r);
   const std::size_t m = default_method_index(e);
   const Driver drv = driver(e, controller);
@@ -150,7 +151,7 @@ py::list generalize(const py::object& experiment, const py::object& controller, 
   }
   const Experiment& e = x->experiment;
   const std::size_t d = demonstration_index(e, demo, e.file);
-  const int r = checked_rep(e, rep);
+  const int r = checked_rep(rep);
   const Driver drv = driver(e, controller);
   py::list rows;
   for (std::size_t i = 0; i < e.generalization.widths_m.size(); ++i) {
@@ -276,7 +277,7 @@ void bind_experiments(py::module_& m) {
   m.def("demonstration_simulation", [](const std::shared_ptr<LoadedExperiment>& x, const std::string& demo, std::uint64_t seed) {
         const Experiment& e = x->experiment;
         const Demonstration& d = e.demonstrations[demonstration_index(e, demo, e.file)];
-        auto world = std::make_shared<PyWorld>(PyWorld{x->world, e.file});
+        auto world = std::make_shared<PyWorld>(PyWorld{x->world, e.file, ""});
         auto robot = std::make_shared<PyRobot>(PyRobot{x->robot, x->robot_config, "", ""});
         auto sim = std::make_unique<PySimulation>(world, robot, d.start, seed, std::optional<double>{});
         for (const std::string& b : e.behaviors) {
