@@ -65,9 +65,11 @@ endif()
 # The Python module's tests (tests/python, pytest from Debian's python3-pytest): `import fuselab` from
 # the build folder and from an install prefix, and the module against the command line. Label python.
 if(TARGET fuselab_python)
+  # a counting operator new that test_allocation.py preloads into python3
+  add_library(fuselab_new_counter SHARED ${CMAKE_CURRENT_SOURCE_DIR}/python/new_counter.cpp)
   add_test(NAME python COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/python")
   set_tests_properties(python PROPERTIES LABELS python TIMEOUT 900 ENVIRONMENT
-    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;FUSELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};FUSELAB_BINARY=$<TARGET_FILE:fuselab>;FUSELAB_BUILD_DIR=${PROJECT_BINARY_DIR};DISPLAY=")
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;FUSELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};FUSELAB_BINARY=$<TARGET_FILE:fuselab>;FUSELAB_BUILD_DIR=${PROJECT_BINARY_DIR};FUSELAB_NEW_COUNTER=$<TARGET_FILE:fuselab_new_counter>;DISPLAY=")
 endif()
 
 # The sweep scripts on real schedulers (docs/reliability.md, Sweeps): tests/tools/*.sh, label `sweep`

@@ -164,6 +164,37 @@ py::object learn_py(const std::string& recording, const std::vector<std::string>
   return to_python(learn_json(r));
 }
 
+/// `sim.step(n=1)` as a plain CPython method: pybind11's dispatcher allocates two vectors a call (its
+/// arguments and their conversion flags), and a loop of single steps is the common case.
+PyObject* step_method(PyObject*, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
+  try {
+    const Py_ssize_t nkw = kwnames ? PyTuple_GET_SIZE(kwnames) : 0;
+    if (nargs < 1 || nargs + nkw > 2) throw py::type_error("step(n=1): expected at most one argument");
+    if (nkw == 1 && PyUnicode_CompareWithASCIIString(PyTuple_GET_ITEM(kwnames, 0), "n") != 0)
+      throw py::type_error("step(n=1): the one keyword is n");
+    PySimulation& sim = py::handle(args[0]).cast<PySimulation&>();
+    long n = 1;
+    if (nargs + nkw == 2) {
+      n = PyLong_AsLong(args[1]);
+      if (n == -1 && PyErr_Occurred()) return nullptr;
+    }
+    if (n < 0) throw InputError("step", 0, "n must be >= 0, got " + std::to_string(n));
+    sim.step(static_cast<int>(std::min<long>(n, std::numeric_limits<int>::max())));
+    Py_RETURN_NONE;
+  } catch (py::error_already_set& e) {
+    e.restore();
+  } catch (...) {
+    // the translators pybind11's dispatcher would apply (fuselab.InputError and RunError among them)
+    if (!py::detail::apply_exception_translators(py::detail::get_local_internals().registered_exception_translators) &&
+        !py::detail::apply_exception_translators(py::detail::get_internals().registered_exception_translators))
+      PyErr_SetString(PyExc_SystemError, "an exception escaped every translator");
+  }
+  return nullptr;
+}
+PyMethodDef g_step_def = {"step", reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(&step_method)),
+                          METH_FASTCALL | METH_KEYWORDS,
+                          "step(n=1): n control ticks of 0.1 s (fewer when the run ends); the GIL is released"};
+
 }  // namespace
 }  // namespace fuselab::python
 
@@ -213,7 +244,10 @@ PYBIND11_MODULE(_fuselab, m) {
       .def_property_readonly("max_range", [](const PyLaser& l) { return l.scan().max_range_m; }, "m")
       .def_property_readonly("time", [](const PyLaser& l) { return l.scan().time_s; }, "s; < 0 before the first scan");
 
-  py::class_<PySimulation>(m, "Simulation", "a Bullet world with the robot in it, stepped one control tick at a time")
+  py::class_<PySimulation> simulation(m, "Simulation", "a Bullet world with the robot in it, stepped one control tick at a time");
+  simulation.attr("step") = py::reinterpret_steal<py::object>(
+      PyInstanceMethod_New(py::reinterpret_steal<py::object>(PyCFunction_New(&g_step_def, nullptr)).ptr()));
+  simulation
       .def(py::init([](std::shared_ptr<PyWorld> world, std::shared_ptr<PyRobot> robot, const std::vector<double>& start,
                        std::uint64_t seed, std::optional<double> duration_s) {
              return std::make_unique<PySimulation>(std::move(world), std::move(robot), start, seed, duration_s);
@@ -230,7 +264,6 @@ PYBIND11_MODULE(_fuselab, m) {
         const TeleopConfig& t = s.robot().config.teleop;
         return py::make_tuple(t.v_max_mps, t.omega_max_radps);
       }, "(v_max_mps, omega_max_radps): the robot's top speeds (the robot config's teleop section)")
-      .def("step", &PySimulation::step, py::arg("n") = 1)
       .def("run", &PySimulation::run, py::arg("duration_s") = py::none())
       .def_property("duration_s", &PySimulation::duration, &PySimulation::set_duration)
       .def_property_readonly("time", [](PySimulation& s) { return s.sim().time_s(); }, "simulated s")
