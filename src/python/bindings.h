@@ -175,6 +175,9 @@ class PySimulation {
 
 /// Each fiducial as a dict: id, range_m, bearing_rad, width_m, first_reading, last_reading, id_from_camera.
 pybind11::list fiducial_list(const std::vector<FiducialDetection>& fiducials);
+/// A CSV's text as a dict of columns in the file's order: float64 arrays (an empty cell NaN), or a list
+/// of the cells' text for a column that is not numbers (perception.csv's `fiducials`).
+pybind11::dict csv_columns(const std::string& text, const std::string& file);
 /// n × 2 (x, y) of the vectors, as a new array.
 pybind11::array_t<double> vectors_array(const std::vector<Vec2>& v);
 

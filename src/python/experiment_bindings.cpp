@@ -18,6 +18,31 @@
 namespace py = pybind11;
 
 namespace fuselab::python {
+
+py::dict csv_columns(const std::string& text, const std::string& file) {
+  const CsvTable t = parse_csv(text, file);
+  py::dict d;
+  for (std::size_t c = 0; c < t.header.size(); ++c) {
+    py::array_t<double> a(static_cast<py::ssize_t>(t.rows.size()));
+    auto m = a.mutable_unchecked<1>();
+    bool numbers = true;
+    try {
+      for (std::size_t i = 0; i < t.rows.size(); ++i)
+        m(static_cast<py::ssize_t>(i)) = t.number_or(i, static_cast<int>(c), std::numeric_limits<double>::quiet_NaN());
+    } catch (const InputError&) {
+      numbers = false;
+    }
+    if (numbers) {
+      d[py::str(t.header[c])] = a;
+    } else {
+      py::list cells;
+      for (const auto& row : t.rows) cells.append(row[c]);
+      d[py::str(t.header[c])] = cells;
+    }
+  }
+  return d;
+}
+
 namespace {
 
 std::shared_ptr<LoadedExperiment> load_experiment(const std::string& path) {
@@ -173,32 +198,6 @@ py::list generalize(const py::object& experiment, const py::object& controller, 
     rows.append(row);
   }
   return rows;
-}
-
-/// A CSV's text as a dict of columns in the file's order: float64 arrays (an empty cell NaN), or a list
-/// of the cells' text for a column that is not numbers (perception.csv's `fiducials`).
-py::dict csv_columns(const std::string& text, const std::string& file) {
-  const CsvTable t = parse_csv(text, file);
-  py::dict d;
-  for (std::size_t c = 0; c < t.header.size(); ++c) {
-    py::array_t<double> a(static_cast<py::ssize_t>(t.rows.size()));
-    auto m = a.mutable_unchecked<1>();
-    bool numbers = true;
-    try {
-      for (std::size_t i = 0; i < t.rows.size(); ++i)
-        m(static_cast<py::ssize_t>(i)) = t.number_or(i, static_cast<int>(c), std::numeric_limits<double>::quiet_NaN());
-    } catch (const InputError&) {
-      numbers = false;
-    }
-    if (numbers) {
-      d[py::str(t.header[c])] = a;
-    } else {
-      py::list cells;
-      for (const auto& row : t.rows) cells.append(row[c]);
-      d[py::str(t.header[c])] = cells;
-    }
-  }
-  return d;
 }
 
 /// Every demonstration of `e` (or only `demo`), repetitions 1..reps, as `fuselab run` records them.

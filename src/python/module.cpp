@@ -15,7 +15,6 @@
 #include "behaviors/behavior_factory.h"
 #include "python/bindings.h"
 #include "core/angles.h"
-#include "core/csv.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/yaml.h"
@@ -135,16 +134,7 @@ struct PyLaser {
 /// the command cannot tell) is NaN. The file is checked as the learners read it first.
 py::dict read_recording_py(const std::string& path) {
   read_recording(path);
-  const CsvTable t = read_csv(path);
-  py::dict d;
-  for (std::size_t c = 0; c < t.header.size(); ++c) {
-    py::array_t<double> a(static_cast<py::ssize_t>(t.rows.size()));
-    auto m = a.mutable_unchecked<1>();
-    for (std::size_t r = 0; r < t.rows.size(); ++r)
-      m(static_cast<py::ssize_t>(r)) = t.number_or(r, static_cast<int>(c), std::numeric_limits<double>::quiet_NaN());
-    d[py::str(t.header[c])] = a;
-  }
-  return d;
+  return csv_columns(read_file(path), path);
 }
 
 py::object learn_py(const std::string& recording, const std::vector<std::string>& behaviors,
