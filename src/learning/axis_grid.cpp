@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/angles.h"
+
 namespace fuselab {
 namespace {
 
@@ -15,8 +17,19 @@ constexpr std::size_t kStride = 16;
 // of each cannot close a gap of 1e-9 of the threshold (plus 1e-12 rad² when it is 0).
 bool above(double lb, double threshold) { return lb > threshold + 1e-9 * threshold + 1e-12; }
 
+// ... and the upper bound's room the other way
+bool below(double ub, double threshold) { return ub < threshold - 1e-9 * threshold - 1e-12; }
+
 // Row t's lower bound of its squared angle strictly between two grid points with angles u and v.
 double row_bound(double u, double v) { return ((u > 0.0 && v > 0.0) || (u < 0.0 && v < 0.0)) ? std::min(u * u, v * v) : 0.0; }
+
+// Its upper bound: the angle sweeps less than π along the axis, so between ends of one sign it stays
+// between them, and between ends of opposite signs it passes 0 when |u| + |v| < π (otherwise, or
+// close to it, it may pass ±π)
+double row_upper(double u, double v) {
+  const bool through_zero = (u > 0.0 && v > 0.0) || (u < 0.0 && v < 0.0) || std::abs(u) + std::abs(v) < kPi - 1e-6;
+  return through_zero ? std::max(u * u, v * v) : kPi * kPi;
+}
 
 // Every stride-th index of a grid of `points`, and its last
 std::vector<std::size_t> coarse_points(std::size_t points, std::size_t stride) {
@@ -140,81 +153,142 @@ std::vector<double> AxisGrid::j(const std::vector<double>& weight, double knee_f
   return jg;
 }
 
-namespace {
-
 // One evaluation of an axis's J (a sweep's): every point evaluated costs the rows' angles, so the grid is
 // read from every kOnceStride-th point and the stretches between are bisected where their bound allows.
 constexpr std::size_t kOnceStride = 128;
 
-class Bisected {
- public:
-  explicit Bisected(AxisGrid& grid) : grid_(grid), j_(grid.grid().size(), kInf) {}
+SparseAxis::SparseAxis(AxisGrid& grid) : grid_(grid), j_(grid.grid().size(), kInf) {}
 
-  double eval(std::size_t g) {
-    if (j_[g] != kInf) return j_[g];
-    const std::vector<double>& e = grid_.angles(g);
-    double sum = 0.0;
-    for (std::size_t t = 0; t < e.size(); ++t) sum += e[t] * e[t];  // AngleAxis::j's sum
-    return j_[g] = sum;
+double SparseAxis::eval(std::size_t g) {
+  if (j_[g] != kInf) return j_[g];
+  const std::vector<double>& e = grid_.angles(g);
+  double sum = 0.0;
+  for (std::size_t t = 0; t < e.size(); ++t) sum += e[t] * e[t];  // AngleAxis::j's sum
+  return j_[g] = sum;
+}
+
+double SparseAxis::lower(std::size_t a, std::size_t b) {
+  const std::vector<double>& ea = grid_.angles(a);
+  const std::vector<double>& eb = grid_.angles(b);
+  double lb = 0.0;
+  for (std::size_t t = 0; t < ea.size(); ++t) lb += row_bound(ea[t], eb[t]);
+  return lb;
+}
+
+double SparseAxis::upper(std::size_t a, std::size_t b) {
+  const std::vector<double>& ea = grid_.angles(a);
+  const std::vector<double>& eb = grid_.angles(b);
+  double ub = 0.0;
+  for (std::size_t t = 0; t < ea.size(); ++t) ub += row_upper(ea[t], eb[t]);
+  return ub;
+}
+
+void SparseAxis::refine_min(std::size_t a, std::size_t b, double& best) {
+  if (b - a <= 1 || above(lower(a, b), best)) return;
+  const std::size_t m = a + (b - a) / 2;
+  best = std::min(best, eval(m));
+  refine_min(a, m, best);
+  refine_min(m, b, best);
+}
+
+void SparseAxis::refine_max(std::size_t a, std::size_t b, double& best) {
+  if (b - a <= 1 || below(upper(a, b), best)) return;
+  const std::size_t m = a + (b - a) / 2;
+  best = std::max(best, eval(m));
+  refine_max(a, m, best);
+  refine_max(m, b, best);
+}
+
+bool SparseAxis::refine_first(std::size_t a, std::size_t b, double lim) {
+  if (b - a <= 1 || above(lower(a, b), lim)) return false;
+  const std::size_t m = a + (b - a) / 2;
+  const double jm = eval(m);  // the halves' bounds need its angles
+  if (refine_first(a, m, lim)) return true;
+  return jm <= lim || refine_first(m, b, lim);
+}
+
+bool SparseAxis::refine_last(std::size_t a, std::size_t b, double lim) {
+  if (b - a <= 1 || above(lower(a, b), lim)) return false;
+  const std::size_t m = a + (b - a) / 2;
+  const double jm = eval(m);
+  if (refine_last(m, b, lim)) return true;
+  return jm <= lim || refine_last(a, m, lim);
+}
+
+std::vector<std::size_t> SparseAxis::evaluated(std::size_t from, std::size_t to) const {
+  std::vector<std::size_t> known;
+  for (std::size_t g = from; g <= to; ++g)
+    if (j_[g] != kInf) known.push_back(g);
+  return known;
+}
+
+std::size_t SparseAxis::argmin(std::size_t stride) {
+  const std::vector<std::size_t> coarse = coarse_points(j_.size(), stride);
+  double best = kInf;
+  for (std::size_t g : coarse) best = std::min(best, eval(g));
+  for (std::size_t i = 0; i + 1 < coarse.size(); ++i) refine_min(coarse[i], coarse[i + 1], best);
+  std::size_t imin = 0;  // every point at the minimum is evaluated: the first of them
+  for (std::size_t g = 1; g < j_.size(); ++g)
+    if (j_[g] < j_[imin]) imin = g;
+  return imin;
+}
+
+double SparseAxis::max() {
+  const std::vector<std::size_t> known = evaluated(0, j_.size() - 1);
+  double best = -kInf;
+  for (std::size_t g : known) best = std::max(best, j_[g]);
+  for (std::size_t i = 0; i + 1 < known.size(); ++i) refine_max(known[i], known[i + 1], best);
+  return best;
+}
+
+std::size_t SparseAxis::first_at_or_below(double lim, std::size_t imin) {
+  const std::vector<std::size_t> known = evaluated(0, imin);
+  for (std::size_t i = 0; i + 1 < known.size(); ++i) {
+    if (j_[known[i]] <= lim) return known[i];
+    if (refine_first(known[i], known[i + 1], lim)) return first_below(known[i], lim);
   }
+  return imin;
+}
 
-  double bound(std::size_t a, std::size_t b) {
-    const std::vector<double>& ea = grid_.angles(a);
-    const std::vector<double>& eb = grid_.angles(b);
-    double lb = 0.0;
-    for (std::size_t t = 0; t < ea.size(); ++t) lb += row_bound(ea[t], eb[t]);
-    return lb;
+std::size_t SparseAxis::last_at_or_below(double lim, std::size_t imin) {
+  const std::vector<std::size_t> known = evaluated(imin, j_.size() - 1);
+  for (std::size_t i = known.size(); i-- > 1;) {
+    if (j_[known[i]] <= lim) return known[i];
+    if (refine_last(known[i - 1], known[i], lim)) return last_below(known[i], lim);
   }
+  return imin;
+}
 
-  // [a, b]'s interior as the minimum needs it; `best` only falls, so what is left is left for good
-  void refine_min(std::size_t a, std::size_t b, double& best) {
-    if (b - a <= 1 || above(bound(a, b), best)) return;
-    const std::size_t m = a + (b - a) / 2;
-    best = std::min(best, eval(m));
-    refine_min(a, m, best);
-    refine_min(m, b, best);
-  }
+// After a successful refine_first from `a`: the first evaluated point past a at or below lim
+std::size_t SparseAxis::first_below(std::size_t a, double lim) const {
+  std::size_t g = a + 1;
+  while (!(j_[g] <= lim)) ++g;
+  return g;
+}
 
-  // [a, b]'s interior as the first point with J ≤ lim needs it; true once one is found
-  bool refine_first(std::size_t a, std::size_t b, double lim) {
-    if (b - a <= 1 || above(bound(a, b), lim)) return false;
-    const std::size_t m = a + (b - a) / 2;
-    const double jm = eval(m);  // the halves' bounds need its angles
-    if (refine_first(a, m, lim)) return true;
-    return jm <= lim || refine_first(m, b, lim);
-  }
-
-  std::vector<double>& j() { return j_; }
-
- private:
-  AxisGrid& grid_;
-  std::vector<double> j_;
-};
-
-}  // namespace
+std::size_t SparseAxis::last_below(std::size_t b, double lim) const {
+  std::size_t g = b - 1;
+  while (!(j_[g] <= lim)) --g;
+  return g;
+}
 
 std::vector<double> axis_grid_j(const AngleAxis& ax, const std::vector<double>& grid, double knee_fraction, double knee_min_drop,
                                 std::size_t* evaluated) {
   AxisGrid angles(ax, grid);
-  Bisected s(angles);
-  const std::vector<std::size_t> coarse = coarse_points(grid.size(), kOnceStride);
-  double best = kInf;
-  for (std::size_t g : coarse) best = std::min(best, s.eval(g));
-  for (std::size_t i = 0; i + 1 < coarse.size(); ++i) s.refine_min(coarse[i], coarse[i + 1], best);
-  std::vector<double>& jg = s.j();
+  SparseAxis s(angles);
+  s.argmin(kOnceStride);
+  const std::vector<double>& jg = s.values();
   std::size_t imin;
   double lim;
   if (knee_reading(jg, knee_fraction, knee_min_drop, imin, lim)) {
-    std::vector<std::size_t> known;  // the evaluated points up to imin, in order
-    for (std::size_t g = 0; g <= imin; ++g)
-      if (jg[g] != kInf) known.push_back(g);
+    const std::vector<std::size_t> known = s.evaluated(0, imin);  // the evaluated points up to imin, in order
     for (std::size_t i = 0; i + 1 < known.size(); ++i) {
       if (known[i] > 0 && jg[known[i]] <= lim) break;
       if (s.refine_first(known[i], known[i + 1], lim)) break;
     }
   }
   if (evaluated) *evaluated = angles.computed();
-  return std::move(jg);
+  return s.values();
 }
 
 }  // namespace fuselab

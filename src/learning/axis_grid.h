@@ -55,6 +55,42 @@ class AxisGrid {
   std::vector<double> bound_;      ///< rows × (coarse − 1): each row's lower bound between coarse points
 };
 
+/// J on a grid read one point at a time where a question needs it, every row once (a sweep's and the
+/// identifiability's): from a few coarse points, the stretches between bisected where the rows' bounds
+/// allow (the lower bound above; the upper: between ends of one sign a row's squared angle is at most
+/// the larger of theirs, between ends of opposite signs too when |u| + |v| < π, and π² otherwise).
+/// Each value is AngleAxis::j's, bit for bit. `values()` holds +infinity where not evaluated.
+class SparseAxis {
+ public:
+  explicit SparseAxis(AxisGrid& grid);
+  /// The first index of the grid's smallest J, from every `stride`-th point and what the bound asks;
+  /// every point holding the minimum is then evaluated.
+  std::size_t argmin(std::size_t stride);
+  /// The grid's largest J (after argmin: from the points evaluated so far and what the bound asks).
+  double max();
+  /// The first index ≤ imin, and the last ≥ imin, with J ≤ lim (imin when none before or after it).
+  std::size_t first_at_or_below(double lim, std::size_t imin);
+  std::size_t last_at_or_below(double lim, std::size_t imin);
+  /// J at grid point g.
+  double eval(std::size_t g);
+  /// Whether a point strictly between a and b has J ≤ lim, evaluating from the left until the first.
+  bool refine_first(std::size_t a, std::size_t b, double lim);
+  /// The evaluated points in [from, to], in order.
+  std::vector<std::size_t> evaluated(std::size_t from, std::size_t to) const;
+  const std::vector<double>& values() const { return j_; }
+
+ private:
+  double lower(std::size_t a, std::size_t b);
+  double upper(std::size_t a, std::size_t b);
+  void refine_min(std::size_t a, std::size_t b, double& best);
+  void refine_max(std::size_t a, std::size_t b, double& best);
+  bool refine_last(std::size_t a, std::size_t b, double lim);
+  std::size_t first_below(std::size_t a, double lim) const;
+  std::size_t last_below(std::size_t b, double lim) const;
+  AxisGrid& grid_;
+  std::vector<double> j_;
+};
+
 /// J at the points the rule reads, every row once, for one evaluation of an axis (a sweep's): read at
 /// every 128th point first, the stretches between bisected where their bound allows, since every point
 /// costs the rows' angles. The same values as AxisGrid::j's. `evaluated`, when given, receives the

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "learning/axis_grid.h"
 #include "learning/learn_internal.h"
 
 namespace fuselab {
@@ -27,20 +28,23 @@ double crossing(const AngleAxis& pr, double in, double out, double lim) {
   return in;
 }
 
+// Every 16th grid point first; the rest only where the reading needs it (SparseAxis: the values are the
+// full grid's).
+constexpr std::size_t kProfileStride = 16;
+
 WeightIdentifiability on_profile(const AngleAxis& pr, const LearnerConfig& cfg) {
   const std::vector<double> grid = identifiability_grid(cfg);
   const std::size_t end = grid.size() - 1;
-  std::vector<double> jg(grid.size());
-  for (std::size_t g = 0; g < grid.size(); ++g) jg[g] = pr.j(grid[g]);
-  const std::size_t imin = static_cast<std::size_t>(std::min_element(jg.begin(), jg.end()) - jg.begin());
+  AxisGrid angles(pr, grid);
+  SparseAxis jg(angles);
+  const std::size_t imin = jg.argmin(kProfileStride);
   // a sharp minimum falls between grid points: refined between the neighbours of the grid's
-  const double j_min = std::min(jg[imin], pr.j(golden_min(pr, grid[imin == 0 ? 0 : imin - 1], grid[std::min(imin + 1, end)])));
+  const double j_min = std::min(jg.eval(imin), pr.j(golden_min(pr, grid[imin == 0 ? 0 : imin - 1], grid[std::min(imin + 1, end)])));
   WeightIdentifiability out;
-  out.drop = *std::max_element(jg.begin(), jg.end()) - j_min;
+  out.drop = jg.max() - j_min;
   const double lim = j_min + cfg.knee_fraction * out.drop;
-  std::size_t first = 0, last = end;
-  while (first < imin && jg[first] > lim) ++first;  // J(G[imin]) ≤ lim ends both searches
-  while (last > imin && jg[last] > lim) --last;
+  // J(G[imin]) ≤ lim ends both searches
+  const std::size_t first = jg.first_at_or_below(lim, imin), last = jg.last_at_or_below(lim, imin);
   out.lo = first == 0 ? 0.0 : crossing(pr, grid[first], grid[first - 1], lim);
   out.hi = last == end ? cfg.lsq_bound : crossing(pr, grid[last], grid[last + 1], lim);
   out.weak = out.drop < kWeakDrop_rad2;

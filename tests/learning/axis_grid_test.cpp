@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/rng.h"
+#include "learning/identifiability.h"
 #include "learning/knee_learner.h"
 
 namespace fuselab {
@@ -169,6 +170,88 @@ TEST(AxisGrid, SeveralMinimaVanishingVectorsAndRandomRowsAreTheFullGrids) {
   AngleAxis flat;
   for (int t = 0; t < 100; ++t) add_row(flat, rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), 0.0, 0.0);
   check(flat, "flat");
+}
+
+
+// SparseAxis's answers (the identifiability's reading) against the brute-force grid: the first index of
+// the minimum, the maximum, and the first and last points at or below lim on either side of the
+// minimum, for lims from just above the minimum to near the maximum; returns the share of points
+// evaluated for the knee's lim.
+double check_sparse(const AngleAxis& ax, const std::vector<double>& grid, const std::string& what) {
+  std::vector<double> full(grid.size());
+  for (std::size_t g = 0; g < grid.size(); ++g) full[g] = ax.j(grid[g]);
+  const std::size_t imin = static_cast<std::size_t>(std::min_element(full.begin(), full.end()) - full.begin());
+  const double j_max = *std::max_element(full.begin(), full.end());
+  double share = 0.0;
+  for (double fraction : {1e-6, 0.001, 0.1, 0.5, 0.9}) {
+    AxisGrid angles(ax, grid);
+    SparseAxis s(angles);
+    EXPECT_EQ(s.argmin(16), imin) << what;
+    EXPECT_EQ(s.max(), j_max) << what;
+    const double lim = full[imin] + fraction * (j_max - full[imin]);
+    std::size_t first = 0, last = grid.size() - 1;
+    while (first < imin && full[first] > lim) ++first;
+    while (last > imin && full[last] > lim) --last;
+    EXPECT_EQ(s.first_at_or_below(lim, imin), first) << what << ", fraction " << fraction;
+    EXPECT_EQ(s.last_at_or_below(lim, imin), last) << what << ", fraction " << fraction;
+    for (std::size_t g = 0; g < grid.size(); ++g)
+      if (s.values()[g] != kInf) {
+        EXPECT_EQ(s.values()[g], full[g]) << what << " at grid point " << g;  // the same bits
+      }
+    if (fraction == 0.1) share = static_cast<double>(angles.computed()) / static_cast<double>(grid.size());
+  }
+  return share;
+}
+
+std::vector<double> identifiability_points() {
+  const LearnerConfig cfg;
+  std::vector<double> g = {0.0};
+  for (int i = 0; i <= kIdentifiabilityGridSteps; ++i)
+    g.push_back(cfg.knee_grid_min * std::pow(cfg.lsq_bound / cfg.knee_grid_min, static_cast<double>(i) / kIdentifiabilityGridSteps));
+  return g;
+}
+
+TEST(SparseAxis, MinimumMaximumAndBothCrossingsAreTheFullGridsOnEveryShape) {
+  Rng rng(14);
+  const std::vector<double> grid = identifiability_points();
+  for (double w : {0.02, 3.3, 140.0}) {
+    for (double noise : {0.0, 0.035, 0.3}) {
+      const double share = check_sparse(exact_fusion(rng, 700, w, noise), grid, "exact fusion");
+      if (noise < 0.1) {
+        EXPECT_LT(share, 0.6) << "w " << w << " noise " << noise;
+      }
+    }
+  }
+  for (auto [lo, hi] : {std::pair{4.0, 6.0}, std::pair{0.01, 0.02}, std::pair{50.0, 900.0}})
+    EXPECT_LT(check_sparse(cliff(rng, 500, lo, hi), grid, "cliff"), 0.6) << lo << " " << hi;
+  for (int i = 0; i < 40; ++i) check_sparse(random_rows(rng, 3 + 37 * i), grid, "random rows");
+  check_sparse(random_rows(rng, 200), knee_grid(LearnerConfig{}), "random rows, the knee's grid");
+}
+
+TEST(SparseAxis, RowsWhoseAnglePassesPiBetweenGridPointsKeepTheMaximum) {
+  // the fused vector passes behind the teacher (atan2's ±π) between grid points: a row's squared angle
+  // there is near π² though both neighbours' are smaller, so the maximum may lie between them
+  Rng rng(15);
+  const std::vector<double> grid = identifiability_points();
+  for (int i = 0; i < 20; ++i) {
+    AngleAxis ax = exact_fusion(rng, 50, 1.0, 0.02);
+    for (int t = 0; t < 30 + 10 * i; ++t) {
+      const double x_pass = grid[static_cast<std::size_t>(rng.below(grid.size() - 2)) + 1] * rng.uniform(1.0, 1.05);
+      add_row(ax, x_pass, -rng.uniform(0.001, 0.05), -1.0, 0.0);  // c = x_pass − x: from +0 to −0 behind, s < 0
+    }
+    check_sparse(ax, grid, "passing behind");
+  }
+  // rows behind the teacher exactly at one grid point between two coarse ones and beside it (±π/2)
+  // elsewhere, J's maximum there; rows at 135° at w = 0 only, so that J(0) is above that point's
+  // neighbours but below the point; and a cliff far to the right (its rows behind the teacher below 50,
+  // ahead past 900), so that the minimum's search never reads the stretch. The maximum is found only
+  // with the bound's π² for the rows passing ±π; max(u², v²) of the ends would miss it.
+  for (std::size_t g : {100u, 150u}) {
+    AngleAxis ax = cliff(rng, 300, 50.0, 900.0);
+    for (int t = 0; t < 40; ++t) add_row(ax, grid[g], -rng.uniform(1e-4, 1e-3) * grid[g], -1.0, 0.0);
+    for (int t = 0; t < 30; ++t) add_row(ax, 1.0, -1.0, 0.0, 1e4);
+    check_sparse(ax, grid, "behind at grid point " + std::to_string(g));
+  }
 }
 
 }  // namespace
