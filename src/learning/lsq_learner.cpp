@@ -93,9 +93,9 @@ double cost(const Problem& p, const std::vector<std::size_t>& rows, const std::v
 }
 
 // The residuals and their Jacobian with respect to the free weights w[1..n-1], in the set's order,
-// from the distinct rows' r, c, s (cost's `at`).
+// from the distinct rows' r, c, s (cost's `at`). With `second`, also Σ r ∂²r/∂w∂w over the set (m × m).
 void evaluate(const Problem& p, const RowSet& set, const std::vector<double>& at, Eigen::VectorXd& r, Eigen::MatrixXd& jac,
-              std::vector<double>& derivatives) {
+              std::vector<double>& derivatives, Eigen::MatrixXd* second = nullptr) {
   const std::size_t m = p.n - 1, nd = set.distinct().size();
   derivatives.resize(nd * m);
   for (std::size_t d = 0; d < nd; ++d) {
@@ -105,6 +105,27 @@ void evaluate(const Problem& p, const RowSet& set, const std::vector<double>& at
     for (std::size_t k = 1; k < p.n; ++k) {
       // d atan2(c, s) = (s dc − c ds) / (c² + s²)
       derivatives[d * m + k - 1] = den > 0.0 ? (s * p.a[t * p.n + k] - c * p.b[t * p.n + k]) / den : 0.0;
+    }
+  }
+  if (second) {
+    // r = arg z with z = s + i c = Σ w_k u_k, u_k = b_k + i a_k: ∂²r/∂w_k∂w_l = −Im(u_k u_l z̄²) / |z|⁴.
+    second->setZero(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
+    std::vector<double> count(nd, 0.0);
+    for (std::size_t i = 0; i < set.rows().size(); ++i) count[set.slot(i)] += 1.0;
+    for (std::size_t d = 0; d < nd; ++d) {
+      const std::size_t t = set.distinct()[d];
+      const double rr = at[3 * d], c = at[3 * d + 1], s = at[3 * d + 2];
+      const double den = c * c + s * s;
+      if (!(den > 0.0)) continue;
+      const double weight = count[d] * rr / (den * den), re = s * s - c * c, im = 2.0 * s * c;
+      for (std::size_t k = 1; k < p.n; ++k) {
+        for (std::size_t l = k; l < p.n; ++l) {
+          const double ak = p.a[t * p.n + k], bk = p.b[t * p.n + k], al = p.a[t * p.n + l], bl = p.b[t * p.n + l];
+          const double h = weight * (im * (bk * bl - ak * al) - re * (ak * bl + al * bk));
+          (*second)(static_cast<Eigen::Index>(k - 1), static_cast<Eigen::Index>(l - 1)) += h;
+          if (l != k) (*second)(static_cast<Eigen::Index>(l - 1), static_cast<Eigen::Index>(k - 1)) += h;
+        }
+      }
     }
   }
   const std::vector<std::size_t>& rows = set.rows();
@@ -121,8 +142,13 @@ void evaluate(const Problem& p, const RowSet& set, const std::vector<double>& at
 // Projected Levenberg–Marquardt on the box [0, bound]^m with an active set: a weight on a bound whose
 // gradient pushes outward is held there for the step.
 // `known`: the rows' residuals at one weight vector, read instead of computed wherever w is that vector.
+// Curvature::kGaussNewton damps JᵀJ, the textbook choice, kept for the full-data fit's bits. Angles are
+// a large-residual problem: JᵀJ misses Σ r ∂²r, steps overshoot about twofold and the iterates close in
+// linearly (about 25 iterations to 1e-15), so kExact (the bootstrap's resamples) damps JᵀJ + Σ r ∂²r
+// wherever that is positive definite and converges in a few.
+enum class Curvature { kGaussNewton, kExact };
 double levenberg_marquardt(const Problem& p, const std::vector<std::size_t>& rows, std::vector<double>& w, double bound,
-                           const Residuals* known = nullptr) {
+                           const Residuals* known = nullptr, Curvature curvature = Curvature::kGaussNewton) {
   const std::size_t m = p.n - 1;
   const RowSet set(rows, p.rows());
   std::vector<double> at_w, at_trial, derivatives;  // the distinct rows' r, c, s at w and at the trial
@@ -130,12 +156,16 @@ double levenberg_marquardt(const Problem& p, const std::vector<std::size_t>& row
   double j = cost(p, set, w, at_w, known);
   double lambda = 1e-3;
   Eigen::VectorXd r;
-  Eigen::MatrixXd jac;
+  Eigen::MatrixXd jac, second;
   std::vector<double> trial(w);
   for (int iter = 0; iter < 200 && j > 1e-300; ++iter) {
-    evaluate(p, set, at_w, r, jac, derivatives);
+    evaluate(p, set, at_w, r, jac, derivatives, curvature == Curvature::kExact ? &second : nullptr);
     const Eigen::VectorXd g = jac.transpose() * r;
-    const Eigen::MatrixXd h = jac.transpose() * jac;
+    Eigen::MatrixXd h = jac.transpose() * jac;
+    if (curvature == Curvature::kExact) {
+      const Eigen::MatrixXd exact = h + second;
+      if (exact.llt().info() == Eigen::Success) h = exact;
+    }
     std::vector<Eigen::Index> free;
     for (std::size_t k = 0; k < m; ++k) {
       const auto kk = static_cast<Eigen::Index>(k);
@@ -340,7 +370,7 @@ LearnResult learn_lsq(const std::vector<std::string>& names, const std::vector<R
   for (int b = 0; b < cfg.bootstrap_resamples; ++b) {
     for (std::size_t& t : sample) t = static_cast<std::size_t>(rng.below(p.rows()));
     std::vector<double> w = best.w;
-    levenberg_marquardt(p, sample, w, cfg.lsq_bound, &at_best);
+    levenberg_marquardt(p, sample, w, cfg.lsq_bound, &at_best, Curvature::kExact);
     for (std::size_t k = 0; k < p.n; ++k) estimates[k].push_back(w[k]);
   }
   res.spread.assign(p.n, 0.0);

@@ -71,6 +71,72 @@ TEST(LsqLearner, NoisyWeightsWithinTwoPercentForTwoThreeFourBehaviors) {
   }
 }
 
+// J of a bootstrap resample (records by index, repeats counted) at full weights w
+double resample_j(const std::vector<Record>& records, const std::vector<std::size_t>& sample, const std::vector<double>& w) {
+  double j = 0.0;
+  for (std::size_t t : sample) j += lsq_objective({records[t]}, w);
+  return j;
+}
+
+// Golden-section minimum of f on [lo, hi], to 1e-12 of the bracket's size
+template <class F>
+double golden_search(F f, double lo, double hi) {
+  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+  const double tol = 1e-12 * (hi - lo);
+  double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo), f1 = f(x1), f2 = f(x2);
+  while (hi - lo > tol) {
+    if (f1 <= f2) {
+      hi = x2, x2 = x1, f2 = f1, x1 = hi - phi * (hi - lo), f1 = f(x1);
+    } else {
+      lo = x1, x1 = x2, f1 = f2, x2 = lo + phi * (hi - lo), f2 = f(x2);
+    }
+  }
+  return 0.5 * (lo + hi);
+}
+
+double sample_sd(const std::vector<double>& v) {
+  double mean = 0.0, ss = 0.0;
+  for (double x : v) mean += x / static_cast<double>(v.size());
+  for (double x : v) ss += (x - mean) * (x - mean);
+  return std::sqrt(ss / static_cast<double>(v.size() - 1));
+}
+
+TEST(LsqLearner, TheSpreadIsTheStandardDeviationOfEveryResamplesMinimum) {
+  // A noisy teacher (20°: residuals large enough that JᵀJ alone misjudges J's curvature). Each
+  // resample is drawn as learn_lsq draws it (LearnerConfig's seed, one index below the row count per
+  // row; every record here is a row) and minimised here by golden-section search, nested for two
+  // free weights; the spread is their standard deviation.
+  LearnerConfig cfg;
+  cfg.bootstrap_resamples = 12;
+  for (const std::vector<double>& w : {std::vector<double>{1.0, 3.3}, std::vector<double>{1.0, 0.5, 7.0}}) {
+    const std::vector<Record> records = make_records(w, 150, deg_to_rad(20.0), 29);
+    const LearnResult res = learn_lsq(names_of(w.size()), records, cfg);
+    Rng rng(cfg.seed);
+    std::vector<std::vector<double>> minima(w.size());
+    std::vector<std::size_t> sample(records.size());
+    for (int b = 0; b < cfg.bootstrap_resamples; ++b) {
+      for (std::size_t& t : sample) t = static_cast<std::size_t>(rng.below(records.size()));
+      std::vector<double> x = res.weights;
+      const auto along = [&](std::size_t k) {
+        return golden_search([&](double v) { x[k] = v; return resample_j(records, sample, x); }, 0.25 * res.weights[k], 4.0 * res.weights[k]);
+      };
+      if (w.size() == 2) {
+        x[1] = along(1);
+      } else {
+        x[1] = golden_search([&](double v) { x[1] = v; x[2] = along(2); return resample_j(records, sample, x); },
+                             0.25 * res.weights[1], 4.0 * res.weights[1]);
+        x[2] = along(2);
+      }
+      for (std::size_t k = 1; k < w.size(); ++k) minima[k].push_back(x[k]);
+    }
+    for (std::size_t k = 1; k < w.size(); ++k) {
+      const double sd = sample_sd(minima[k]);
+      EXPECT_GT(sd, 0.01 * w[k]) << "behaviors " << w.size() << " weight " << k;
+      EXPECT_NEAR(res.spread[k], sd, 1e-6 * sd) << "behaviors " << w.size() << " weight " << k;
+    }
+  }
+}
+
 TEST(LsqLearner, ThreeBehaviorsNoiseFreeIsExact) {
   const std::vector<double> w = {1.0, 0.5, 7.0};
   const LearnResult res = learn_lsq(names_of(3), make_records(w, 300, 0.0, 8));
