@@ -92,7 +92,8 @@ std::vector<double> knee_grid(const LearnerConfig& cfg) {
   return g;
 }
 
-LearnResult learn_knee(const std::vector<std::string>& names, const std::vector<Record>& records, const LearnerConfig& cfg) {
+LearnResult learn_knee(const std::vector<std::string>& names, const std::vector<Record>& records, const LearnerConfig& cfg,
+                       std::optional<LsqOptimum>* shared) {
   check_records(Method::kKnee, names, records);
   LearnResult res = start_result(Method::kKnee, names, cfg);
   res.knee_margin = cfg.knee_margin;
@@ -113,7 +114,7 @@ LearnResult learn_knee(const std::vector<std::string>& names, const std::vector<
   if (n > 2) {
     LearnerConfig lc = cfg;
     lc.bootstrap_resamples = 0;
-    const LearnResult opt = learn_lsq(names, records, lc);
+    const LearnResult opt = learn_lsq(names, records, lc, shared);
     all_argmin = true;
     for (std::size_t k = 1; k < n && all_argmin; ++k) {
       const AngleAxis ax = angle_axis(p, opt.weights, k);

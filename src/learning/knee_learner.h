@@ -31,8 +31,10 @@ namespace fuselab {
 
 /// The knee learner for names.size() ≥ 2 behaviors. Never throws for a lack of information: then
 /// estimated = false and no_estimate says why.
+/// With three or more behaviors it starts from lsq's optimum, read from and kept in `shared` when
+/// given (lsq_learner.h).
 LearnResult learn_knee(const std::vector<std::string>& names, const std::vector<Record>& records,
-                       const LearnerConfig& cfg = {});
+                       const LearnerConfig& cfg = {}, std::optional<LsqOptimum>* shared = nullptr);
 
 /// The grid G: 0, then knee_grid_min · (lsq_bound / knee_grid_min)^(i / knee_grid_steps), i = 0 … steps.
 std::vector<double> knee_grid(const LearnerConfig& cfg);

@@ -167,12 +167,12 @@ double standard_deviation(const std::vector<double>& v) {
 namespace {
 
 LearnResult run_method(Method method, const std::vector<std::string>& names, const std::vector<Record>& records,
-                       const LearnerConfig& cfg) {
+                       const LearnerConfig& cfg, std::optional<LsqOptimum>* shared) {
   switch (method) {
     case Method::kPaper: return learn_paper(names, records, cfg);
     case Method::kMedian: return learn_median(names, records, cfg);
-    case Method::kLsq: return learn_lsq(names, records, cfg);
-    case Method::kKnee: return learn_knee(names, records, cfg);
+    case Method::kLsq: return learn_lsq(names, records, cfg, shared);
+    case Method::kKnee: return learn_knee(names, records, cfg, shared);
   }
   throw RunError("unknown learning method");
 }
@@ -199,8 +199,8 @@ void apply_bound_rule(LearnResult& r, const LearnerConfig& cfg) {
 }  // namespace
 
 LearnResult learn(Method method, const std::vector<std::string>& names, const std::vector<Record>& records,
-                  const LearnerConfig& cfg) {
-  LearnResult r = run_method(method, names, records, cfg);
+                  const LearnerConfig& cfg, std::optional<LsqOptimum>* shared) {
+  LearnResult r = run_method(method, names, records, cfg, shared);
   apply_bound_rule(r, cfg);
   return r;
 }

@@ -85,6 +85,12 @@ struct WeightIdentifiability {
   bool weak = false;          ///< drop < kWeakDrop_rad2 (learning/identifiability.h)
 };
 
+/// lsq's full-data optimum: the weights and J there (learn_lsq, learn_knee).
+struct LsqOptimum {
+  std::vector<double> weights;
+  double objective = 0.0;
+};
+
 /// The result of one learning method on one set of records.
 struct LearnResult {
   Method method = Method::kPaper;
@@ -121,8 +127,9 @@ struct LearnResult {
 /// (paper, median, lsq); knee then returns estimated = false. Every weight that reaches the bound is
 /// listed in at_bound; for knee it becomes NaN (its spread too), estimated = false and no_estimate says
 /// which weight would have reached the bound.
+/// `shared`: lsq's optimum for these records and this config, kept across calls (learn_lsq).
 LearnResult learn(Method method, const std::vector<std::string>& names, const std::vector<Record>& records,
-                  const LearnerConfig& cfg = {});
+                  const LearnerConfig& cfg = {}, std::optional<LsqOptimum>* shared = nullptr);
 /// The same with the default method, kDefaultMethod.
 LearnResult learn(const std::vector<std::string>& names, const std::vector<Record>& records, const LearnerConfig& cfg = {});
 

@@ -93,9 +93,9 @@ double cost(const Problem& p, const std::vector<std::size_t>& rows, const std::v
 }
 
 // The residuals and their Jacobian with respect to the free weights w[1..n-1], in the set's order,
-// from the distinct rows' r, c, s (cost's `at`). With `second`, also Σ r ∂²r/∂w∂w over the set (m × m).
+// from the distinct rows' r, c, s (cost's `at`).
 void evaluate(const Problem& p, const RowSet& set, const std::vector<double>& at, Eigen::VectorXd& r, Eigen::MatrixXd& jac,
-              std::vector<double>& derivatives, Eigen::MatrixXd* second = nullptr) {
+              std::vector<double>& derivatives) {
   const std::size_t m = p.n - 1, nd = set.distinct().size();
   derivatives.resize(nd * m);
   for (std::size_t d = 0; d < nd; ++d) {
@@ -107,27 +107,6 @@ void evaluate(const Problem& p, const RowSet& set, const std::vector<double>& at
       derivatives[d * m + k - 1] = den > 0.0 ? (s * p.a[t * p.n + k] - c * p.b[t * p.n + k]) / den : 0.0;
     }
   }
-  if (second) {
-    // r = arg z with z = s + i c = Σ w_k u_k, u_k = b_k + i a_k: ∂²r/∂w_k∂w_l = −Im(u_k u_l z̄²) / |z|⁴.
-    second->setZero(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
-    std::vector<double> count(nd, 0.0);
-    for (std::size_t i = 0; i < set.rows().size(); ++i) count[set.slot(i)] += 1.0;
-    for (std::size_t d = 0; d < nd; ++d) {
-      const std::size_t t = set.distinct()[d];
-      const double rr = at[3 * d], c = at[3 * d + 1], s = at[3 * d + 2];
-      const double den = c * c + s * s;
-      if (!(den > 0.0)) continue;
-      const double weight = count[d] * rr / (den * den), re = s * s - c * c, im = 2.0 * s * c;
-      for (std::size_t k = 1; k < p.n; ++k) {
-        for (std::size_t l = k; l < p.n; ++l) {
-          const double ak = p.a[t * p.n + k], bk = p.b[t * p.n + k], al = p.a[t * p.n + l], bl = p.b[t * p.n + l];
-          const double h = weight * (im * (bk * bl - ak * al) - re * (ak * bl + al * bk));
-          (*second)(static_cast<Eigen::Index>(k - 1), static_cast<Eigen::Index>(l - 1)) += h;
-          if (l != k) (*second)(static_cast<Eigen::Index>(l - 1), static_cast<Eigen::Index>(k - 1)) += h;
-        }
-      }
-    }
-  }
   const std::vector<std::size_t>& rows = set.rows();
   r.resize(static_cast<Eigen::Index>(rows.size()));
   jac.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(m));
@@ -136,6 +115,32 @@ void evaluate(const Problem& p, const RowSet& set, const std::vector<double>& at
     const auto ii = static_cast<Eigen::Index>(i);
     r(ii) = at[3 * d];
     for (std::size_t k = 0; k < m; ++k) jac(ii, static_cast<Eigen::Index>(k)) = derivatives[d * m + k];
+  }
+}
+
+// Σ r ∂²r/∂w∂w over the set (m × m, the free weights w[1..n-1]), from the distinct rows' r, c, s: the
+// part of J's Hessian that JᵀJ leaves out. r = arg z with z = s + i c = Σ w_k u_k, u_k = b_k + i a_k,
+// so ∂²r/∂w_k∂w_l = −Im(u_k u_l z̄²) / |z|⁴.
+void residual_curvature(const Problem& p, const RowSet& set, const std::vector<double>& at, std::vector<double>& count,
+                        Eigen::MatrixXd& second) {
+  const std::size_t m = p.n - 1, nd = set.distinct().size();
+  second.setZero(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
+  count.assign(nd, 0.0);
+  for (std::size_t i = 0; i < set.rows().size(); ++i) count[set.slot(i)] += 1.0;
+  for (std::size_t d = 0; d < nd; ++d) {
+    const std::size_t t = set.distinct()[d];
+    const double rr = at[3 * d], c = at[3 * d + 1], s = at[3 * d + 2];
+    const double den = c * c + s * s;
+    if (!(den > 0.0)) continue;
+    const double weight = count[d] * rr / (den * den), re = s * s - c * c, im = 2.0 * s * c;
+    for (std::size_t k = 1; k < p.n; ++k) {
+      for (std::size_t l = k; l < p.n; ++l) {
+        const double ak = p.a[t * p.n + k], bk = p.b[t * p.n + k], al = p.a[t * p.n + l], bl = p.b[t * p.n + l];
+        const double h = weight * (im * (bk * bl - ak * al) - re * (ak * bl + al * bk));
+        second(static_cast<Eigen::Index>(k - 1), static_cast<Eigen::Index>(l - 1)) += h;
+        if (l != k) second(static_cast<Eigen::Index>(l - 1), static_cast<Eigen::Index>(k - 1)) += h;
+      }
+    }
   }
 }
 
@@ -151,7 +156,7 @@ double levenberg_marquardt(const Problem& p, const std::vector<std::size_t>& row
                            const Residuals* known = nullptr, Curvature curvature = Curvature::kGaussNewton) {
   const std::size_t m = p.n - 1;
   const RowSet set(rows, p.rows());
-  std::vector<double> at_w, at_trial, derivatives;  // the distinct rows' r, c, s at w and at the trial
+  std::vector<double> at_w, at_trial, derivatives, count;  // the distinct rows' r, c, s at w and at the trial
   for (std::size_t k = 1; k < p.n; ++k) w[k] = std::clamp(w[k], 0.0, bound);
   double j = cost(p, set, w, at_w, known);
   double lambda = 1e-3;
@@ -159,13 +164,9 @@ double levenberg_marquardt(const Problem& p, const std::vector<std::size_t>& row
   Eigen::MatrixXd jac, second;
   std::vector<double> trial(w);
   for (int iter = 0; iter < 200 && j > 1e-300; ++iter) {
-    evaluate(p, set, at_w, r, jac, derivatives, curvature == Curvature::kExact ? &second : nullptr);
+    evaluate(p, set, at_w, r, jac, derivatives);
     const Eigen::VectorXd g = jac.transpose() * r;
     Eigen::MatrixXd h = jac.transpose() * jac;
-    if (curvature == Curvature::kExact) {
-      const Eigen::MatrixXd exact = h + second;
-      if (exact.llt().info() == Eigen::Success) h = exact;
-    }
     std::vector<Eigen::Index> free;
     for (std::size_t k = 0; k < m; ++k) {
       const auto kk = static_cast<Eigen::Index>(k);
@@ -174,6 +175,11 @@ double levenberg_marquardt(const Problem& p, const std::vector<std::size_t>& row
       free.push_back(kk);
     }
     if (free.empty()) break;
+    if (curvature == Curvature::kExact) {
+      residual_curvature(p, set, at_w, count, second);
+      const Eigen::MatrixXd exact = h + second;
+      if (exact.llt().info() == Eigen::Success) h = exact;
+    }
     const auto nf = static_cast<Eigen::Index>(free.size());
     Eigen::MatrixXd hf(nf, nf);
     Eigen::VectorXd gf(nf);
@@ -332,6 +338,29 @@ Optimum minimise_many(const Problem& p, const std::vector<std::size_t>& rows, do
   return best;
 }
 
+// The result from the optimum: each record's residual there, and the bootstrap's spread.
+LearnResult finish_lsq(const Problem& p, LearnResult res, const LsqOptimum& best, const LearnerConfig& cfg) {
+  res.weights = best.weights;
+  res.objective = best.objective;
+  double c, s;
+  for (std::size_t t = 0; t < p.rows(); ++t) res.per_record[p.source[t]].value = residual(p, t, best.weights.data(), c, s);
+
+  // bootstrap: resample the informative records, re-optimise from the full-data optimum
+  Rng rng(cfg.seed);
+  std::vector<std::vector<double>> estimates(p.n);
+  std::vector<std::size_t> sample(p.rows());
+  const Residuals at_best = cfg.bootstrap_resamples > 0 ? residuals_at(p, best.weights) : Residuals{};
+  for (int b = 0; b < cfg.bootstrap_resamples; ++b) {
+    for (std::size_t& t : sample) t = static_cast<std::size_t>(rng.below(p.rows()));
+    std::vector<double> w = best.weights;
+    levenberg_marquardt(p, sample, w, cfg.lsq_bound, &at_best, Curvature::kExact);
+    for (std::size_t k = 0; k < p.n; ++k) estimates[k].push_back(w[k]);
+  }
+  res.spread.assign(p.n, 0.0);
+  for (std::size_t k = 1; k < p.n; ++k) res.spread[k] = standard_deviation(estimates[k]);
+  return res;
+}
+
 }  // namespace
 
 double lsq_objective(const std::vector<Record>& records, const std::vector<double>& weights) {
@@ -348,34 +377,22 @@ double lsq_objective(const std::vector<Record>& records, const std::vector<doubl
   return j;
 }
 
-LearnResult learn_lsq(const std::vector<std::string>& names, const std::vector<Record>& records, const LearnerConfig& cfg) {
+LearnResult learn_lsq(const std::vector<std::string>& names, const std::vector<Record>& records, const LearnerConfig& cfg,
+                      std::optional<LsqOptimum>* shared) {
   check_records(Method::kLsq, names, records);
   LearnResult res = start_result(Method::kLsq, names, cfg);
   const Problem p = angle_rows(records, names.size(), res);
   require_used(res);
 
-  std::vector<std::size_t> all(p.rows());
-  std::iota(all.begin(), all.end(), std::size_t{0});
-  const Optimum best = p.n == 2 ? minimise_one(p, all, cfg.lsq_bound) : minimise_many(p, all, cfg.lsq_bound, cfg);
-  res.weights = best.w;
-  res.objective = best.j;
-  double c, s;
-  for (std::size_t t = 0; t < p.rows(); ++t) res.per_record[p.source[t]].value = residual(p, t, best.w.data(), c, s);
-
-  // bootstrap: resample the informative records, re-optimise from the full-data optimum
-  Rng rng(cfg.seed);
-  std::vector<std::vector<double>> estimates(p.n);
-  std::vector<std::size_t> sample(p.rows());
-  const Residuals at_best = cfg.bootstrap_resamples > 0 ? residuals_at(p, best.w) : Residuals{};
-  for (int b = 0; b < cfg.bootstrap_resamples; ++b) {
-    for (std::size_t& t : sample) t = static_cast<std::size_t>(rng.below(p.rows()));
-    std::vector<double> w = best.w;
-    levenberg_marquardt(p, sample, w, cfg.lsq_bound, &at_best, Curvature::kExact);
-    for (std::size_t k = 0; k < p.n; ++k) estimates[k].push_back(w[k]);
+  if (!shared || !*shared) {
+    std::vector<std::size_t> all(p.rows());
+    std::iota(all.begin(), all.end(), std::size_t{0});
+    const Optimum found = p.n == 2 ? minimise_one(p, all, cfg.lsq_bound) : minimise_many(p, all, cfg.lsq_bound, cfg);
+    const LsqOptimum optimum{found.w, found.j};
+    if (!shared) return finish_lsq(p, std::move(res), optimum, cfg);
+    *shared = optimum;
   }
-  res.spread.assign(p.n, 0.0);
-  for (std::size_t k = 1; k < p.n; ++k) res.spread[k] = standard_deviation(estimates[k]);
-  return res;
+  return finish_lsq(p, std::move(res), **shared, cfg);
 }
 
 }  // namespace fuselab

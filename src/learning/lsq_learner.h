@@ -7,6 +7,7 @@
 /// starts. Records with θ unknown, or whose non-reference vectors are all zero (f independent of w),
 /// carry no information and are left out (counted). The spread is the standard deviation over a seeded
 /// bootstrap of the records, each resample re-optimised from the full-data optimum.
+#include <optional>
 #include <vector>
 
 #include "learning/learn_result.h"
@@ -17,8 +18,11 @@ namespace fuselab {
 /// unknown or f = 0 contribute nothing.
 double lsq_objective(const std::vector<Record>& records, const std::vector<double>& weights);
 
-/// The least-squares learner for names.size() ≥ 2 behaviors.
+/// The least-squares learner for names.size() ≥ 2 behaviors. `shared`, when given, holds the optimum
+/// for these records and this config once found, and is read instead of searching again: the knee
+/// starts from it with three or more behaviors, so a caller that learns both (OnlineLearner::finish)
+/// finds it once. Its bits are the search's.
 LearnResult learn_lsq(const std::vector<std::string>& names, const std::vector<Record>& records,
-                      const LearnerConfig& cfg = {});
+                      const LearnerConfig& cfg = {}, std::optional<LsqOptimum>* shared = nullptr);
 
 }  // namespace fuselab

@@ -17,6 +17,7 @@ void OnlineLearner::add(Record record) {
     acc_.add(last_);
   }
   records_.push_back(std::move(record));
+  lsq_optimum_.reset();
 }
 
 std::optional<double> OnlineLearner::paper_estimate() const {
@@ -24,6 +25,6 @@ std::optional<double> OnlineLearner::paper_estimate() const {
   return acc_.mean();
 }
 
-LearnResult OnlineLearner::finish(Method method) const { return learn(method, names_, records_, cfg_); }
+LearnResult OnlineLearner::finish(Method method) const { return learn(method, names_, records_, cfg_, &lsq_optimum_); }
 
 }  // namespace fuselab

@@ -32,6 +32,7 @@ class OnlineLearner {
   /// Running counts of the paper's rule.
   const PairAccumulator& paper_counts() const { return acc_; }
   /// `method` on every record so far (same code as the offline learners; throws as learn() does).
+  /// lsq's optimum is kept between calls until the next record (knee and lsq share it).
   LearnResult finish(Method method) const;
   const std::vector<Record>& records() const { return records_; }
   const std::vector<std::string>& names() const { return names_; }
@@ -42,6 +43,7 @@ class OnlineLearner {
   std::vector<Record> records_;
   PairAccumulator acc_;
   RecordOutcome last_;
+  mutable std::optional<LsqOptimum> lsq_optimum_;
 };
 
 }  // namespace fuselab

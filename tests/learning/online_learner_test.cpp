@@ -77,6 +77,42 @@ TEST(OnlineLearner, FinishEqualsOfflineForEveryMethod) {
   EXPECT_NEAR(online.finish(Method::kLsq).weights[1], 3.7, 0.2);
 }
 
+TEST(OnlineLearner, KneeAndLsqShareLsqsOptimumAndEachEqualsOfflineBitForBit) {
+  // three behaviors: the knee starts from lsq's optimum, which finish() keeps for the next method until
+  // the next record; in either order, and after a record arrives in between, each result is learn()'s
+  const std::vector<std::string> names = {"avoid", "wander", "attract"};
+  Rng rng(8);
+  std::vector<Record> records;
+  for (int i = 0; i < 260; ++i) {
+    Record r;
+    r.t_s = 0.1 * i;
+    r.vectors_R = {Vec2::polar(rng.uniform(-3.0, 3.0), rng.uniform(0.1, 3.0)), Vec2::polar(rng.uniform(-1.5, 1.5), 1.0),
+                   Vec2::polar(rng.uniform(-1.0, 1.0), 0.05)};
+    r.cmd_v_mps = 0.3;
+    r.cmd_angle_rad = (r.vectors_R[0] + r.vectors_R[1] * 1.7 + r.vectors_R[2] * 40.0).angle() + rng.normal(0.0, 0.1);
+    records.push_back(r);
+  }
+  LearnerConfig cfg;
+  cfg.bootstrap_resamples = 20;
+  const auto expect_offline = [&](const LearnResult& a, Method m, std::size_t n, const char* when) {
+    const std::vector<Record> prefix(records.begin(), records.begin() + static_cast<long>(n));
+    const LearnResult b = learn(m, names, prefix, cfg);
+    ASSERT_EQ(a.weights.size(), b.weights.size()) << when;
+    for (std::size_t k = 0; k < a.weights.size(); ++k) {
+      EXPECT_TRUE(same_bits(a.weights[k], b.weights[k])) << method_name(m) << " " << when;
+      EXPECT_TRUE(same_bits(a.spread[k], b.spread[k])) << method_name(m) << " " << when;
+    }
+    EXPECT_TRUE(same_bits(*a.objective, *b.objective)) << method_name(m) << " " << when;
+  };
+  for (const auto& order : {std::vector<Method>{Method::kKnee, Method::kLsq}, std::vector<Method>{Method::kLsq, Method::kKnee}}) {
+    OnlineLearner online(names, cfg);
+    for (std::size_t i = 0; i < 200; ++i) online.add(records[i]);
+    for (Method m : order) expect_offline(online.finish(m), m, 200, "200 records");
+    online.add(records[200]);  // the kept optimum is the old records': dropped
+    for (Method m : order) expect_offline(online.finish(m), m, 201, "one more record");
+  }
+}
+
 TEST(OnlineLearner, ThreeBehaviorsHaveNoPaperEstimate) {
   OnlineLearner online({"avoid", "wander", "attract"});
   Record r;
