@@ -39,10 +39,21 @@ std::vector<std::size_t> coarse_points(std::size_t points, std::size_t stride) {
   return c;
 }
 
-// out[c] = Σₜ weight[t] · table[t][c], rows in order (each column its own sum)
-void column_sums(const std::vector<double>& table, std::size_t cols, const std::vector<double>& weight, std::vector<double>& out) {
+// The rows whose weight is not 0, in order: a row of weight 0 adds +0 to every sum (its terms are
+// finite and the sums start at +0), so leaving it out keeps the bits. A bootstrap resample leaves out
+// about 37 % of the rows (e⁻¹).
+std::vector<std::size_t> weighted_rows(const std::vector<double>& weight) {
+  std::vector<std::size_t> rows;
+  for (std::size_t t = 0; t < weight.size(); ++t)
+    if (weight[t] != 0.0) rows.push_back(t);
+  return rows;
+}
+
+// out[c] = Σₜ weight[t] · table[t][c] over `rows`, in order (each column its own sum)
+void column_sums(const std::vector<double>& table, std::size_t cols, const std::vector<double>& weight,
+                 const std::vector<std::size_t>& rows, std::vector<double>& out) {
   out.assign(cols, 0.0);
-  for (std::size_t t = 0; t < weight.size(); ++t) {
+  for (std::size_t t : rows) {
     const double w = weight[t];
     const double* row = &table[t * cols];
     for (std::size_t c = 0; c < cols; ++c) out[c] += w * row[c];
@@ -96,14 +107,15 @@ const std::vector<double>& AxisGrid::angles(std::size_t g) {
 
 // Every grid point strictly between a and b (at most kStride − 1 of them), summed together: one chain
 // per point, the chains in registers.
-void AxisGrid::evaluate_between(std::size_t a, std::size_t b, const std::vector<double>& weight, std::vector<double>& jg) {
+void AxisGrid::evaluate_between(std::size_t a, std::size_t b, const std::vector<double>& weight, const std::vector<std::size_t>& rows,
+                                std::vector<double>& jg) {
   constexpr std::size_t kMax = kStride - 1;
   if (b - a <= 1) return;
   const std::size_t points = b - a - 1;
   const double* e[kMax];  // a shorter stretch repeats its last point in the spare chains
   for (std::size_t i = 0; i < kMax; ++i) e[i] = angles(a + 1 + std::min(i, points - 1)).data();
   double sum[kMax] = {};
-  for (std::size_t t = 0; t < weight.size(); ++t) {
+  for (std::size_t t : rows) {
     const double w = weight[t];
     for (std::size_t i = 0; i < kMax; ++i) sum[i] += w * (e[i][t] * e[i][t]);
   }
@@ -114,12 +126,13 @@ std::vector<double> AxisGrid::j(const std::vector<double>& weight, double knee_f
   prepare();
   const std::size_t nc = coarse_.size();
   std::vector<double> jg(grid_.size(), kInf), jc, lb;
-  column_sums(coarse_e2_, nc, weight, jc);
-  column_sums(bound_, nc - 1, weight, lb);
+  const std::vector<std::size_t> rows = weighted_rows(weight);
+  column_sums(coarse_e2_, nc, weight, rows, jc);
+  column_sums(bound_, nc - 1, weight, rows, lb);
   for (std::size_t c = 0; c < nc; ++c) jg[coarse_[c]] = jc[c];
   std::vector<bool> done(nc - 1, false);
   const auto whole = [&](std::size_t c) {
-    if (!done[c]) evaluate_between(coarse_[c], coarse_[c + 1], weight, jg);
+    if (!done[c]) evaluate_between(coarse_[c], coarse_[c + 1], weight, rows, jg);
     done[c] = true;
   };
   // the minimum: intervals by rising bound, while the bound is not above the smallest J found

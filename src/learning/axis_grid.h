@@ -45,7 +45,8 @@ class AxisGrid {
 
  private:
   void prepare();
-  void evaluate_between(std::size_t a, std::size_t b, const std::vector<double>& weight, std::vector<double>& jg);
+  void evaluate_between(std::size_t a, std::size_t b, const std::vector<double>& weight, const std::vector<std::size_t>& rows,
+                        std::vector<double>& jg);
   const AngleAxis& ax_;
   const std::vector<double>& grid_;
   std::vector<std::vector<double>> angle_;
