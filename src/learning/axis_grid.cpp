@@ -180,36 +180,28 @@ double SparseAxis::eval(std::size_t g) {
   return j_[g] = sum;
 }
 
-double SparseAxis::lower(std::size_t a, std::size_t b) {
-  const std::vector<double>& ea = grid_.angles(a);
-  const std::vector<double>& eb = grid_.angles(b);
-  double lb = 0.0;
-  for (std::size_t t = 0; t < ea.size(); ++t) lb += row_bound(ea[t], eb[t]);
-  return lb;
+namespace {
+// Σₜ row(u_t, v_t) over the rows' angles at two grid points
+template <class Row>
+double rows_sum(const std::vector<double>& u, const std::vector<double>& v, Row row) {
+  double sum = 0.0;
+  for (std::size_t t = 0; t < u.size(); ++t) sum += row(u[t], v[t]);
+  return sum;
 }
+}  // namespace
 
-double SparseAxis::upper(std::size_t a, std::size_t b) {
-  const std::vector<double>& ea = grid_.angles(a);
-  const std::vector<double>& eb = grid_.angles(b);
-  double ub = 0.0;
-  for (std::size_t t = 0; t < ea.size(); ++t) ub += row_upper(ea[t], eb[t]);
-  return ub;
-}
+double SparseAxis::lower(std::size_t a, std::size_t b) { return rows_sum(grid_.angles(a), grid_.angles(b), row_bound); }
 
-void SparseAxis::refine_min(std::size_t a, std::size_t b, double& best) {
-  if (b - a <= 1 || above(lower(a, b), best)) return;
+double SparseAxis::upper(std::size_t a, std::size_t b) { return rows_sum(grid_.angles(a), grid_.angles(b), row_upper); }
+
+// [a, b]'s interior as the smallest (or, `largest`, the largest) value needs it: a half is left alone
+// once its bound cannot beat `best`, which only improves, so what is left is left for good
+void SparseAxis::refine(std::size_t a, std::size_t b, double& best, bool largest) {
+  if (b - a <= 1 || (largest ? below(upper(a, b), best) : above(lower(a, b), best))) return;
   const std::size_t m = a + (b - a) / 2;
-  best = std::min(best, eval(m));
-  refine_min(a, m, best);
-  refine_min(m, b, best);
-}
-
-void SparseAxis::refine_max(std::size_t a, std::size_t b, double& best) {
-  if (b - a <= 1 || below(upper(a, b), best)) return;
-  const std::size_t m = a + (b - a) / 2;
-  best = std::max(best, eval(m));
-  refine_max(a, m, best);
-  refine_max(m, b, best);
+  best = largest ? std::max(best, eval(m)) : std::min(best, eval(m));
+  refine(a, m, best, largest);
+  refine(m, b, best, largest);
 }
 
 bool SparseAxis::refine_first(std::size_t a, std::size_t b, double lim) {
@@ -239,7 +231,7 @@ std::size_t SparseAxis::argmin(std::size_t stride) {
   const std::vector<std::size_t> coarse = coarse_points(j_.size(), stride);
   double best = kInf;
   for (std::size_t g : coarse) best = std::min(best, eval(g));
-  for (std::size_t i = 0; i + 1 < coarse.size(); ++i) refine_min(coarse[i], coarse[i + 1], best);
+  for (std::size_t i = 0; i + 1 < coarse.size(); ++i) refine(coarse[i], coarse[i + 1], best, false);
   std::size_t imin = 0;  // every point at the minimum is evaluated: the first of them
   for (std::size_t g = 1; g < j_.size(); ++g)
     if (j_[g] < j_[imin]) imin = g;
@@ -250,7 +242,7 @@ double SparseAxis::max() {
   const std::vector<std::size_t> known = evaluated(0, j_.size() - 1);
   double best = -kInf;
   for (std::size_t g : known) best = std::max(best, j_[g]);
-  for (std::size_t i = 0; i + 1 < known.size(); ++i) refine_max(known[i], known[i + 1], best);
+  for (std::size_t i = 0; i + 1 < known.size(); ++i) refine(known[i], known[i + 1], best, true);
   return best;
 }
 

@@ -83,8 +83,7 @@ class SparseAxis {
  private:
   double lower(std::size_t a, std::size_t b);
   double upper(std::size_t a, std::size_t b);
-  void refine_min(std::size_t a, std::size_t b, double& best);
-  void refine_max(std::size_t a, std::size_t b, double& best);
+  void refine(std::size_t a, std::size_t b, double& best, bool largest);
   bool refine_last(std::size_t a, std::size_t b, double lim);
   std::size_t first_below(std::size_t a, double lim) const;
   std::size_t last_below(std::size_t b, double lim) const;
