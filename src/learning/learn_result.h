@@ -4,6 +4,7 @@
 /// one method.
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -85,10 +86,11 @@ struct WeightIdentifiability {
   bool weak = false;          ///< drop < kWeakDrop_rad2 (learning/identifiability.h)
 };
 
-/// lsq's full-data optimum: the weights and J there (learn_lsq, learn_knee).
+/// lsq's full-data optimum: the weights and J there (learn_lsq, learn_knee); J is +infinity until one
+/// is found.
 struct LsqOptimum {
   std::vector<double> weights;
-  double objective = 0.0;
+  double objective = std::numeric_limits<double>::infinity();
 };
 
 /// The result of one learning method on one set of records.

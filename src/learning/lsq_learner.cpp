@@ -40,16 +40,21 @@ class RowSet {
       if (a == total) {
         a = distinct_.size();
         distinct_.push_back(rows[i]);
+        count_.push_back(0.0);
       }
       slot_[i] = a;
+      count_[a] += 1.0;
     }
   }
   const std::vector<std::size_t>& rows() const { return rows_; }
   const std::vector<std::size_t>& distinct() const { return distinct_; }
   std::size_t slot(std::size_t i) const { return slot_[i]; }
+  /// How many times distinct row d appears.
+  double count(std::size_t d) const { return count_[d]; }
 
  private:
   std::vector<std::size_t> rows_, distinct_, slot_;
+  std::vector<double> count_;
 };
 
 // Every row's residual and fused projections (r, c, s of `residual`) at one weight vector `w`: row t's
@@ -121,18 +126,15 @@ void evaluate(const Problem& p, const RowSet& set, const std::vector<double>& at
 // Σ r ∂²r/∂w∂w over the set (m × m, the free weights w[1..n-1]), from the distinct rows' r, c, s: the
 // part of J's Hessian that JᵀJ leaves out. r = arg z with z = s + i c = Σ w_k u_k, u_k = b_k + i a_k,
 // so ∂²r/∂w_k∂w_l = −Im(u_k u_l z̄²) / |z|⁴.
-void residual_curvature(const Problem& p, const RowSet& set, const std::vector<double>& at, std::vector<double>& count,
-                        Eigen::MatrixXd& second) {
+void residual_curvature(const Problem& p, const RowSet& set, const std::vector<double>& at, Eigen::MatrixXd& second) {
   const std::size_t m = p.n - 1, nd = set.distinct().size();
   second.setZero(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
-  count.assign(nd, 0.0);
-  for (std::size_t i = 0; i < set.rows().size(); ++i) count[set.slot(i)] += 1.0;
   for (std::size_t d = 0; d < nd; ++d) {
     const std::size_t t = set.distinct()[d];
     const double rr = at[3 * d], c = at[3 * d + 1], s = at[3 * d + 2];
     const double den = c * c + s * s;
     if (!(den > 0.0)) continue;
-    const double weight = count[d] * rr / (den * den), re = s * s - c * c, im = 2.0 * s * c;
+    const double weight = set.count(d) * rr / (den * den), re = s * s - c * c, im = 2.0 * s * c;
     for (std::size_t k = 1; k < p.n; ++k) {
       for (std::size_t l = k; l < p.n; ++l) {
         const double ak = p.a[t * p.n + k], bk = p.b[t * p.n + k], al = p.a[t * p.n + l], bl = p.b[t * p.n + l];
@@ -156,7 +158,7 @@ double levenberg_marquardt(const Problem& p, const std::vector<std::size_t>& row
                            const Residuals* known = nullptr, Curvature curvature = Curvature::kGaussNewton) {
   const std::size_t m = p.n - 1;
   const RowSet set(rows, p.rows());
-  std::vector<double> at_w, at_trial, derivatives, count;  // the distinct rows' r, c, s at w and at the trial
+  std::vector<double> at_w, at_trial, derivatives;  // the distinct rows' r, c, s at w and at the trial
   for (std::size_t k = 1; k < p.n; ++k) w[k] = std::clamp(w[k], 0.0, bound);
   double j = cost(p, set, w, at_w, known);
   double lambda = 1e-3;
@@ -176,7 +178,7 @@ double levenberg_marquardt(const Problem& p, const std::vector<std::size_t>& row
     }
     if (free.empty()) break;
     if (curvature == Curvature::kExact) {
-      residual_curvature(p, set, at_w, count, second);
+      residual_curvature(p, set, at_w, second);
       const Eigen::MatrixXd exact = h + second;
       if (exact.llt().info() == Eigen::Success) h = exact;
     }
@@ -256,19 +258,14 @@ double golden(const Problem& p, const std::vector<std::size_t>& rows, double lo,
   return std::min(f1, f2);
 }
 
-struct Optimum {
-  std::vector<double> w;
-  double j = std::numeric_limits<double>::infinity();
-};
-
-void keep_better(Optimum& best, const std::vector<double>& w, double j) {
-  if (j < best.j) {
-    best.w = w;
-    best.j = j;
+void keep_better(LsqOptimum& best, const std::vector<double>& w, double j) {
+  if (j < best.objective) {
+    best.weights = w;
+    best.objective = j;
   }
 }
 
-Optimum minimise_one(const Problem& p, const std::vector<std::size_t>& rows, double bound) {
+LsqOptimum minimise_one(const Problem& p, const std::vector<std::size_t>& rows, double bound) {
   // grid: 0, a linear grid and a log-spaced one over [0, bound]
   std::vector<double> grid = {0.0};
   for (int i = 1; i <= 400; ++i) grid.push_back(bound * i / 400.0);
@@ -289,7 +286,7 @@ Optimum minimise_one(const Problem& p, const std::vector<std::size_t>& rows, dou
   }
   std::stable_sort(minima.begin(), minima.end(), [&](std::size_t x, std::size_t y) { return jg[x] < jg[y]; });
   if (minima.size() > 3) minima.resize(3);
-  Optimum best;
+  LsqOptimum best;
   for (std::size_t i : minima) {
     w[1] = grid[i];
     keep_better(best, w, jg[i]);
@@ -302,7 +299,7 @@ Optimum minimise_one(const Problem& p, const std::vector<std::size_t>& rows, dou
   return best;
 }
 
-Optimum minimise_many(const Problem& p, const std::vector<std::size_t>& rows, double bound, const LearnerConfig& cfg) {
+LsqOptimum minimise_many(const Problem& p, const std::vector<std::size_t>& rows, double bound, const LearnerConfig& cfg) {
   const std::size_t m = p.n - 1;
   std::vector<std::vector<double>> starts;
   // grid: 0 and bound·10^-5 … bound per free weight, when the grid stays small
@@ -330,7 +327,7 @@ Optimum minimise_many(const Problem& p, const std::vector<std::size_t>& rows, do
     starts.push_back(w);
   }
   if (starts.empty()) starts.push_back(std::vector<double>(p.n, 1.0));
-  Optimum best;
+  LsqOptimum best;
   for (std::vector<double>& w : starts) {
     const double j = levenberg_marquardt(p, rows, w, bound);
     keep_better(best, w, j);
@@ -384,15 +381,14 @@ LearnResult learn_lsq(const std::vector<std::string>& names, const std::vector<R
   const Problem p = angle_rows(records, names.size(), res);
   require_used(res);
 
-  if (!shared || !*shared) {
+  std::optional<LsqOptimum> own;
+  std::optional<LsqOptimum>& optimum = shared ? *shared : own;
+  if (!optimum) {
     std::vector<std::size_t> all(p.rows());
     std::iota(all.begin(), all.end(), std::size_t{0});
-    const Optimum found = p.n == 2 ? minimise_one(p, all, cfg.lsq_bound) : minimise_many(p, all, cfg.lsq_bound, cfg);
-    const LsqOptimum optimum{found.w, found.j};
-    if (!shared) return finish_lsq(p, std::move(res), optimum, cfg);
-    *shared = optimum;
+    optimum = p.n == 2 ? minimise_one(p, all, cfg.lsq_bound) : minimise_many(p, all, cfg.lsq_bound, cfg);
   }
-  return finish_lsq(p, std::move(res), **shared, cfg);
+  return finish_lsq(p, std::move(res), *optimum, cfg);
 }
 
 }  // namespace fuselab
