@@ -47,6 +47,18 @@ void print_table(const nlohmann::json& j) {
               << " s wall; process time by part (s): ";
     for (const auto& [k, v] : p["process_s"].items()) std::cout << k << " " << format_double(std::round(v.get<double>() * 10) / 10) << "  ";
     std::cout << "\n";
+    // the parts that simulate: runs, simulated seconds, process time per simulated second, and by outcome
+    for (const auto& [part, s] : p["simulated"].items()) {
+      std::cout << "    " << part << ": " << s["runs"].get<int>() << " runs, " << format_fixed(s["sim_s"].get<double>(), 0)
+                << " simulated s";
+      if (!s["process_ms_per_sim_s"].is_null())
+        std::cout << ", " << format_fixed(s["process_ms_per_sim_s"].get<double>(), 2) << " process-ms per simulated s";
+      std::cout << "; by outcome:";
+      for (const auto& [outcome, o] : s["by_outcome"].items())
+        std::cout << " " << outcome << " " << o["runs"].get<int>() << " runs " << format_fixed(o["sim_s"].get<double>(), 0)
+                  << " s (" << o["stalled"].get<int>() << " stalled)";
+      std::cout << "\n";
+    }
   }
 }
 

@@ -7,6 +7,8 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
+#include <algorithm>
 #include <filesystem>
 #include <vector>
 
@@ -33,12 +35,21 @@ PaperFigures measure_paper(const std::string& fuselab_exe, int reps, int jobs) {
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
   nlohmann::json j;
+  PaperFigures f;
   const bool ok = rc == 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  if (ok) j = nlohmann::json::parse(read_file(timings));
+  std::exception_ptr unreadable;  // the folder goes whatever happens while reading it
+  if (ok) {
+    try {
+      j = nlohmann::json::parse(read_file(timings));
+      if (std::filesystem::is_directory(out + "/units")) read_simulated(out + "/units", f);
+    } catch (...) {
+      unreadable = std::current_exception();
+    }
+  }
   std::error_code ec;
   std::filesystem::remove_all(dir, ec);
+  if (unreadable) std::rethrow_exception(unreadable);
   if (!ok) throw RunError("bench: fuselab paper --reps " + std::to_string(reps) + " --jobs " + std::to_string(jobs) + " failed");
-  PaperFigures f;
   f.reps = reps;
   f.jobs = j.at("jobs").get<int>();
   f.wall_s = j.at("wall_s").get<double>();
@@ -49,10 +60,61 @@ PaperFigures measure_paper(const std::string& fuselab_exe, int reps, int jobs) {
   return f;
 }
 
+void read_simulated(const std::string& units_dir, PaperFigures& f) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(units_dir))
+    if (e.path().extension() == ".json") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& path : files) {
+    try {
+      const nlohmann::json u = nlohmann::json::parse(read_file(path.string()));
+      const auto add = [&](const std::string& part, const std::string& outcome, const nlohmann::json& o) {
+        SimulatedRuns& s = f.simulated[part][outcome];
+        ++s.runs;
+        s.sim_s += o.at("duration_s").get<double>();
+        if (o.at("stalled").get<bool>()) ++s.stalled;
+      };
+      add("demonstrations", u.at("arrived").get<bool>() ? "arrived" : "not_arrived", u.at("outcome"));
+      for (const auto& v : u.at("validations")) add("validation", v.at("observed").get<std::string>(), v.at("outcome"));
+      if (u.contains("generalization"))
+        for (const auto& g : u.at("generalization")) add("generalization", g.at("observed").get<std::string>(), g.at("outcome"));
+      if (u.contains("reproduction") && u.at("reproduction").contains("starts")) {
+        // each rollout drives the whole horizon (docs/learning.md, the reproduction diagnostic)
+        const nlohmann::json& r = u.at("reproduction");
+        for (std::size_t k = 0; k < r.at("starts").size(); ++k) {
+          SimulatedRuns& s = f.simulated["diagnostics"]["rollout"];
+          ++s.runs;
+          s.sim_s += r.at("horizon_s").get<double>();
+        }
+      }
+    } catch (const nlohmann::json::exception& e) {
+      throw RunError("bench: " + path.string() + " is not a unit file: " + e.what());
+    }
+  }
+}
+
 nlohmann::json to_json(const PaperFigures& f) {
   nlohmann::json process = nlohmann::json::object();
   for (const auto& [k, v] : f.process_s) process[k] = v;
-  return {{"reps", f.reps}, {"jobs", f.jobs}, {"wall_s", f.wall_s}, {"process_s", process}, {"process_total_s", f.process_total_s}};
+  nlohmann::json simulated = nlohmann::json::object();
+  for (const auto& [part, by] : f.simulated) {
+    SimulatedRuns all;
+    nlohmann::json by_outcome = nlohmann::json::object();
+    for (const auto& [outcome, s] : by) {
+      by_outcome[outcome] = {{"runs", s.runs}, {"sim_s", s.sim_s}, {"stalled", s.stalled}};
+      all.runs += s.runs;
+      all.stalled += s.stalled;
+      all.sim_s += s.sim_s;
+    }
+    nlohmann::json p = {{"runs", all.runs}, {"sim_s", all.sim_s}, {"stalled", all.stalled}, {"by_outcome", by_outcome}};
+    const auto it = f.process_s.find(part);
+    p["process_ms_per_sim_s"] = it != f.process_s.end() && all.sim_s > 0.0 ? nlohmann::json(1000.0 * it->second / all.sim_s)
+                                                                            : nlohmann::json(nullptr);
+    simulated[part] = p;
+  }
+  return {{"reps", f.reps},         {"jobs", f.jobs},
+          {"wall_s", f.wall_s},     {"process_s", process},
+          {"process_total_s", f.process_total_s}, {"simulated", simulated}};
 }
 
 }  // namespace fuselab::bench
