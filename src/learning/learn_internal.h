@@ -24,7 +24,8 @@ struct AngleProblem {
   std::vector<std::size_t> source;  ///< index of each row's record
   std::size_t rows() const { return source.size(); }
 };
-/// lsq's rows (also the knee's): records with θ unknown are dropped as angle_unknown; records whose
+/// lsq's rows (also the knee's): records with θ unknown are dropped as angle_unknown, commands that
+/// drive backwards (v < 0) as reversing; records whose
 /// fused angle cannot depend on the weights (every non-reference vector zero, or the reference zero
 /// and only one other non-zero) as no_information. Fills res.per_record (t_s, value NaN, reason),
 /// dropped_by_reason, used_records and dropped_records.

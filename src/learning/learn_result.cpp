@@ -33,6 +33,7 @@ const char* drop_reason_name(DropReason r) {
     case DropReason::kBackward: return "backward";
     case DropReason::kOutlier: return "outlier";
     case DropReason::kNoInformation: return "no_information";
+    case DropReason::kReversing: return "reversing";
     case DropReason::kCount: break;
   }
   return "?";
@@ -81,6 +82,12 @@ AngleProblem angle_rows(const std::vector<Record>& records, std::size_t n, Learn
     o.value = std::numeric_limits<double>::quiet_NaN();
     if (!r.cmd_angle_rad || !std::isfinite(*r.cmd_angle_rad)) {
       o.reason = DropReason::kAngleUnknown;
+      continue;
+    }
+    // A backing command's θ is flipped by π from what its ω says, and near v = 0 the stick's noise
+    // decides that sign: left out (docs/learning.md, "Reversing commands").
+    if (r.cmd_v_mps < 0.0) {
+      o.reason = DropReason::kReversing;
       continue;
     }
     // The angle of f depends on the weights only if at least one non-reference vector is non-zero and,

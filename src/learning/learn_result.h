@@ -40,10 +40,12 @@ enum class DropReason {
   kBackward,       ///< paper: the rays meet behind the robot, v₁ + w·v₂ points backward along d
   kOutlier,        ///< paper: w above the outlier bound
   kNoInformation,  ///< lsq: every non-reference vector is zero, f does not depend on the weights
+  kReversing,      ///< lsq, knee: the command drives backwards (v < 0), docs/learning.md "Reversing commands"
   kCount
 };
 inline constexpr std::size_t kDropReasonCount = static_cast<std::size_t>(DropReason::kCount);
-/// "used", "angle_unknown", "parallel", "non_positive", "backward", "outlier", "no_information".
+/// "used", "angle_unknown", "parallel", "non_positive", "backward", "outlier", "no_information",
+/// "reversing".
 const char* drop_reason_name(DropReason r);
 
 /// One record's fate.

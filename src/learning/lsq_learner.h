@@ -15,7 +15,7 @@
 namespace fuselab {
 
 /// J(w) over `records` for full weights w (w[0] is used as given) (unit: rad²). Records with θ
-/// unknown or f = 0 contribute nothing.
+/// unknown, reversing commands (v < 0) and f = 0 contribute nothing.
 double lsq_objective(const std::vector<Record>& records, const std::vector<double>& weights);
 
 /// The least-squares learner for names.size() ≥ 2 behaviors. `shared`, when given, holds the optimum

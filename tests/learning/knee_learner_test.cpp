@@ -1,7 +1,8 @@
 // The knee learner: on a synthetic cliff the knee is the nearest-rank 90th percentile of the cliffs'
 // positions; it scales with the vectors as a weight must; record order does not matter; the bound
 // holds; records that say nothing give no estimate; exact fusion gives back known weights for 2, 3
-// and 4 behaviors; separate cliffs per weight give each weight its own percentile.
+// and 4 behaviors; separate cliffs per weight give each weight its own percentile; commands that
+// drive backwards are left out.
 #include "learning/knee_learner.h"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include "core/angles.h"
 #include "core/error.h"
 #include "core/rng.h"
+#include "learning/lsq_learner.h"
 #include "learning/online_learner.h"
 #include "support/expect_input_error.h"
 #include "support/learning_records.h"
@@ -119,6 +121,53 @@ TEST(KneeLearner, TheBoundHolds) {
   ASSERT_TRUE(r.estimated);
   EXPECT_GT(cfg.knee_margin * r.knee[1].w_raw, cfg.lsq_bound);
   EXPECT_EQ(r.weights[1], cfg.lsq_bound);
+}
+
+// A teacher who stops now and then with a noisy stick: between the cliff's records, commands with a
+// small negative v, whose θ (the inverse: ω/k − sign(ω)·π, here π) points behind the robot. Each is
+// explained only below its own balance a (f points back there); with every a above the cliff (6.5–8),
+// used they would bend J up past the cliff into a proper minimum, and the weight would be that
+// minimum instead of the knee. As reversing commands they are left out: the knee is the cliff's own,
+// bit for bit.
+TEST(KneeLearner, ReversingCommandsAreLeftOutAndTheKneeIsTheCliffsOwn) {
+  const Cliff c = make_cliff(1000, 21);
+  std::vector<Record> with_reversing, read_forward;
+  Rng rng(22);
+  for (std::size_t i = 0; i < c.records.size(); ++i) {
+    with_reversing.push_back(c.records[i]);
+    read_forward.push_back(c.records[i]);
+    if (i % 10 != 0) continue;
+    const double a = rng.uniform(6.5, 8.0);
+    Record r = record_of(c.records[i].t_s + 0.05, {{-a, 0.01}, {1.0, 0.0}}, kPi);
+    r.cmd_v_mps = -0.02;
+    with_reversing.push_back(r);
+    r.cmd_v_mps = 0.02;  // the same direction, read as a forward command
+    read_forward.push_back(r);
+  }
+  const LearnResult cliff = learn_knee(names_of(2), c.records, margin_one());
+  const LearnResult lr = learn_knee(names_of(2), with_reversing, margin_one());
+  ASSERT_TRUE(cliff.estimated && lr.estimated);
+  EXPECT_EQ(lr.weights[1], cliff.weights[1]);
+  EXPECT_EQ(lr.knee[1].j0, cliff.knee[1].j0);
+  EXPECT_EQ(lr.used_records, 1000u);
+  EXPECT_EQ(lr.dropped_by_reason[static_cast<std::size_t>(DropReason::kReversing)], 100u);
+  std::size_t reversing = 0;
+  for (std::size_t i = 0; i < with_reversing.size(); ++i)
+    if (lr.per_record[i].reason == DropReason::kReversing) {
+      EXPECT_LT(with_reversing[i].cmd_v_mps, 0.0);
+      ++reversing;
+    }
+  EXPECT_EQ(reversing, 100u);
+  EXPECT_EQ(lr.knee[1].rule, KneeWeight::Rule::kKnee);
+  // the same 100 directions as forward commands are used, and make a minimum between the cliff's top
+  // (6) and their lowest balance (6.5): the rule is what keeps the knee
+  const LearnResult fwd = learn_knee(names_of(2), read_forward, margin_one());
+  EXPECT_EQ(fwd.used_records, 1100u);
+  EXPECT_EQ(fwd.knee[1].rule, KneeWeight::Rule::kArgmin);
+  EXPECT_GT(fwd.weights[1], *std::max_element(c.a.begin(), c.a.end()));
+  EXPECT_LT(fwd.weights[1], 6.5);
+  // lsq's objective leaves them out too
+  EXPECT_EQ(lsq_objective(with_reversing, {1.0, 5.5}), lsq_objective(c.records, {1.0, 5.5}));
 }
 
 TEST(KneeLearner, NoInformationGivesNoEstimate) {
