@@ -25,7 +25,7 @@ LoadedExperiment passage_experiment(const LoadedExperiment& base, const Passage&
     CorridorsOptions co;
     co.widths_m = {p.width_m};
     CorridorsLayout l;
-    x.world = parse_sdf_world(generate_corridors(co, &l), "generated " + p.name());
+    x.world = load_sdf_text(generate_corridors(co, &l), "generated " + p.name());
     const CorridorInfo& c = l.corridors.front();
     d.start = Pose2{c.x_begin_m - 3.0, c.y_m, 0.0};
     d.route.waypoints_W = {{c.x_begin_m - 1.5, c.y_m}, {c.x_end_m + 1.2, c.y_m}};
@@ -38,7 +38,7 @@ LoadedExperiment passage_experiment(const LoadedExperiment& base, const Passage&
     GapOptions go;
     go.gap_width_m = p.width_m;
     GapLayout l;
-    x.world = parse_sdf_world(generate_gap(go, &l), "generated " + p.name());
+    x.world = load_sdf_text(generate_gap(go, &l), "generated " + p.name());
     d.start = Pose2{l.mouth_xy.x - 3.0, l.mouth_xy.y, 0.0};
     d.route.waypoints_W = {{l.mouth_xy.x - 1.0, l.mouth_xy.y}, {l.goal_xy.x - 0.55, l.goal_xy.y}};
     d.route.arrival_radius_m = 0.3;

@@ -44,8 +44,9 @@ void check_generalization_widths(const LoadedExperiment& x) {
 
 namespace {
 
-// The generated corridor of each width, built once per process (libsdformat's parse is ~45 ms); the
-// lock lets threads of one process (the Python module's) share it.
+// The generated corridor of each width, built once per process and parsed once per code and width
+// (libsdformat's parse is ~45 ms; the world cache keeps it between processes); the lock lets threads
+// of one process (the Python module's) share it.
 const LoadedExperiment& corridor_of(const LoadedExperiment& x, double width_m) {
   static std::map<std::pair<std::string, double>, std::unique_ptr<LoadedExperiment>> cache;
   static std::mutex lock;

@@ -523,6 +523,15 @@ WorldDesc parse_sdf_world(const std::string& sdf_text, const std::string& file, 
   return out;
 }
 
+WorldDesc load_sdf_text(const std::string& sdf_text, const std::string& name) {
+  WorldCache& cache = world_cache();
+  if (std::optional<WorldDesc> w = cache.lookup(name, sdf_text)) return std::move(*w);
+  SdfInputs inputs;
+  WorldDesc world = parse_sdf_world(sdf_text, name, &inputs);
+  cache.store(name, sdf_text, world, inputs);
+  return world;
+}
+
 WorldDesc load_sdf_world(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw InputError(path, 0, "cannot read file (missing or not a file)");

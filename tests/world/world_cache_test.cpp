@@ -99,6 +99,29 @@ TEST_F(WorldCacheTest, AHitIsTheParsedWorldBitForBit) {
   EXPECT_EQ(cache.stats().stores, 1);
 }
 
+// A generated world (in no file: calibration's passages, generalisation's corridors) goes through the
+// process's cache under its name: parsed once, then served bit for bit, and another text under the
+// same name is parsed again.
+TEST_F(WorldCacheTest, AGeneratedWorldIsParsedOnceUnderItsName) {
+  const WorldCacheSettings before = world_cache().settings();
+  world_cache().reconfigure(settings());
+  const std::string name = "generated corridor 1 m", text = box_world("g", 1.0);
+  const std::string parsed = encode_world(parse_sdf_world(text, name));
+  const WorldDesc first = load_sdf_text(text, name);
+  EXPECT_EQ(encode_world(first), parsed);
+  EXPECT_EQ(first.file, name);
+  EXPECT_EQ(world_cache().stats().misses, 1);
+  EXPECT_EQ(world_cache().stats().stores, 1);
+  const WorldDesc second = load_sdf_text(text, name);
+  EXPECT_EQ(encode_world(second), parsed);
+  EXPECT_EQ(world_cache().stats().hits, 1);
+  const WorldDesc other = load_sdf_text(box_world("g", 2.0), name);
+  EXPECT_EQ(encode_world(other), encode_world(parse_sdf_world(box_world("g", 2.0), name)));
+  EXPECT_NE(encode_world(other), parsed);
+  EXPECT_EQ(world_cache().stats().misses, 2);
+  world_cache().reconfigure(before);
+}
+
 TEST_F(WorldCacheTest, OnlyTheSameTextPathAndCodeIdentityAreServed) {
   const std::string a = write("a.sdf", box_world("a", 1.0));
   WorldCache cache(settings());
