@@ -538,12 +538,7 @@ WorldDesc load_sdf_world(const std::string& path) {
   std::string text = read_file(path);
   if (WorldPrefetch* prefetch = WorldPrefetch::active())
     if (std::optional<WorldDesc> w = prefetch->take(path, text)) return std::move(*w);
-  WorldCache& cache = world_cache();
-  if (std::optional<WorldDesc> w = cache.lookup(path, text)) return std::move(*w);
-  SdfInputs inputs;
-  WorldDesc world = parse_sdf_world(text, path, &inputs);
-  cache.store(path, text, world, inputs);
-  return world;
+  return load_sdf_text(text, path);
 }
 
 }  // namespace fuselab

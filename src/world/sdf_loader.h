@@ -17,8 +17,9 @@ WorldDesc load_sdf_world(const std::string& path);
 /// The same from text; `file` names it in messages and resolves relative mesh paths.
 WorldDesc parse_sdf_world(const std::string& sdf_text, const std::string& file);
 
-/// parse_sdf_world of a world that is in no file (a generated one), through the world cache keyed by
-/// `name` and the whole text (world_cache.h): the same text from the same code is parsed once.
+/// parse_sdf_world through the world cache keyed by `name` and the whole text (world_cache.h): the
+/// same text from the same code is parsed once. load_sdf_world's second half (`name` is the path); a
+/// world that is in no file (a generated one) comes here directly, named.
 WorldDesc load_sdf_text(const std::string& sdf_text, const std::string& name);
 
 /// What a parse read besides the world's text and name: how each mesh URI resolved, in order. With
