@@ -16,12 +16,6 @@
 namespace fuselab {
 namespace {
 
-using test::Result;
-using test::run_fuselab;
-using test::slurp;
-using test::TempDir;
-namespace fs = std::filesystem;
-
 const std::string kSource = FUSELAB_SOURCE_DIR;
 
 // config/scenario3.yaml with one key's value replaced (the key must be there exactly once).
@@ -39,10 +33,10 @@ struct Corner {
 };
 
 TEST(TeacherStyles, TheDefaultMethodValidatesAtLeast95PercentInEachCornerOfTheBox) {
-  TempDir tmp;
+  test::TempDir tmp;
   for (const Corner c : {Corner{"0.1", "0.01"}, Corner{"0.1", "0.08"}, Corner{"0.35", "0.01"}, Corner{"0.35", "0.08"}}) {
     const std::string name = std::string("s3_") + c.delay_s + "_" + c.sigma;
-    std::string yaml = slurp(kSource + "/config/scenario3.yaml");
+    std::string yaml = test::slurp(kSource + "/config/scenario3.yaml");
     set(yaml, "world: worlds/scenario3.sdf", "world: " + kSource + "/worlds/scenario3.sdf");
     set(yaml, "repetitions: 3", "repetitions: 10");
     set(yaml, "methods: [knee, lsq]", "methods: [knee]");
@@ -50,13 +44,13 @@ TEST(TeacherStyles, TheDefaultMethodValidatesAtLeast95PercentInEachCornerOfTheBo
     set(yaml, "  delay_s: 0.2", std::string("  delay_s: ") + c.delay_s);
     set(yaml, "  noise_lin_sigma: 0.02", std::string("  noise_lin_sigma: ") + c.sigma);
     set(yaml, "  noise_ang_sigma: 0.02", std::string("  noise_ang_sigma: ") + c.sigma);
-    const fs::path file = tmp.path() / (name + ".yaml"), out = tmp.path() / name;
+    const std::filesystem::path file = tmp.path() / (name + ".yaml"), out = tmp.path() / name;
     std::ofstream(file) << yaml;
-    const Result r = run_fuselab({"run", file.string(), "--no-snapshots", "--jobs", "2", "--out", out.string()}, tmp.path(),
+    const test::Result r = test::run_fuselab({"run", file.string(), "--no-snapshots", "--jobs", "2", "--out", out.string()}, tmp.path(),
                                  tmp.path(), std::chrono::seconds(300));
     ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err;
     // validation.csv: scenario,demo,rep,method,start,expected,observed,success
-    std::istringstream csv(slurp(out / "validation.csv"));
+    std::istringstream csv(test::slurp(out / "validation.csv"));
     std::string line;
     std::getline(csv, line);
     ASSERT_EQ(line, "scenario,demo,rep,method,start,expected,observed,success");
