@@ -25,9 +25,8 @@ struct AngleProblem {
   std::size_t rows() const { return source.size(); }
 };
 /// lsq's rows (also the knee's): records with θ unknown are dropped as angle_unknown, commands that
-/// drive backwards (v < 0) as reversing; records whose
-/// fused angle cannot depend on the weights (every non-reference vector zero, or the reference zero
-/// and only one other non-zero) as no_information. Fills res.per_record (t_s, value NaN, reason),
+/// drive backwards (v < 0) as reversing, records whose fused angle cannot depend on the weights (every
+/// non-reference vector zero, or the reference zero and only one other non-zero) as no_information. Fills res.per_record (t_s, value NaN, reason),
 /// dropped_by_reason, used_records and dropped_records.
 AngleProblem angle_rows(const std::vector<Record>& records, std::size_t n, LearnResult& res);
 /// J along one free weight k of an AngleProblem, the others held: row t's fused vector, projected on
