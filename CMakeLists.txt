@@ -126,7 +126,7 @@ fuselab_module(plot fuselab_core PkgConfig::PLPLOT)
 fuselab_module(experiment fuselab_sim fuselab_parallel fuselab_plot Threads::Threads)
 # The measurements of `fuselab bench` and the rigs bench/*.cpp share (docs/performance.md). Its target is
 # fuselab_bench_module: fuselab_bench is the Google Benchmark program (bench/CMakeLists.txt).
-fuselab_module(bench TARGET fuselab_bench_module fuselab_sim fuselab_parallel)
+fuselab_module(bench TARGET fuselab_bench_module fuselab_experiment)
 
 # `fuselab teach`: the HTTP + WebSocket server (Boost.Beast, header-only) and the live session; on the
 # top floor beside app (docs/architecture.md): it uses experiment, sim and render, nothing uses it.

@@ -4,7 +4,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -14,6 +13,7 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "experiment/sweep.h"
 
 extern char** environ;
 
@@ -41,7 +41,7 @@ PaperFigures measure_paper(const std::string& fuselab_exe, int reps, int jobs) {
   if (ok) {
     try {
       j = nlohmann::json::parse(read_file(timings));
-      if (std::filesystem::is_directory(out + "/units")) read_simulated(out + "/units", f);
+      if (std::filesystem::is_directory(out + "/units")) read_simulated(out, f);
     } catch (...) {
       unreadable = std::current_exception();
     }
@@ -60,14 +60,15 @@ PaperFigures measure_paper(const std::string& fuselab_exe, int reps, int jobs) {
   return f;
 }
 
-void read_simulated(const std::string& units_dir, PaperFigures& f) {
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(units_dir))
-    if (e.path().extension() == ".json") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  for (const auto& path : files) {
+void read_simulated(const std::string& paper_dir, PaperFigures& f) {
+  std::vector<nlohmann::json> units;
+  try {
+    units = read_units(paper_dir);
+  } catch (const InputError& e) {
+    throw RunError(std::string("bench: ") + e.what());
+  }
+  for (const nlohmann::json& u : units) {
     try {
-      const nlohmann::json u = nlohmann::json::parse(read_file(path.string()));
       const auto add = [&](const std::string& part, const std::string& outcome, const nlohmann::json& o) {
         SimulatedRuns& s = f.simulated[part][outcome];
         ++s.runs;
@@ -88,7 +89,7 @@ void read_simulated(const std::string& units_dir, PaperFigures& f) {
         }
       }
     } catch (const nlohmann::json::exception& e) {
-      throw RunError("bench: " + path.string() + " is not a unit file: " + e.what());
+      throw RunError(std::string("bench: a unit file of ") + paper_dir + " lacks a run's time: " + e.what());
     }
   }
 }

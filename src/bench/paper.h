@@ -26,9 +26,9 @@ struct PaperFigures {
   std::map<std::string, std::map<std::string, SimulatedRuns>> simulated;
 };
 
-/// Adds every unit file in `units_dir` (`fuselab paper`'s units/*.json) to f.simulated. Throws
-/// RunError on a file that is not a unit file.
-void read_simulated(const std::string& units_dir, PaperFigures& f);
+/// Adds every unit file of `fuselab paper`'s output folder `paper_dir` (its units/*.json, read by
+/// read_units) to f.simulated. Throws RunError on a file that is not a unit file.
+void read_simulated(const std::string& paper_dir, PaperFigures& f);
 
 /// Runs `fuselab_exe paper --reps reps --jobs jobs` (the fuselab binary; "/proc/self/exe" from the
 /// fuselab command itself) into a temporary folder, removed after. Throws RunError when the run fails.

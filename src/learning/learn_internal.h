@@ -24,10 +24,13 @@ struct AngleProblem {
   std::vector<std::size_t> source;  ///< index of each row's record
   std::size_t rows() const { return source.size(); }
 };
-/// lsq's rows (also the knee's): records with θ unknown are dropped as angle_unknown, commands that
-/// drive backwards (v < 0) as reversing, records whose fused angle cannot depend on the weights (every
-/// non-reference vector zero, or the reference zero and only one other non-zero) as no_information. Fills res.per_record (t_s, value NaN, reason),
-/// dropped_by_reason, used_records and dropped_records.
+/// Why a record's command gives lsq and the knee no direction: angle_unknown (θ unknown) or reversing
+/// (it drives backwards, v < 0: docs/learning.md, "Reversing commands"); kNone when it gives one.
+DropReason command_drop(const Record& r);
+/// lsq's rows (also the knee's): records whose command gives no direction are dropped for its reason
+/// (command_drop), records whose fused angle cannot depend on the weights (every non-reference vector
+/// zero, or the reference zero and only one other non-zero) as no_information. Fills res.per_record
+/// (t_s, value NaN, reason), dropped_by_reason, used_records and dropped_records.
 AngleProblem angle_rows(const std::vector<Record>& records, std::size_t n, LearnResult& res);
 /// J along one free weight k of an AngleProblem, the others held: row t's fused vector, projected on
 /// its direction d, is (c0[t] + x·ak[t], s0[t] + x·bk[t]) (d × f, d · f). The knee's and the

@@ -71,6 +71,14 @@ void require_used(const LearnResult& res) {
                                                    (why.empty() ? "" : " (dropped: " + why + ")"));
 }
 
+DropReason command_drop(const Record& r) {
+  if (!r.cmd_angle_rad || !std::isfinite(*r.cmd_angle_rad)) return DropReason::kAngleUnknown;
+  // A backing command's θ is flipped by π from what its ω says, and near v = 0 the stick's noise
+  // decides that sign.
+  if (r.cmd_v_mps < 0.0) return DropReason::kReversing;
+  return DropReason::kNone;
+}
+
 AngleProblem angle_rows(const std::vector<Record>& records, std::size_t n, LearnResult& res) {
   AngleProblem p;
   p.n = n;
@@ -80,14 +88,8 @@ AngleProblem angle_rows(const std::vector<Record>& records, std::size_t n, Learn
     RecordOutcome& o = res.per_record[i];
     o.t_s = r.t_s;
     o.value = std::numeric_limits<double>::quiet_NaN();
-    if (!r.cmd_angle_rad || !std::isfinite(*r.cmd_angle_rad)) {
-      o.reason = DropReason::kAngleUnknown;
-      continue;
-    }
-    // A backing command's θ is flipped by π from what its ω says, and near v = 0 the stick's noise
-    // decides that sign: left out (docs/learning.md, "Reversing commands").
-    if (r.cmd_v_mps < 0.0) {
-      o.reason = DropReason::kReversing;
+    if (const DropReason why = command_drop(r); why != DropReason::kNone) {
+      o.reason = why;
       continue;
     }
     // The angle of f depends on the weights only if at least one non-reference vector is non-zero and,

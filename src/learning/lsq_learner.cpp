@@ -363,7 +363,7 @@ LearnResult finish_lsq(const Problem& p, LearnResult res, const LsqOptimum& best
 double lsq_objective(const std::vector<Record>& records, const std::vector<double>& weights) {
   double j = 0.0;
   for (const Record& r : records) {
-    if (!r.cmd_angle_rad || !std::isfinite(*r.cmd_angle_rad) || r.cmd_v_mps < 0.0) continue;
+    if (command_drop(r) != DropReason::kNone) continue;
     const Vec2 d(std::cos(*r.cmd_angle_rad), std::sin(*r.cmd_angle_rad));
     Vec2 f;
     for (std::size_t k = 0; k < r.vectors_R.size() && k < weights.size(); ++k) f += r.vectors_R[k] * weights[k];

@@ -20,19 +20,25 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Two unit files as `fuselab paper` writes them, cut to what the bench reads: a demonstration that
-// arrived after 30 s with two validations (one stalled) and a generalisation run, and one that did
-// not arrive, with two reproduction rollouts of 3 s.
+// Two unit files with the fields a unit file must have (experiment/report.h, UnitRecord): a
+// demonstration that arrived after 30 s with two validations (one stalled) and a generalisation run,
+// and one that did not arrive, with two reproduction rollouts of 3 s.
 constexpr const char* kUnitA =
-    R"({"arrived": true, "outcome": {"duration_s": 30.0, "stalled": false},
- "validations": [{"observed": "traversed", "outcome": {"duration_s": 16.25, "stalled": false}},
-                 {"observed": "refused", "outcome": {"duration_s": 7.5, "stalled": true}}],
- "generalization": [{"observed": "traversed", "outcome": {"duration_s": 16.0, "stalled": false}}],
- "reproduction": {"horizon_s": 3.0, "starts": []}})";
+    R"({"experiment": "e", "demo": "a", "rep": 0, "learned": [], "arrived": true,
+ "outcome": {"duration_s": 30.0, "stalled": false},
+ "validations": [{"method": "knee", "start": "s", "expected": "traversed", "observed": "traversed", "success": true,
+                  "outcome": {"duration_s": 16.25, "stalled": false}},
+                 {"method": "knee", "start": "t", "expected": "refused", "observed": "refused", "success": true,
+                  "outcome": {"duration_s": 7.5, "stalled": true}}],
+ "generalization": [{"width_m": 1.0, "method": "knee", "expected": "traversed", "observed": "traversed", "success": true,
+                     "judged": true, "outcome": {"duration_s": 16.0, "stalled": false}}],
+ "reproduction": {"method": "knee", "successes": 0, "horizon_s": 3.0, "starts": []}})";
 constexpr const char* kUnitB =
-    R"({"arrived": false, "outcome": {"duration_s": 60.0, "stalled": false},
- "validations": [{"observed": "traversed", "outcome": {"duration_s": 16.75, "stalled": false}}],
- "reproduction": {"horizon_s": 3.0, "starts": [{"t_s": 0.0}, {"t_s": 5.0}]}})";
+    R"({"experiment": "e", "demo": "b", "rep": 0, "learned": [], "arrived": false,
+ "outcome": {"duration_s": 60.0, "stalled": false},
+ "validations": [{"method": "knee", "start": "s", "expected": "traversed", "observed": "traversed", "success": true,
+                  "outcome": {"duration_s": 16.75, "stalled": false}}],
+ "reproduction": {"method": "knee", "successes": 2, "horizon_s": 3.0, "starts": [{"t_s": 0.0}, {"t_s": 5.0}]}})";
 
 // A script standing in for `fuselab paper … --out DIR --timings FILE`: it writes FILE and notes its
 // arguments (beside itself) so that the test can see them.
@@ -99,7 +105,7 @@ TEST(MeasurePaper, AFolderThatIsNotAPapersThrowsAndIsRemovedAll) {
   fs::create_directories(dir / "units");
   std::ofstream(dir / "units" / "x.json") << "{\"arrived\": true}";
   PaperFigures f;
-  EXPECT_THROW(read_simulated((dir / "units").string(), f), RunError);
+  EXPECT_THROW(read_simulated(dir.string(), f), RunError);
   fs::remove_all(dir);
 }
 

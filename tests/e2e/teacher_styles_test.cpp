@@ -7,11 +7,11 @@
 
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "../app/fuselab_process.h"
+#include "core/csv.h"
 
 namespace fuselab {
 namespace {
@@ -46,29 +46,20 @@ TEST(TeacherStyles, TheDefaultMethodValidatesAtLeast95PercentInEachCornerOfTheBo
     set(yaml, "  noise_ang_sigma: 0.02", std::string("  noise_ang_sigma: ") + c.sigma);
     const std::filesystem::path file = tmp.path() / (name + ".yaml"), out = tmp.path() / name;
     std::ofstream(file) << yaml;
-    const test::Result r = test::run_fuselab({"run", file.string(), "--no-snapshots", "--jobs", "2", "--out", out.string()}, tmp.path(),
-                                 tmp.path(), std::chrono::seconds(300));
+    const test::Result r = test::run_fuselab({"run", file.string(), "--no-snapshots", "--jobs", "2", "--out", out.string()},
+                                             tmp.path(), tmp.path(), std::chrono::seconds(300));
     ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err;
-    // validation.csv: scenario,demo,rep,method,start,expected,observed,success
-    std::istringstream csv(test::slurp(out / "validation.csv"));
-    std::string line;
-    std::getline(csv, line);
-    ASSERT_EQ(line, "scenario,demo,rep,method,start,expected,observed,success");
-    int runs = 0, successes = 0;
+    const CsvTable t = read_csv((out / "validation.csv").string());
+    ASSERT_EQ(t.header, (std::vector<std::string>{"scenario", "demo", "rep", "method", "start", "expected", "observed", "success"}));
+    int successes = 0;
     std::map<std::string, int> demos;
-    while (std::getline(csv, line)) {
-      if (line.empty()) continue;
-      std::vector<std::string> cell;
-      std::istringstream s(line);
-      for (std::string x; std::getline(s, x, ',');) cell.push_back(x);
-      ASSERT_EQ(cell.size(), 8u) << line;
-      EXPECT_EQ(cell[3], "knee") << line;
-      ++runs;
+    for (const std::vector<std::string>& cell : t.rows) {
+      EXPECT_EQ(cell[3], "knee");
       ++demos[cell[1]];
       successes += cell[7] == "1";
     }
     // 2 demonstrations × 10 repetitions × 3 starts
-    EXPECT_EQ(runs, 60) << name;
+    EXPECT_EQ(t.rows.size(), 60u) << name;
     EXPECT_EQ(demos["direct"], 30) << name;
     EXPECT_EQ(demos["detour"], 30) << name;
     EXPECT_GE(successes, 57) << name << ": " << successes << "/60 as expected";
