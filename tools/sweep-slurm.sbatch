@@ -18,7 +18,7 @@
 # Environment: FUSELAB (the binary, default build/release/fuselab of this checkout; build it once with tools/setup on
 # a node that has the Debian packages), SBATCH_EXTRA (extra sbatch options, e.g. "--partition=short").
 # Tested on a one-node Slurm 22.05 cluster, requeue included: tests/tools/slurm_test.sh (ctest -L slurm;
-# docs/reliability.md, Sweeps). A requeued task waits ~2 min before Slurm starts it again.
+# docs/reliability.md, Sweeps). A requeued task waits AuthInfo's cred_expire + 1 s (121 s by default) before Slurm starts it again.
 set -euo pipefail
 
 if [ $# -lt 3 ]; then

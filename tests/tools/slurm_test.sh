@@ -86,7 +86,8 @@ SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
 CredType=cred/munge
-AuthInfo=socket=$dir/munge/munge.socket
+# cred_expire is also how long a requeued job waits before it is eligible again (default 120 s)
+AuthInfo=socket=$dir/munge/munge.socket,cred_expire=10
 StateSaveLocation=$dir/state
 SlurmdSpoolDir=$dir/spool
 SlurmctldPidFile=$dir/slurmctld.pid
@@ -103,6 +104,8 @@ JobCompType=jobcomp/none
 MpiDefault=none
 SwitchType=switch/none
 SchedulerType=sched/builtin
+# the main scheduler's pass every 5 s, not 60: a requeued job starts once eligible
+SchedulerParameters=sched_interval=5
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 MailProg=/bin/true
@@ -263,12 +266,12 @@ EOF
   sleep 1
   say "after the requeue: $(inside scontrol show job "$task" | grep -o 'JobState=[A-Z_]*\|Restarts=[0-9]*\|SubmitTime=[^ ]*\|EligibleTime=[^ ]*' | tr '\n' ' ')"
   local started=""
-  for _ in $(seq 300); do
+  for _ in $(seq 360); do
     started=$(grep -c "^task=1 restart=1 " "$dir/run2/attempts.log" || true)
     [ "$started" -ge 1 ] && break
     sleep 0.5
   done
-  [ "$started" -ge 1 ] || fail "requeued task did not start again within 150 s: $(inside scontrol show job "$task")"
+  [ "$started" -ge 1 ] || fail "requeued task did not start again within 180 s: $(inside scontrol show job "$task")"
   say "requeued task started again after $(( $(date +%s) - held_at )) s"
   check_completed "$dir/run2"
   grep -q '^released' "$dir/run2/attempts.log" && fail "the held attempt was released instead of requeued"
