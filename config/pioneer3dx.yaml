@@ -14,6 +14,7 @@ physics:
 
 robot:
   friction: 0.9              # rubber tyres on a floor
+  wheel_contact_threshold_m: 0.0005  # a wheel's contact points higher than this above the ground are not solved (docs/robot.md)
   # The PTZ head moves by position command (its pose matters to the camera, its 0.4 kg not to the
   # dynamics); the rear caster is an ideal free caster: it carries weight, passes no horizontal force.
   kinematic_joints: [ptz_pan_joint, ptz_tilt_joint, caster_swivel_joint, caster_wheel_joint]

@@ -84,6 +84,7 @@ DriveFigures bullet_baseline_drive(const RobotModel& model, const RobotConfig& c
     info.m_startWorldTransform = src->getWorldTransform();
     info.m_friction = src->getFriction();
     auto rb = std::make_unique<btRigidBody>(info);
+    rb->setContactProcessingThreshold(src->getContactProcessingThreshold());
     rb->setActivationState(DISABLE_DEACTIVATION);
     rb->setUserPointer(src->getUserPointer());
     rb->setCollisionFlags(rb->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);

@@ -133,6 +133,7 @@ Robot::Robot(World& world, const RobotModel& model, const RobotBuildOptions& opt
     X_body_root_.push_back(X_Bg);
 
     auto compound = std::make_unique<btCompoundShape>(true);
+    bool rolling_wheel = false;
     auto table = std::make_unique<SurfaceTable>();
     const double mu = options.friction;
     for (int l : members) {
@@ -150,8 +151,10 @@ Robot::Robot(World& world, const RobotModel& model, const RobotBuildOptions& opt
         btCollisionShape* child_shape = world_.make_shape(col.geometry, false);
         if (rolls && col.geometry.type == GeometryType::kCylinder) {
           const Eigen::Vector3d cyl_axis = col.X_LC.linear().col(2);
-          if (std::abs(cyl_axis.dot(model_.joints[static_cast<std::size_t>(lj)].axis)) > 0.999)
+          if (std::abs(cyl_axis.dot(model_.joints[static_cast<std::size_t>(lj)].axis)) > 0.999) {
             child_shape->setMargin(btScalar(std::min(col.geometry.radius, col.geometry.length / 2)));
+            rolling_wheel = true;
+          }
         }
         compound->addChildShape(to_bt(X_Bg * X_g(l) * col.X_LC), child_shape);
         SurfaceInfo part;
@@ -168,6 +171,8 @@ Robot::Robot(World& world, const RobotModel& model, const RobotBuildOptions& opt
     btRigidBody::btRigidBodyConstructionInfo info(btScalar(m), ms.get(), shape, to_bt(moments));
     info.m_friction = btScalar(mu);
     auto rb = std::make_unique<btRigidBody>(info);
+    // a wheel's freshest contact point is its lowest; the older ones it rolled up off the ground only add rows
+    if (rolling_wheel) rb->setContactProcessingThreshold(btScalar(options.wheel_contact_threshold_m));
     rb->setActivationState(DISABLE_DEACTIVATION);  // sleeping bodies ignore motors (docs/toolchain.md, trap 11)
     rb->setUserPointer(table.get());
     rb->setCollisionFlags(rb->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);

@@ -25,6 +25,12 @@ struct RobotBuildOptions {
   /// Rotor inertia reflected through a joint's gearbox, added to the child body about the joint axis
   /// (MuJoCo's `armature`): (joint name, kg m²).
   std::vector<std::pair<std::string, double>> joint_armature;
+  /// A rolling wheel's contact points farther from the ground than this are left out of the solve
+  /// (Bullet's contact processing threshold on the wheel's body; unit: m). Bullet keeps up to four
+  /// points in a manifold, and on a rolling wheel the older ones have turned up off the ground; they
+  /// cannot touch it before this step's lowest point does, yet each added three rows to the MLCP.
+  /// Any value above Bullet's contact breaking distance (2.8 mm for this wheel) keeps every point.
+  double wheel_contact_threshold_m = 0.0005;
 };
 
 class Robot {

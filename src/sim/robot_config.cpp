@@ -33,6 +33,7 @@ void read_physics(YamlMap& m, PhysicsConfig& p) {
 
 void read_build(YamlMap& m, RobotBuildOptions& b, const std::string& file) {
   m.get("friction", b.friction, 0.0, 10.0);
+  m.get("wheel_contact_threshold_m", b.wheel_contact_threshold_m, 0.0, 1.0);
   if (YAML::Node k = m.node("kinematic_joints")) {
     if (!k.IsSequence()) throw m.error("kinematic_joints", "expected a list of joint names");
     b.kinematic_joints.clear();

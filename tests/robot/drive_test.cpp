@@ -82,6 +82,53 @@ TEST(DiffDrive, StraightAtHalfAMetrePerSecond) {
   EXPECT_LT(std::abs(rad_to_deg(rig.yaw())), 1.0);
 }
 
+// A contact point stays on the wheel where it was found: k steps later, the wheel having rolled
+// k·v·dt/r radians, it is r(1 − cos(k·v·dt/r)) above the ground. At 0.3 m/s and dt 0.02 s that is 0,
+// 0.18, 0.74, 1.66 and 2.94 mm for k = 0–4. Bullet keeps a point until it is farther than the
+// manifold's breaking distance (2.8 mm here), so each wheel holds four; the wheel's contact threshold
+// (0.5 mm, RobotBuildOptions) lets only the two lowest into the solve, and never the freshest out.
+TEST(DiffDrive, ARollingWheelSolvesOnlyItsLowestContactPoints) {
+  Rig rig;
+  const double v = 0.3, r = rig.drive->wheel_radius_m();
+  const double threshold = RobotBuildOptions{}.wheel_contact_threshold_m;
+  ASSERT_DOUBLE_EQ(threshold, 0.0005);
+  rig.drive->set_command(v, 0.0);
+  rig.run(2.0);  // 1 s to reach 0.3 m/s at 0.3 m/s², then steady
+  const btRigidBody* wheels[2] = {rig.robot->body_of_link(rig.robot->model().link_index("left_wheel")),
+                                  rig.robot->body_of_link(rig.robot->model().link_index("right_wheel"))};
+  for (int i = 0; i < 100; ++i) {
+    rig.run(kDt);
+    btDispatcher* d = rig.world->bullet().getDispatcher();
+    for (const btRigidBody* wheel : wheels) {
+      int points = 0, solved = 0;
+      double lowest = 1.0, breaking = 0.0;
+      for (int m = 0; m < d->getNumManifolds(); ++m) {
+        const btPersistentManifold* pm = d->getManifoldByIndexInternal(m);
+        if (pm->getBody0() != wheel && pm->getBody1() != wheel) continue;
+        breaking = static_cast<double>(pm->getContactBreakingThreshold());
+        for (int k = 0; k < pm->getNumContacts(); ++k) {
+          const double dist = static_cast<double>(pm->getContactPoint(k).getDistance());
+          ++points;
+          if (dist <= static_cast<double>(pm->getContactProcessingThreshold())) ++solved;
+          lowest = std::min(lowest, dist);
+        }
+      }
+      // the analytic heights of the points k steps old, against the breaking distance and the threshold
+      int expect_points = 0, expect_solved = 0;
+      for (int k = 0; k < 10; ++k) {
+        const double h = r * (1.0 - std::cos(k * v * kDt / r));
+        if (h < breaking) ++expect_points;
+        if (h <= threshold) ++expect_solved;
+      }
+      // Bullet's relative breaking distance: 0.02 × the half diagonal of the wheel's box, r × r × width
+      ASSERT_NEAR(breaking, 0.02 * std::sqrt(2 * r * r + 0.0185 * 0.0185), 1e-6) << "at step " << i;
+      EXPECT_EQ(points, expect_points) << "at step " << i;
+      EXPECT_EQ(solved, expect_solved) << "at step " << i;
+      EXPECT_LT(lowest, 1e-4) << "the wheel's freshest point is on the ground, at step " << i;
+    }
+  }
+}
+
 TEST(DiffDrive, RampFollowsTheAccelerationLimit) {
   Rig rig;
   rig.drive->set_command(0.5, 0.0);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "core/error.h"
 #include "robot/robot.h"
@@ -112,6 +113,26 @@ TEST(UrdfBuilder, AKinematicJointAboveASimulatedOneIsAnError) {
   RobotBuildOptions o;
   o.kinematic_joints = {"shoulder"};  // slide and wrist below it are simulated
   EXPECT_INPUT_ERROR(Robot r(w, m, o), m.file, m.joints[1].line, "kinematic joint 'shoulder' has the simulated joint 'slide' below it");
+}
+
+TEST(UrdfBuilder, OnlyTheRollingWheelsGetTheWheelContactThreshold) {
+  const RobotModel m = load_urdf(std::string(FUSELAB_SOURCE_DIR) + "/models/pioneer3dx/pioneer3dx.urdf");
+  RobotBuildOptions o;
+  o.kinematic_joints = {"ptz_pan_joint", "ptz_tilt_joint", "caster_swivel_joint", "caster_wheel_joint"};
+  for (const double threshold : {0.0005, 0.002}) {
+    WorldDesc d;
+    World w(d);
+    o.wheel_contact_threshold_m = threshold;
+    Robot r(w, m, o);
+    const btRigidBody* left = r.body_of_link(m.link_index("left_wheel"));
+    const btRigidBody* right = r.body_of_link(m.link_index("right_wheel"));
+    ASSERT_EQ(r.bodies().size(), 3u);  // chassis (with the caster and the PTZ head on it) and two wheels
+    for (const btRigidBody* b : r.bodies()) {
+      const double t = static_cast<double>(b->getContactProcessingThreshold());
+      if (b == left || b == right) EXPECT_FLOAT_EQ(static_cast<float>(t), static_cast<float>(threshold));
+      else EXPECT_GT(t, 1e10) << "the chassis keeps Bullet's default: every point";
+    }
+  }
 }
 
 }  // namespace
