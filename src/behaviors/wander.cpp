@@ -32,6 +32,7 @@ WanderBehavior::WanderBehavior(const WanderConfig& cfg) : Behavior("wander"), cf
 Vec2 WanderBehavior::compute(const Perception& perception) {
   const LaserScan& scan = perception.laser;
   assert(scan.bearing_rad.size() == scan.range_m.size());
+  bearings_.update(scan.bearing_rad);
   Vec2 sum;
   std::size_t in_view = 0;
   for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
@@ -39,7 +40,7 @@ Vec2 WanderBehavior::compute(const Perception& perception) {
     if (!(std::abs(b) <= cfg_.half_fov_rad)) continue;
     if (!std::isfinite(scan.range_m[i])) continue;
     ++in_view;
-    if (scan.range_m[i] >= cfg_.horizon_m) sum += Vec2(std::cos(b), std::sin(b)) * cfg_.magnitude;
+    if (scan.range_m[i] >= cfg_.horizon_m) sum += Vec2(bearings_.cos(i), bearings_.sin(i)) * cfg_.magnitude;
   }
   if (cfg_.normalize && in_view > 0) sum = sum / static_cast<double>(in_view);
   return sum;

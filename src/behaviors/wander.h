@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "behaviors/behavior.h"
+#include "core/bearing_trig.h"
 
 namespace fuselab {
 
@@ -39,6 +40,7 @@ class WanderBehavior : public Behavior {
 
  private:
   WanderConfig cfg_;
+  BearingTrig bearings_;  // the scan's bearings' cosines and sines
 };
 
 }  // namespace fuselab

@@ -29,16 +29,11 @@ OutcomeTracker::OutcomeTracker(const OutcomeConfig& config, const Eigen::Aligned
 void OutcomeTracker::observe_scan(const LaserScan& s, const Pose2& X_WR) {
   // Vec2::polar, transform_point and inverse_transform_point as they are, with every cosine and sine
   // taken once: the bearings' while they stay the same, the two poses' once a scan.
-  if (bearing_rad_ != s.bearing_rad) {
-    bearing_rad_ = s.bearing_rad;
-    cos_b_.resize(bearing_rad_.size());
-    sin_b_.resize(bearing_rad_.size());
-    for (std::size_t i = 0; i < bearing_rad_.size(); ++i) cos_b_[i] = std::cos(bearing_rad_[i]), sin_b_[i] = std::sin(bearing_rad_[i]);
-  }
+  bearings_.update(s.bearing_rad);
   const Pose2Trig X_WL(s.origin_W), X_WR_trig(X_WR);
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.range_m[i] >= s.max_range_m) continue;
-    const Vec2 hit_W = X_WL.transform_point({s.range_m[i] * cos_b_[i], s.range_m[i] * sin_b_[i]});
+    const Vec2 hit_W = X_WL.transform_point({s.range_m[i] * bearings_.cos(i), s.range_m[i] * bearings_.sin(i)});
     const Vec2 p = X_WR_trig.inverse_transform_point(hit_W);
     const double dx = std::max({footprint_R_.min().x() - p.x, 0.0, p.x - footprint_R_.max().x()});
     const double dy = std::max({footprint_R_.min().y() - p.y, 0.0, p.y - footprint_R_.max().y()});

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/bearing_trig.h"
 #include "core/pose2.h"
 #include "sensors/perception.h"
 #include "sim/robot_config.h"
@@ -105,7 +106,7 @@ class OutcomeTracker {
   int collisions_ = 0;
   bool touching_ = false;
   std::optional<double> min_clearance_m_;
-  std::vector<double> bearing_rad_, cos_b_, sin_b_;  // the last scan's bearings and their cosines and sines
+  BearingTrig bearings_;  // the last scan's bearings' cosines and sines
 };
 
 }  // namespace fuselab
