@@ -2,7 +2,10 @@
 
 #include <png.h>
 
+#include <array>
+#include <cstdint>
 #include <cstring>
+#include <vector>
 
 #include "core/error.h"
 #include "core/files.h"
@@ -47,6 +50,39 @@ void png_read_mem(png_structp png, png_bytep out, png_size_t n) {
   r->pos += n;
 }
 
+// The image's colours in the order they first appear, and each pixel's index into them; false when
+// it has more than 256 colours. An overhead snapshot has 120-190.
+bool palette_of(const Image& image, std::vector<png_color>& palette, std::vector<png_byte>& index) {
+  constexpr std::uint32_t kEmpty = 0xffffffffu;  // colours are 24-bit
+  constexpr std::size_t kSlots = 1024;           // open addressing, at most 256 of them in use
+  std::array<std::uint32_t, kSlots> key;
+  std::array<png_byte, kSlots> value{};
+  key.fill(kEmpty);
+  palette.clear();
+  const std::size_t n = static_cast<std::size_t>(image.width) * image.height;
+  index.resize(n);
+  std::uint32_t last = kEmpty;
+  png_byte last_index = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint8_t* p = &image.rgb[3 * i];
+    const std::uint32_t c = std::uint32_t{p[0]} << 16 | std::uint32_t{p[1]} << 8 | p[2];
+    if (c != last) {  // runs of one colour are most of a snapshot: look up only where the colour changes
+      std::size_t s = (c * 2654435761u) >> 22;  // the multiplicative hash's top 10 bits
+      while (key[s] != c && key[s] != kEmpty) s = (s + 1) & (kSlots - 1);
+      if (key[s] == kEmpty) {
+        if (palette.size() == 256) return false;
+        key[s] = c;
+        value[s] = static_cast<png_byte>(palette.size());
+        palette.push_back(png_color{p[0], p[1], p[2]});
+      }
+      last = c;
+      last_index = value[s];
+    }
+    index[i] = last_index;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::string encode_png(const Image& image) {
@@ -58,14 +94,22 @@ std::string encode_png(const Image& image) {
   try {
     if (!info) throw RunError("libpng: cannot create an info struct");
     png_set_write_fn(png, &out, png_append, png_flush_noop);
+    // At most 256 colours: a palette and a byte a pixel, a third of the data to filter and deflate
+    // (a 1000×662 snapshot: 2.1 ms and 29 KB instead of 4.0 ms and 53 KB). The pixels are the same.
+    std::vector<png_color> palette;
+    std::vector<png_byte> index;
+    const bool indexed = palette_of(image, palette, index);
     png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
-                 PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    // The "up" filter alone and zlib level 3: 2.4 ms for a 568×376 paper snapshot, 23 KB; libpng's
-    // default (every filter tried on every row, level 6) took 7.3 ms for 17 KB. Pixels are the same.
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+                 indexed ? PNG_COLOR_TYPE_PALETTE : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
+    if (indexed) png_set_PLTE(png, info, palette.data(), static_cast<int>(palette.size()));
+    // One filter and zlib level 3 (libpng's default tries every filter on every row at level 6: 3× the
+    // time for files a quarter smaller): "up" for RGB, none for indices, which have no gradients.
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, indexed ? PNG_FILTER_NONE : PNG_FILTER_UP);
     png_set_compression_level(png, 3);
     png_write_info(png, info);
-    for (int y = 0; y < image.height; ++y) png_write_row(png, const_cast<png_bytep>(image.at(0, y)));
+    for (int y = 0; y < image.height; ++y)
+      png_write_row(png, indexed ? index.data() + static_cast<std::size_t>(y) * image.width : const_cast<png_bytep>(image.at(0, y)));
     png_write_end(png, nullptr);
   } catch (...) {
     png_destroy_write_struct(&png, &info);
@@ -93,8 +137,12 @@ Image read_png(const std::filesystem::path& path) {
     const int w = static_cast<int>(png_get_image_width(png, info));
     const int h = static_cast<int>(png_get_image_height(png, info));
     const int type = png_get_color_type(png, info);
-    if (png_get_bit_depth(png, info) != 8 || (type != PNG_COLOR_TYPE_RGB && type != PNG_COLOR_TYPE_RGBA))
-      throw InputError(path.string(), 0, "only 8-bit RGB or RGBA PNG files are read");
+    if (type == PNG_COLOR_TYPE_PALETTE) {
+      if (png_get_valid(png, info, PNG_INFO_tRNS)) throw InputError(path.string(), 0, "a PNG palette with transparency is not read");
+      png_set_palette_to_rgb(png);  // any bit depth: one 8-bit RGB triple a pixel
+    } else if (png_get_bit_depth(png, info) != 8 || (type != PNG_COLOR_TYPE_RGB && type != PNG_COLOR_TYPE_RGBA)) {
+      throw InputError(path.string(), 0, "only 8-bit RGB or RGBA and palette PNG files are read");
+    }
     if (type == PNG_COLOR_TYPE_RGBA) png_set_strip_alpha(png);
     png_read_update_info(png, info);
     img = Image(w, h);

@@ -251,6 +251,30 @@ TEST(Snapshot, PngRoundTripsEveryPixelOfALargeImage) {
   EXPECT_EQ(back.rgb, img.rgb);
 }
 
+// Up to 256 colours an image is written with a palette (PNG colour type 3), from 257 as RGB (type 2);
+// either way every pixel reads back as it was.
+TEST(Snapshot, PngHasAPaletteUpTo256ColoursAndIsRgbFrom257) {
+  for (const int colours : {1, 2, 255, 256, 257, 4000}) {
+    Image img(100, 60, {0, 0, 0});
+    std::mt19937 rng(static_cast<unsigned>(colours));
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        // colour k spread over all three channels, so that nearby k differ in every byte
+        const int k = (y * img.width + x) < colours ? y * img.width + x : static_cast<int>(rng() % static_cast<unsigned>(colours));
+        img.at(x, y)[0] = static_cast<std::uint8_t>(k * 37), img.at(x, y)[1] = static_cast<std::uint8_t>(k >> 3),
+        img.at(x, y)[2] = static_cast<std::uint8_t>(k * 11 + (k >> 8));
+      }
+    const std::string png = encode_png(img);
+    ASSERT_GT(png.size(), 26u);
+    EXPECT_EQ(static_cast<int>(static_cast<unsigned char>(png[25])), colours <= 256 ? 3 : 2) << colours << " colours";  // IHDR's colour type
+    const auto path = std::filesystem::temp_directory_path() / "fuselab_snapshot_test_palette.png";
+    write_png(path, img);
+    const Image back = read_png(path);
+    std::filesystem::remove(path);
+    EXPECT_EQ(back.rgb, img.rgb) << colours << " colours";
+  }
+}
+
 TEST(Snapshot, TextIsDrawn) {
   Image img(60, 10, {255, 255, 255});
   EXPECT_EQ(draw_text(img, 1, 1, "AB1", {0, 0, 0, 1}), 18);
