@@ -65,11 +65,11 @@ struct WorldConfig {
   /// list is not favoured (in a fixed order a straight drive yawed 2.5° in 5 s).
   bool randomize_solver_order = true;
   bool two_friction_directions = true;  ///< both tangent directions per contact
-  /// Elements in each of Bullet's pools of contact manifolds and collision algorithms (its default,
-  /// 4096, costs about 4 MB of zeroed memory per World). Past a pool's end Bullet allocates from the
-  /// heap, so the size changes where the memory comes from, not a result; the world_desc fuzz
-  /// harness, which builds a World per input, uses a small one.
-  int collision_pool_size = 4096;
+  /// Elements in each of Bullet's pools of contact manifolds and collision algorithms. Past a pool's
+  /// end Bullet allocates from the heap, so the size changes where the memory comes from, not a
+  /// result. Bullet's default, 4096, is about 4 MB of memory zeroed for every World, and `paper`
+  /// builds thousands; a robot among a few hundred static bodies touches far fewer than 512 pairs.
+  int collision_pool_size = 512;
 };
 
 /// One body built from the description.

@@ -26,7 +26,7 @@ void require(bool ok, const char* what) {
 void exercise(const fuselab::WorldDesc& desc) {
   using namespace fuselab;
   WorldConfig config;
-  config.collision_pool_size = 16;  // Bullet's default pools are 4 MB of zeroed memory per World
+  config.collision_pool_size = 16;  // a World per input: the smallest pools
   World world(desc, config);
   const Aabb b = world.bounds();
   require(b.min.allFinite() && b.max.allFinite(), "bounds not finite");
