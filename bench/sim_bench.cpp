@@ -1,5 +1,5 @@
 // The whole step loop: one Simulation::step() (0.1 s: sense, identify, behave, command, learn, record, actuate,
-// 5 physics steps of 0.02 s, bookkeeping) of the demonstration-like run in scenario 1 (avoid + wander controller,
+// 3 physics steps of 1/30 s, bookkeeping) of the demonstration-like run in scenario 1 (avoid + wander controller,
 // learner, recording: the run `fuselab bench` times, bench/demo_run.h), with 181 and 361 laser readings.
 //   fuselab_bench --benchmark_filter=Sim --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>

@@ -4,7 +4,7 @@
 urdf: models/pioneer3dx/pioneer3dx.urdf
 
 physics:
-  dt_s: 0.02                 # physics step: the longest at which the drive tests pass (docs/robot.md)
+  dt_s: 0.03333333333333333  # physics step, 1/30 s: three to a control tick (docs/robot.md)
   control_period_s: 0.1      # one control tick (sense, behave, command, learn, record): the laser's 10 Hz
   gravity_mps2: 9.81
   solver: dantzig            # exact mixed-LCP solve per island (sequential_impulse: Bullet's default)

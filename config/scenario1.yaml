@@ -62,10 +62,10 @@ validation:
 # (fuselab world corridors --widths W) every 0.1 m from 0.6 to 2.4 m, started 0.6 m inside on the
 # axis. Expected: traverse iff the width is at least the demonstrated one. Below each demonstrated
 # width a band of 0.1 m is run but not judged: the learned weight is margin × knee, between
-# 1.26 / 1.145 = 1.10 and 1.26 / 1.06 = 1.19 times the demonstrated corridor's closed-loop threshold
+# 1.25 / 1.128 = 1.11 and 1.25 / 1.061 = 1.18 times the demonstrated corridor's closed-loop threshold
 # (the calibration's ratios), and the threshold falls by a factor e^(s·ΔW) per ΔW of width with a
-# measured log-slope s of 1.9–2.6 per m (docs/learning.md), so corridors down to
-# ln(1.19)/1.9 = 0.09 m narrower may be entered.
+# measured log-slope s of 1.9–2.8 per m (docs/learning.md), so corridors down to
+# ln(1.18)/1.9 = 0.09 m narrower may be entered.
 generalization:
   demonstrated_width_m: {narrow: 0.7, medium: 1.2, wide: 2.0}
   band_m: 0.1

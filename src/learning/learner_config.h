@@ -48,10 +48,10 @@ struct LearnerConfig {
   double knee_tolerance = 1e-9;
   /// knee: the learned weight is knee_margin × the knee (capped at lsq_bound). The default is
   /// measured: the largest ratio of the controller's closed-loop threshold to the knee of a
-  /// demonstration through the same passage, 1.145 over six corridors and three gaps that no
-  /// experiment judges (`fuselab calibrate`, docs/learning.md "The margin"), × a headroom of 1.1
-  /// (unit: dimensionless, ≥ 1).
-  double knee_margin = 1.26;
+  /// demonstration through the same passage, 1.128 over six corridors and three gaps that no
+  /// experiment judges (`fuselab calibrate`, docs/learning.md "The margin"), × a headroom of 1.1,
+  /// rounded up to the hundredth (unit: dimensionless, ≥ 1).
+  double knee_margin = 1.25;
   /// knee: a weight whose J has a proper minimum, J(bound) − J_min ≥ knee_kappa · (J(0) − J_min) along
   /// its own axis, takes that minimum (no margin) instead of the knee (unit: fraction, ≥ 0).
   double knee_kappa = 0.05;

@@ -17,11 +17,12 @@
 
 namespace fuselab {
 
-/// The fixed-step schedule. The physics step is a model parameter: at 0.02 s (with the world's
-/// constraint force mixing) the drive tests (tests/robot/drive_test.cpp) give the same figures as at
-/// 0.01 s, at half the physics cost (docs/robot.md); the control period is the laser's 10 Hz.
+/// The fixed-step schedule. The physics step is a model parameter: at 1/30 s (with the world's
+/// constraint force mixing) the drive tests (tests/robot/drive_test.cpp) give the figures of 0.01 s
+/// within their tolerances, at a third of the physics steps (docs/robot.md); the control period is
+/// the laser's 10 Hz.
 struct PhysicsConfig {
-  double dt_s = 0.02;               ///< physics step (unit: s)
+  double dt_s = 1.0 / 30.0;         ///< physics step (unit: s); three to a control period
   double control_period_s = 0.1;    ///< one Simulation::step() (unit: s); a whole number of dt
   WorldConfig world;                ///< solver and ground
   int substeps() const;             ///< control_period_s / dt_s

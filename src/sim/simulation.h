@@ -17,7 +17,7 @@
 ///     6. record       one trajectory sample per control tick; when asked, the recording row and the
 ///                     joystick log's, and the perception row (PerceptionLog)
 ///     7. actuate      (v, ω) → the drive's target, ramped and turned into wheel motors at every physics tick
-///     8. physics      control_period_s / dt_s fixed steps of dt (0.1 s / 0.02 s = 5 by default; World::step:
+///     8. physics      control_period_s / dt_s fixed steps of dt (0.1 s / (1/30 s) = 3 by default; World::step:
 ///                     stepSimulation(dt, 0)); no wall clock anywhere
 ///     9. bookkeeping  OutcomeTracker: phase 1's laser scan, if one was taken, against the footprint
 ///                     (clearance); a non-finite state throws RunError; path length, contacts begun,

@@ -57,7 +57,7 @@ struct WorldConfig {
   /// every island's LCP matrix (and softens sequential-impulse rows the same way). With 0 the matrix
   /// is singular whenever a wheel's manifold holds two points (redundant rows): measured, the Dantzig
   /// solve then failed on 13 % of steps of the drive tests and 21 % of a corridor drive, each failure
-  /// falling back to 10 sequential-impulse iterations (a parked robot crept 5.4 cm in 30 s at dt 0.02 s).
+  /// falling back to 10 sequential-impulse iterations (a parked robot crept 5.4 cm in 30 s at dt 0.02 s, the step then).
   /// 1e-6 removes every failure; under the robot's 130 N weight it lets a contact give 0.13 mm/s
   /// before the position correction, and a parked robot sinks 0.01 mm.
   double global_cfm = 1e-6;

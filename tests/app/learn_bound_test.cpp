@@ -1,7 +1,7 @@
 // `fuselab learn` at the search bound and with identifiability (docs/learning.md "At the bound", "What
 // each weight is known to"): on a cliff recording (the teacher drives ahead, avoid pushes back with
 // 900–990, wander forward with 1) lsq's weight is the bound, kept and marked "at bound" in the text
-// and in `at_bound`; the knee's would reach it (1.26 × ≈ 981): exit 2, one line, no estimate.
+// and in `at_bound`; the knee's would reach it (1.25 × ≈ 981): exit 2, one line, no estimate.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -16,7 +16,7 @@ namespace {
 const std::string kSource = FUSELAB_SOURCE_DIR;
 
 // The cliff (tests/learning/knee_learner_test.cpp): the teacher drives ahead, avoid pushes back with
-// A ∈ [lo, hi], wander forward with 1; the knee is the 90th percentile of A, × the margin 1.26.
+// A ∈ [lo, hi], wander forward with 1; the knee is the 90th percentile of A, × the margin 1.25.
 std::vector<Record> cliff(double lo, double hi) {
   Rng rng(5);
   std::vector<Record> out;
@@ -40,7 +40,7 @@ TEST(BoundValidation, AKneeWeightThatWouldReachTheBoundIsAFailedValidation) {
   ASSERT_LT(knee, x.experiment.methods.size());
   const std::size_t k = knee * x.experiment.validation.size();  // the knee's first validation start
   const LearnResult at = learn(Method::kKnee, x.experiment.behaviors, cliff(900.0, 990.0), cfg);
-  ASSERT_FALSE(at.estimated);  // 1.26 × ≈ 981 is past the bound
+  ASSERT_FALSE(at.estimated);  // 1.25 × ≈ 981 is past the bound
   const ValidationResult v = run_unit_validation(x, "narrow", 0, 11, k, at.weights, false);
   EXPECT_EQ(v.observed.name(), "no_estimate");
   EXPECT_FALSE(v.success);

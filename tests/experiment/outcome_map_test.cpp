@@ -114,14 +114,14 @@ TEST(OutcomeMap, RealDrivesInCellOrderWithTheCsv) {
   const LoadedExperiment x = load_experiment_inputs(kSource + "/config/scenario3.yaml");
   const ValidationStart& fork = x.experiment.validation.at(0);
   ASSERT_EQ(fork.name, "fork");
-  // wander 0.178 and 10 by attract 10 and 562 (cells of the 13 x 13 map at seed 3):
-  // (0.178, 10) stopped, (10, 10) detour, (0.178, 562) narrow, (10, 562) stopped at the block's corner.
-  const std::vector<MapAxis> axes = {MapAxis{"wander", 0.1778279410038923, 10.0, 2, true},
+  // wander 0.178 and 17.8 by attract 10 and 562 (cells of the 13 x 13 map at seed 3):
+  // (0.178, 10) stopped, (17.8, 10) detour, (0.178, 562) narrow, (17.8, 562) stopped at the block's corner.
+  const std::vector<MapAxis> axes = {MapAxis{"wander", 0.1778279410038923, 17.78279410038923, 2, true},
                                      MapAxis{"attract", 10.0, 562.341325190349, 2, true}};
   const OutcomeMap m = outcome_map(x, fork, axes, {1.0, 1.0, 1.0}, 3);
   ASSERT_EQ(m.cells.size(), 4u);
   EXPECT_EQ(m.cells[0].weights, (std::vector<double>{1.0, 0.1778279410038923, 10.0}));
-  EXPECT_EQ(m.cells[1].weights, (std::vector<double>{1.0, 10.0, 10.0}));
+  EXPECT_EQ(m.cells[1].weights, (std::vector<double>{1.0, 17.78279410038923, 10.0}));
   EXPECT_EQ(m.cells[2].weights, (std::vector<double>{1.0, 0.1778279410038923, 562.341325190349}));
   EXPECT_EQ(m.cells[0].observed.name(), "stopped");
   EXPECT_EQ(m.cells[1].observed.name(), "via_detour");
@@ -138,7 +138,7 @@ TEST(OutcomeMap, RealDrivesInCellOrderWithTheCsv) {
   EXPECT_EQ(t.header, (std::vector<std::string>{"start", "seed", "avoid", "wander", "attract", "observed", "reached_goal", "stalled",
                                                 "duration_s", "distance_m", "collisions", "final_x_m", "final_y_m"}));
   EXPECT_EQ(t.rows[1][t.column("observed")], "via_detour");
-  EXPECT_EQ(t.rows[1][t.column("wander")], "10");
+  EXPECT_EQ(t.rows[1][t.column("wander")], "17.78279410038923");
   EXPECT_EQ(t.rows[2][t.column("attract")], "562.341325190349");
   EXPECT_EQ(t.rows[0][t.column("reached_goal")], "0");
   EXPECT_EQ(t.rows[1][t.column("reached_goal")], "1");

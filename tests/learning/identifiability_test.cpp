@@ -174,7 +174,7 @@ TEST(AtBound, AKneeWeightThatWouldReachTheBoundIsNoEstimate) {
       EXPECT_EQ(r.weights[1], raw.weights[1]);
     }
   }
-  // with the shipped margin (1.26) the knee of a 900–990 cliff is capped at the bound: no estimate
+  // with the shipped margin (1.25) the knee of a 900–990 cliff is capped at the bound: no estimate
   const std::vector<Record> recs = cliff(500, 7, 900.0, 990.0);
   LearnerConfig shipped;
   shipped.bootstrap_resamples = 20;

@@ -276,7 +276,7 @@ TEST(KneeLearner, AShallowMinimumTakesTheKneeNeverPastTheMinimum) {
   EXPECT_GE(k.w_knee, sorted[87]);
   EXPECT_LE(k.w_knee, sorted[91]);
   EXPECT_EQ(r.weights[1], k.w_knee);  // margin 1: the knee, below the minimum
-  // the shipped margin would put it past the minimum (1.26 × 5.8 > 6): the minimum caps it
+  // the shipped margin would put it past the minimum (1.25 × 5.8 > 6): the minimum caps it
   LearnerConfig shipped;
   shipped.bootstrap_resamples = 0;
   const LearnResult m = learn_knee(names_of(2), rs, shipped);

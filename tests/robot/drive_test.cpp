@@ -1,5 +1,5 @@
 // Differential drive against the analytic kinematics: straight line, spin, arc, the acceleration
-// ramp, a wall, determinism. Physics dt 0.02 s: the model's step (config/pioneer3dx.yaml,
+// ramp, a wall, determinism. Physics dt 1/30 s: the model's step (config/pioneer3dx.yaml,
 // docs/robot.md).
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 namespace fuselab {
 namespace {
 
-constexpr double kDt = 0.02;  // PhysicsConfig's default dt_s
+constexpr double kDt = 1.0 / 30.0;  // PhysicsConfig's default dt_s
 
 struct Rig {
   WorldDesc desc;
@@ -83,17 +83,17 @@ TEST(DiffDrive, StraightAtHalfAMetrePerSecond) {
 }
 
 // A contact point stays on the wheel where it was found: k steps later, the wheel having rolled
-// k·v·dt/r radians, it is r(1 − cos(k·v·dt/r)) above the ground. At 0.3 m/s and dt 0.02 s that is 0,
-// 0.18, 0.74, 1.66 and 2.94 mm for k = 0–4. Bullet keeps a point until it is farther than the
-// manifold's breaking distance (2.8 mm here), so each wheel holds four; the wheel's contact threshold
-// (0.5 mm, RobotBuildOptions) lets only the two lowest into the solve, and never the freshest out.
+// k·v·dt/r radians, it is r(1 − cos(k·v·dt/r)) above the ground. At 0.25 m/s and dt 1/30 s that is 0,
+// 0.36, 1.42 and 3.19 mm for k = 0–3. Bullet keeps a point until it is farther than the manifold's
+// breaking distance (2.8 mm here), so each wheel holds three; the wheel's contact threshold (0.5 mm,
+// RobotBuildOptions) lets only the two lowest into the solve, and never the freshest out.
 TEST(DiffDrive, ARollingWheelSolvesOnlyItsLowestContactPoints) {
   Rig rig;
-  const double v = 0.3, r = rig.drive->wheel_radius_m();
+  const double v = 0.25, r = rig.drive->wheel_radius_m();
   const double threshold = RobotBuildOptions{}.wheel_contact_threshold_m;
   ASSERT_DOUBLE_EQ(threshold, 0.0005);
   rig.drive->set_command(v, 0.0);
-  rig.run(2.0);  // 1 s to reach 0.3 m/s at 0.3 m/s², then steady
+  rig.run(2.0);  // 0.83 s to reach 0.25 m/s at 0.3 m/s², then steady
   const btRigidBody* wheels[2] = {rig.robot->body_of_link(rig.robot->model().link_index("left_wheel")),
                                   rig.robot->body_of_link(rig.robot->model().link_index("right_wheel"))};
   for (int i = 0; i < 100; ++i) {

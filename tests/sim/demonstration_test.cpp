@@ -218,7 +218,7 @@ TEST(Determinism, GoldenStateHashOfAShortDemonstration) {
   // the model must update this constant in the same commit, and say so in the commit message.
   const DemoSpec s = demo_spec("scenario1", "medium");
   const auto sim = demonstrate(s, 1, 7, 80);  // 8 s of the medium demonstration
-  EXPECT_EQ(sim->state_hash(), 0x99b73a34900e3b99ull) << "state hash 0x" << std::hex << sim->state_hash();
+  EXPECT_EQ(sim->state_hash(), 0x3dde9c90797fa1bfull) << "state hash 0x" << std::hex << sim->state_hash();
 }
 
 }  // namespace
