@@ -27,8 +27,8 @@ void AvoidConfig::validate(const std::string& file, int line) const {
     throw InputError(file, line, "min_range_m must be in (0, horizon_m)");
 }
 
-Vec2 repulsive_field(const std::vector<double>& heading_rad, const std::vector<double>& range_m, const AvoidConfig& cfg) {
-  assert(heading_rad.size() == range_m.size());
+Vec2 repulsive_field(const BearingTrig& heading, const std::vector<double>& range_m, const AvoidConfig& cfg) {
+  assert(heading.size() == range_m.size());
   Vec2 sum;
   std::size_t counted = 0;
   for (std::size_t i = 0; i < range_m.size(); ++i) {
@@ -38,7 +38,7 @@ Vec2 repulsive_field(const std::vector<double>& heading_rad, const std::vector<d
     if (!(d < cfg.horizon_m)) continue;  // at or beyond the horizon: free
     const double magnitude = cfg.gain * (cfg.horizon_m / std::max(d, cfg.min_range_m) - 1.0);
     // bearing + 180°: away from the obstacle
-    sum += Vec2(-std::cos(heading_rad[i]), -std::sin(heading_rad[i])) * magnitude;
+    sum += Vec2(-heading.cos(i), -heading.sin(i)) * magnitude;
   }
   if (cfg.normalize && counted > 0) sum = sum / static_cast<double>(counted);
   return sum;
@@ -48,7 +48,8 @@ AvoidBehavior::AvoidBehavior(const AvoidConfig& cfg) : Behavior("avoid"), cfg_(c
 
 Vec2 AvoidBehavior::compute(const Perception& perception) {
   const LaserScan& scan = perception.laser;
-  return repulsive_field(scan.bearing_rad, scan.range_m, cfg_);
+  bearings_.update(scan.bearing_rad);
+  return repulsive_field(bearings_, scan.range_m, cfg_);
 }
 
 }  // namespace fuselab

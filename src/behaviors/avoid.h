@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "behaviors/behavior.h"
+#include "core/bearing_trig.h"
 
 namespace fuselab {
 
@@ -32,9 +33,10 @@ struct AvoidConfig {
 };
 
 /// The repulsive field over a set of rays, shared by `avoid` and `sonar_avoid`: Σ over rays with
-/// range_m[i] < horizon of gain·(horizon/max(d, min_range) − 1) at heading_rad[i] + π, divided by the
-/// number of rays when cfg.normalize. Non-finite ranges are skipped (and not counted).
-Vec2 repulsive_field(const std::vector<double>& heading_rad, const std::vector<double>& range_m, const AvoidConfig& cfg);
+/// range_m[i] < horizon of gain·(horizon/max(d, min_range) − 1) at heading i + π, divided by the
+/// number of rays when cfg.normalize. Non-finite ranges are skipped (and not counted). `heading`
+/// holds the rays' headings' cosines and sines (BearingTrig::update with their headings first).
+Vec2 repulsive_field(const BearingTrig& heading, const std::vector<double>& range_m, const AvoidConfig& cfg);
 
 /// Laser obstacle avoidance.
 class AvoidBehavior : public Behavior {
@@ -46,6 +48,7 @@ class AvoidBehavior : public Behavior {
 
  private:
   AvoidConfig cfg_;
+  BearingTrig bearings_;  // the scan's bearings' cosines and sines
 };
 
 }  // namespace fuselab

@@ -19,7 +19,8 @@ Vec2 SonarAvoidBehavior::compute(const Perception& perception) {
   assert(sonar.mount_R.size() == sonar.range_m.size());
   heading_rad_.resize(sonar.mount_R.size());
   for (std::size_t i = 0; i < sonar.mount_R.size(); ++i) heading_rad_[i] = sonar.mount_R[i].yaw;
-  return repulsive_field(heading_rad_, sonar.range_m, cfg_);
+  headings_.update(heading_rad_);
+  return repulsive_field(headings_, sonar.range_m, cfg_);
 }
 
 }  // namespace fuselab

@@ -29,6 +29,7 @@ class SonarAvoidBehavior : public Behavior {
  private:
   SonarAvoidConfig cfg_;
   std::vector<double> heading_rad_;  // scratch, reused between calls
+  BearingTrig headings_;             // their cosines and sines
 };
 
 }  // namespace fuselab

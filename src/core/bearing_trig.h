@@ -18,6 +18,7 @@ class BearingTrig {
     sin_.resize(bearing_rad_.size());
     for (std::size_t i = 0; i < bearing_rad_.size(); ++i) cos_[i] = std::cos(bearing_rad_[i]), sin_[i] = std::sin(bearing_rad_[i]);
   }
+  std::size_t size() const { return cos_.size(); }
   double cos(std::size_t i) const { return cos_[i]; }
   double sin(std::size_t i) const { return sin_[i]; }
 
