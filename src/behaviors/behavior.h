@@ -25,6 +25,8 @@ class Behavior {
   virtual Vec2 compute(const Perception& perception) = 0;
   /// Restarts any internal state from `seed` (only stateful behaviors such as `random` use it).
   virtual void reset(std::uint64_t seed) { (void)seed; }
+  /// Whether compute() reads perception.sonar (Simulation::skip_unread_sonar).
+  virtual bool reads_sonar() const { return false; }
   /// The behavior's name.
   const std::string& name() const { return name_; }
 

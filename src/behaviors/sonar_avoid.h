@@ -24,6 +24,7 @@ class SonarAvoidBehavior : public Behavior {
   explicit SonarAvoidBehavior(const SonarAvoidConfig& cfg = {});
   /// The repulsive field of the latest sonar ranges, each at its transducer's heading (mount_R yaw).
   Vec2 compute(const Perception& perception) override;
+  bool reads_sonar() const override { return true; }
   const SonarAvoidConfig& config() const { return cfg_; }
 
  private:

@@ -297,6 +297,7 @@ Reproduction reproduce(const LoadedExperiment& x, const DemoResult& d, const std
     while (window + 1 < p.size() && p[window].t_s < t0 + 10.0) ++window;
     Simulation sim(x.world, x.robot, x.robot_config, p[i0].X_WR, d.seed + 9000 + static_cast<std::uint64_t>(k));
     add_behaviors(sim, x, weights);
+    sim.skip_unread_sonar();  // the reproduction reads the pose and the contacts only
     sim.command_controller();
     sim.set_start_velocity(p[i0].v_mps, p[i0].omega_radps);
     sim.set_duration(kReproductionHorizon_s);
@@ -321,6 +322,7 @@ ValidationResult run_validation(const LoadedExperiment& x, const ValidationStart
   v.weights = weights;
   Simulation sim(x.validation_world, x.robot, x.robot_config, start.start, seed);
   add_behaviors(sim, x, weights);
+  if (!after_step && !controller) sim.skip_unread_sonar();  // the judge reads the pose and the laser only
   if (controller)
     sim.command_callback(controller);
   else

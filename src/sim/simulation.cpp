@@ -92,6 +92,7 @@ Simulation::Simulation(const WorldDesc& world, const RobotModel& robot, const Ro
 Simulation::~Simulation() = default;
 
 void Simulation::add_behavior(std::unique_ptr<Behavior> behavior, double weight) {
+  sonar_read_ = sonar_read_ || behavior->reads_sonar();
   names_.push_back(behavior->name());
   behaviors_.push_back(std::move(behavior));
   weights_.push_back(weight);
@@ -156,7 +157,8 @@ bool Simulation::sense() {
     finder_->find(perception_.laser, X_WL, perception_.fiducials);
     next_laser_s_ += 1.0 / config_.sensors.laser.rate_hz;
   }
-  if (time_s_ + kTimeTolerance_s >= next_sonar_s_) {
+  const bool sonar_unread = skip_unread_sonar_ && !sonar_read_ && !perception_log_;
+  if (!sonar_unread && time_s_ + kTimeTolerance_s >= next_sonar_s_) {
     for (std::size_t k = 0; k < sonar_links_.size(); ++k) X_W_sonar_[k] = robot_->link_pose(sonar_links_[k]);
     sonar_->scan(X_W_sonar_, time_s_, perception_.sonar);
     next_sonar_s_ += 1.0 / config_.sensors.sonar.rate_hz;

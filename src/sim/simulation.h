@@ -102,6 +102,12 @@ class Simulation {
   void set_goal(const Goal& goal) { outcome_.set_goal(goal); }
   /// The goal set_goal gave, if any.
   const std::optional<Goal>& goal() const { return outcome_.goal(); }
+  /// Leaves out the sonar ring's scans while nothing reads them: no behavior reads the sonar
+  /// (Behavior::reads_sonar) and no perception log is kept. perception().sonar's ranges then stay
+  /// empty, so only a run whose callers do not look at them either may ask (the experiments'
+  /// validation, generalisation and reproduction runs). The ring draws its noise from its own
+  /// stream, so every other reading and the run itself are the same.
+  void skip_unread_sonar() { skip_unread_sonar_ = true; }
   /// Ends the run when the robot has stalled (outcome config), as the controller's runs do.
   void set_stop_when_stalled(bool on) { outcome_.set_stop_when_stalled(on); }
   /// Ends the run after this many simulated seconds; without, the run has no duration (unit: s).
@@ -206,6 +212,8 @@ class Simulation {
   std::unique_ptr<JoystickLog> joystick_log_;
   std::vector<TrajectorySample> trajectory_;
   std::optional<PerceptionLog> perception_log_;
+  bool skip_unread_sonar_ = false;
+  bool sonar_read_ = false;  // a behavior reads the sonar
   std::vector<double> extras_;
 
   OutcomeTracker outcome_;
