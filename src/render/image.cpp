@@ -63,8 +63,15 @@ bool palette_of(const Image& image, std::vector<png_color>& palette, std::vector
   index.resize(n);
   std::uint32_t last = kEmpty;
   png_byte last_index = 0;
-  for (std::size_t i = 0; i < n; ++i) {
+  constexpr std::size_t kRun = 4;
+  std::uint8_t run[3 * kRun];  // the last colour kRun times: a run is skipped kRun pixels at a time
+  for (std::size_t i = 0; i < n;) {
     const std::uint8_t* p = &image.rgb[3 * i];
+    if (i + kRun <= n && last != kEmpty && std::memcmp(p, run, sizeof run) == 0) {
+      std::memset(&index[i], last_index, kRun);
+      i += kRun;
+      continue;
+    }
     const std::uint32_t c = std::uint32_t{p[0]} << 16 | std::uint32_t{p[1]} << 8 | p[2];
     if (c != last) {  // runs of one colour are most of a snapshot: look up only where the colour changes
       std::size_t s = (c * 2654435761u) >> 22;  // the multiplicative hash's top 10 bits
@@ -77,8 +84,9 @@ bool palette_of(const Image& image, std::vector<png_color>& palette, std::vector
       }
       last = c;
       last_index = value[s];
+      for (std::size_t k = 0; k < kRun; ++k) std::memcpy(run + 3 * k, p, 3);
     }
-    index[i] = last_index;
+    index[i++] = last_index;
   }
   return true;
 }
