@@ -275,6 +275,25 @@ TEST(Snapshot, PngHasAPaletteUpTo256ColoursAndIsRgbFrom257) {
   }
 }
 
+// Runs of one colour of every length from 1 to 11 (the palette indexes a run four pixels at a time),
+// across rows of an odd width and up to the last pixel.
+TEST(Snapshot, PngPaletteKeepsRunsOfEveryLength) {
+  Image img(101, 13, {0, 0, 0});
+  const std::size_t n = static_cast<std::size_t>(img.width) * img.height;
+  std::size_t i = 0;
+  for (int len = 1, k = 0; i < n; len = len % 11 + 1, ++k)
+    for (int j = 0; j < len && i < n; ++j, ++i) {
+      img.rgb[3 * i] = static_cast<std::uint8_t>(40 * (k % 5)), img.rgb[3 * i + 1] = static_cast<std::uint8_t>(k % 7),
+      img.rgb[3 * i + 2] = static_cast<std::uint8_t>(k % 3);
+    }
+  const auto path = std::filesystem::temp_directory_path() / "fuselab_snapshot_test_runs.png";
+  write_png(path, img);
+  const Image back = read_png(path);
+  std::filesystem::remove(path);
+  EXPECT_EQ(static_cast<int>(static_cast<unsigned char>(encode_png(img)[25])), 3);  // a palette
+  EXPECT_EQ(back.rgb, img.rgb);
+}
+
 TEST(Snapshot, TextIsDrawn) {
   Image img(60, 10, {255, 255, 255});
   EXPECT_EQ(draw_text(img, 1, 1, "AB1", {0, 0, 0, 1}), 18);
