@@ -10,7 +10,9 @@ namespace {
 
 std::uint8_t mix(std::uint8_t dst, float src, float a) {
   const float v = (1.0f - a) * dst + a * 255.0f * std::clamp(src, 0.0f, 1.0f);
-  return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 255.0f)));
+  // std::lround of a float in [0, 255], without the library call: v + 0.5 is exact in double, and
+  // truncating a non-negative double is its floor
+  return static_cast<std::uint8_t>(static_cast<int>(static_cast<double>(std::clamp(v, 0.0f, 255.0f)) + 0.5));
 }
 
 // Column bytes, bit 0 at the top (the classic 5×7 LCD font).
