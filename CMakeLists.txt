@@ -32,6 +32,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # PLplot's C++ binding (libplplot-dev) for the report's figures; its pngcairo device is
 # plplot-driver-cairo, loaded by PLplot at run time (docs/toolchain.md).
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+# libdeflate (libdeflate-dev): the deflate of the PNGs FuseLab writes itself (render/image.h).
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED CONFIG)
 find_package(assimp REQUIRED CONFIG)
@@ -97,7 +99,7 @@ fuselab_module(world fuselab_core PkgConfig::BULLET)
 target_link_libraries(fuselab_world PRIVATE sdformat12::sdformat12 assimp::assimp)
 fuselab_module(robot fuselab_world)
 target_link_libraries(fuselab_robot PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2)
-fuselab_module(render fuselab_world PNG::PNG)
+fuselab_module(render fuselab_world PNG::PNG PkgConfig::LIBDEFLATE)
 # OSMesa is not linked: renderer.cpp loads it with dlopen at the first Renderer (a run that never renders
 # never maps it, nor the libLLVM it pulls in). pkg-config gives its header and its file; the soname
 # (read from the file with objdump; else the resolved file's path) is what renderer.cpp opens.

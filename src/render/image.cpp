@@ -1,5 +1,6 @@
 #include "render/image.h"
 
+#include <libdeflate.h>
 #include <png.h>
 
 #include <array>
@@ -31,11 +32,6 @@ Image::Image(int w, int h, std::array<std::uint8_t, 3> fill) : width(w), height(
 
 namespace {
 
-void png_append(png_structp png, png_bytep data, png_size_t n) {
-  auto* out = static_cast<std::string*>(png_get_io_ptr(png));
-  out->append(reinterpret_cast<const char*>(data), n);
-}
-void png_flush_noop(png_structp) {}
 [[noreturn]] void png_fail(png_structp, png_const_charp msg) { throw RunError(std::string("libpng: ") + msg); }
 void png_warn_quiet(png_structp, png_const_charp) {}
 
@@ -93,37 +89,73 @@ bool palette_of(const Image& image, std::vector<png_color>& palette, std::vector
 
 }  // namespace
 
+namespace {
+
+// PNG's chunk: length, type, data, and the CRC-32 of type and data (big-endian integers).
+void append_u32(std::string& out, std::uint32_t v) {
+  const char b[4] = {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
+  out.append(b, 4);
+}
+void append_chunk(std::string& out, const char type[4], const std::uint8_t* data, std::size_t n) {
+  append_u32(out, static_cast<std::uint32_t>(n));
+  const std::size_t at = out.size();
+  out.append(type, 4);
+  if (n > 0) out.append(reinterpret_cast<const char*>(data), n);
+  append_u32(out, libdeflate_crc32(0, out.data() + at, n + 4));
+}
+
+}  // namespace
+
 std::string encode_png(const Image& image) {
   check_image_size(image.width, image.height);
-  std::string out;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, png_fail, png_warn_quiet);
-  if (!png) throw RunError("libpng: cannot create a writer");
-  png_infop info = png_create_info_struct(png);
-  try {
-    if (!info) throw RunError("libpng: cannot create an info struct");
-    png_set_write_fn(png, &out, png_append, png_flush_noop);
-    // At most 256 colours: a palette and a byte a pixel, a third of the data to filter and deflate
-    // (a 1000×662 snapshot: 2.1 ms and 29 KB instead of 4.0 ms and 53 KB). The pixels are the same.
-    std::vector<png_color> palette;
-    std::vector<png_byte> index;
-    const bool indexed = palette_of(image, palette, index);
-    png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
-                 indexed ? PNG_COLOR_TYPE_PALETTE : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-                 PNG_FILTER_TYPE_DEFAULT);
-    if (indexed) png_set_PLTE(png, info, palette.data(), static_cast<int>(palette.size()));
-    // One filter and zlib level 3 (libpng's default tries every filter on every row at level 6: 3× the
-    // time for files a quarter smaller): "up" for RGB, none for indices, which have no gradients.
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, indexed ? PNG_FILTER_NONE : PNG_FILTER_UP);
-    png_set_compression_level(png, 3);
-    png_write_info(png, info);
-    for (int y = 0; y < image.height; ++y)
-      png_write_row(png, indexed ? index.data() + static_cast<std::size_t>(y) * image.width : const_cast<png_bytep>(image.at(0, y)));
-    png_write_end(png, nullptr);
-  } catch (...) {
-    png_destroy_write_struct(&png, &info);
-    throw;
+  const std::size_t w = static_cast<std::size_t>(image.width), h = static_cast<std::size_t>(image.height);
+  // At most 256 colours: a palette and a byte a pixel, a third of the data to deflate (a 1000×662
+  // snapshot: 29 KB instead of 53 KB). The pixels are the same.
+  std::vector<png_color> palette;
+  std::vector<png_byte> index;
+  const bool indexed = palette_of(image, palette, index);
+  // Every row behind its filter byte: none for indices, which have no gradients; "up" (the byte
+  // above subtracted) for RGB.
+  const std::size_t row = indexed ? w : 3 * w;
+  std::vector<std::uint8_t> raw((row + 1) * h);
+  for (std::size_t y = 0; y < h; ++y) {
+    std::uint8_t* out = &raw[y * (row + 1)];
+    if (indexed) {
+      out[0] = 0;
+      std::memcpy(out + 1, &index[y * w], w);
+    } else {
+      out[0] = 2;
+      const std::uint8_t* cur = image.at(0, static_cast<int>(y));
+      if (y == 0) std::memcpy(out + 1, cur, row);
+      else {
+        const std::uint8_t* up = image.at(0, static_cast<int>(y) - 1);
+        for (std::size_t i = 0; i < row; ++i) out[1 + i] = static_cast<std::uint8_t>(cur[i] - up[i]);
+      }
+    }
   }
-  png_destroy_write_struct(&png, &info);
+  // libdeflate's level 3 (one call over the whole buffer): about twice as fast as zlib's level 3 through
+  // libpng, and smaller (a snapshot: 1.3 ms and 27 KB against 2.9 ms and 33 KB).
+  libdeflate_compressor* c = libdeflate_alloc_compressor(3);
+  if (!c) throw RunError("libdeflate: cannot allocate a compressor");
+  std::vector<std::uint8_t> z(libdeflate_zlib_compress_bound(c, raw.size()));
+  const std::size_t zn = libdeflate_zlib_compress(c, raw.data(), raw.size(), z.data(), z.size());
+  libdeflate_free_compressor(c);
+  if (zn == 0) throw RunError("libdeflate: the image did not fit its bound");
+
+  std::string out("\x89PNG\r\n\x1a\n", 8);
+  std::uint8_t ihdr[13];
+  for (int k = 0; k < 4; ++k) ihdr[k] = static_cast<std::uint8_t>(w >> (24 - 8 * k)), ihdr[4 + k] = static_cast<std::uint8_t>(h >> (24 - 8 * k));
+  ihdr[8] = 8;                   // bit depth
+  ihdr[9] = indexed ? 3 : 2;     // colour type: palette, or RGB
+  ihdr[10] = ihdr[11] = ihdr[12] = 0;  // deflate, adaptive filtering, no interlace
+  append_chunk(out, "IHDR", ihdr, sizeof ihdr);
+  if (indexed) {
+    std::vector<std::uint8_t> plte;
+    for (const png_color& p : palette) plte.insert(plte.end(), {p.red, p.green, p.blue});
+    append_chunk(out, "PLTE", plte.data(), plte.size());
+  }
+  append_chunk(out, "IDAT", z.data(), zn);
+  append_chunk(out, "IEND", nullptr, 0);
   return out;
 }
 
