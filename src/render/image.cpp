@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <vector>
 
 #include "core/error.h"
@@ -87,10 +88,6 @@ bool palette_of(const Image& image, std::vector<png_color>& palette, std::vector
   return true;
 }
 
-}  // namespace
-
-namespace {
-
 // PNG's chunk: length, type, data, and the CRC-32 of type and data (big-endian integers).
 void append_u32(std::string& out, std::uint32_t v) {
   const char b[4] = {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
@@ -102,6 +99,16 @@ void append_chunk(std::string& out, const char type[4], const std::uint8_t* data
   out.append(type, 4);
   if (n > 0) out.append(reinterpret_cast<const char*>(data), n);
   append_u32(out, libdeflate_crc32(0, out.data() + at, n + 4));
+}
+
+// One level-3 compressor per thread, made at its first PNG (a compressor is a few hundred KB of tables).
+libdeflate_compressor& thread_compressor() {
+  struct Free {
+    void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
+  };
+  thread_local const std::unique_ptr<libdeflate_compressor, Free> c(libdeflate_alloc_compressor(3));
+  if (!c) throw RunError("libdeflate: cannot allocate a compressor");
+  return *c;
 }
 
 }  // namespace
@@ -135,11 +142,9 @@ std::string encode_png(const Image& image) {
   }
   // libdeflate's level 3 (one call over the whole buffer): about twice as fast as zlib's level 3 through
   // libpng, and smaller (a snapshot: 1.3 ms and 27 KB against 2.9 ms and 33 KB).
-  libdeflate_compressor* c = libdeflate_alloc_compressor(3);
-  if (!c) throw RunError("libdeflate: cannot allocate a compressor");
-  std::vector<std::uint8_t> z(libdeflate_zlib_compress_bound(c, raw.size()));
-  const std::size_t zn = libdeflate_zlib_compress(c, raw.data(), raw.size(), z.data(), z.size());
-  libdeflate_free_compressor(c);
+  libdeflate_compressor& c = thread_compressor();
+  std::vector<std::uint8_t> z(libdeflate_zlib_compress_bound(&c, raw.size()));
+  const std::size_t zn = libdeflate_zlib_compress(&c, raw.data(), raw.size(), z.data(), z.size());
   if (zn == 0) throw RunError("libdeflate: the image did not fit its bound");
 
   std::string out("\x89PNG\r\n\x1a\n", 8);

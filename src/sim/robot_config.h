@@ -19,8 +19,8 @@ namespace fuselab {
 
 /// The fixed-step schedule. The physics step is a model parameter: at 1/30 s (with the world's
 /// constraint force mixing) the drive tests (tests/robot/drive_test.cpp) give the figures of 0.01 s
-/// within their tolerances, at a third of the physics steps (docs/robot.md); the control period is
-/// the laser's 10 Hz.
+/// within their tolerances, with three steps a control period instead of ten (docs/robot.md); the
+/// control period is the laser's 10 Hz.
 struct PhysicsConfig {
   double dt_s = 1.0 / 30.0;         ///< physics step (unit: s); three to a control period
   double control_period_s = 0.1;    ///< one Simulation::step() (unit: s); a whole number of dt
