@@ -346,6 +346,25 @@ RobotModel parse_urdf(const std::string& text, const std::string& file, const st
       model.root = static_cast<int>(i);
     }
   if (model.root < 0) throw InputError(file, robot->GetLineNum(), "the joints form a loop: no root link");
+  // One root and one parent per link still allows a loop of links apart from the root's tree
+  // (b -> c -> b); urdfdom accepts that and leaks it, so every link must be reached from the root.
+  std::vector<bool> reached(model.links.size(), false);
+  std::vector<int> frontier{model.root};
+  reached[model.root] = true;
+  while (!frontier.empty()) {
+    const int parent = frontier.back();
+    frontier.pop_back();
+    for (const auto& j : model.joints)
+      if (j.parent == parent && !reached[j.child]) {
+        reached[j.child] = true;
+        frontier.push_back(j.child);
+      }
+  }
+  for (std::size_t i = 0; i < model.links.size(); ++i)
+    if (!reached[i])
+      throw InputError(file, model.links[i].line,
+                       "link '" + model.links[i].name + "' is not reached from the root link '" + model.links[model.root].name +
+                           "': its joints form a loop");
 
   // urdfdom must agree that this is a valid URDF (it is the reference parser of the format).
   static std::mutex urdfdom_mutex;

@@ -110,6 +110,8 @@ const std::vector<BadCase>& cases() {
       {"urdf_mesh_missing", drive_ok({"--robot", "@bad/urdf_mesh_missing.urdf"}), "no_such_chassis.stl"},
       {"urdf_joint_missing_link", drive_ok({"--robot", "@bad/urdf_joint_missing_link.urdf"}), "@bad/urdf_joint_missing_link.urdf:8:"},
       {"urdf_revolute_no_limit", drive_ok({"--robot", "@bad/urdf_revolute_no_limit.urdf"}), "@bad/urdf_revolute_no_limit.urdf:8:"},
+      // a loop of links beside the root's tree: it hung the robot builder before the tree check
+      {"urdf_loop_apart_from_root", drive_ok({"--robot", "@bad/urdf_loop_apart_from_root.urdf"}), "@bad/urdf_loop_apart_from_root.urdf:7: link 'left' is not reached"},
       // --- robot config YAML -----------------------------------------------------------------------
       {"config_missing_file", drive_ok({"--robot-config", "@bad/no_such_config.yaml"}), "@bad/no_such_config.yaml"},
       {"config_unknown_section", drive_ok({"--robot-config", "@bad/config_unknown_section.yaml"}), "@bad/config_unknown_section.yaml:4:"},

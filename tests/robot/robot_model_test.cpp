@@ -1,5 +1,6 @@
 // The URDF's visual colours: a visual's <material><color>, a top-level material it names, a mesh's own
-// material colours when the URDF gives none (the visual white), the default grey for a primitive.
+// material colours when the URDF gives none (the visual white), the default grey for a primitive. And its
+// tree: every link is reached from the one root.
 #include "robot/robot_model.h"
 
 #include <gtest/gtest.h>
@@ -41,6 +42,34 @@ TEST(UrdfColors, AMaterialNamedButNowhereDefinedIsBadInputAtItsLine) {
   const std::string text = urdf("    <visual><geometry><box size=\"1 1 1\"/></geometry>\n      <material name=\"nowhere\"/></visual>\n");
   // line 1 XML declaration, 2 <robot>, 3 <link>, 4 <inertial>, 5 <visual>, 6 <material>
   EXPECT_INPUT_ERROR(parse_urdf(text, "inline.urdf", {}), "inline.urdf", 6, "material 'nowhere'");
+}
+
+// Each link has one parent and there is one root, yet b and c are each other's parent: a loop apart
+// from the root's tree, which urdfdom accepts. FuseLab rejects it at the first link outside the tree.
+TEST(UrdfTree, ALoopOfLinksApartFromTheRootIsBadInputAtItsFirstLink) {
+  const std::string text =
+      "<robot name=\"r\">\n"
+      "  <link name=\"a\"/>\n"
+      "  <link name=\"b\"/>\n"
+      "  <link name=\"c\"/>\n"
+      "  <joint name=\"j1\" type=\"fixed\"><parent link=\"b\"/><child link=\"c\"/></joint>\n"
+      "  <joint name=\"j2\" type=\"fixed\"><parent link=\"c\"/><child link=\"b\"/></joint>\n"
+      "</robot>\n";
+  EXPECT_INPUT_ERROR(parse_urdf(text, "inline.urdf", {}), "inline.urdf", 3, "link 'b' is not reached from the root link 'a'");
+}
+
+TEST(UrdfTree, AChainFromTheRootIsAcceptedWhateverTheJointOrder) {
+  const std::string text =
+      "<robot name=\"r\">\n"
+      "  <link name=\"a\"/>\n"
+      "  <link name=\"b\"/>\n"
+      "  <link name=\"c\"/>\n"
+      "  <joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/><child link=\"c\"/></joint>\n"
+      "  <joint name=\"j1\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\n"
+      "</robot>\n";
+  const RobotModel m = parse_urdf(text, "inline.urdf", {});
+  EXPECT_EQ(m.root, 0);
+  EXPECT_EQ(m.joints.size(), 2u);
 }
 
 }  // namespace
