@@ -57,7 +57,8 @@ void Laser::scan(const Eigen::Isometry3d& X_WL, double time_s, LaserScan& out) {
   } else {
     const double c = std::cos(out.origin_W.yaw), s = std::sin(out.origin_W.yaw);
     for (std::size_t i = 0; i < n; ++i) dir_W_[i] = {c * cos_b_[i] - s * sin_b_[i], s * cos_b_[i] + c * sin_b_[i]};
-    caster_.cast(p, dir_W_, max_r, hits_);
+    const double step = n > 1 ? config_.fov_rad / static_cast<double>(n - 1) : 0.0;
+    caster_.cast_fan(p, out.origin_W.yaw - config_.fov_rad / 2, step, dir_W_, max_r, hits_);
   }
 
   const double sigma = config_.noise_sigma_m, res = config_.range_resolution_m;

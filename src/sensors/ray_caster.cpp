@@ -4,11 +4,15 @@
 #include <cmath>
 #include <limits>
 
+#include "core/angles.h"
+
 namespace fuselab {
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// cast_fan's angular pass visits every static primitive once a cast: above this many, the grid walk.
+constexpr std::size_t kFanMaxPrims = 2048;
 
 // Closest hit that also keeps the compound child index (Bullet reports it as the triangle index of
 // the local shape info for compounds).
@@ -386,6 +390,9 @@ struct PlanarRayCaster::Impl {
   Grid dynamic_grid;
   std::vector<std::uint32_t> stamp_static, stamp_dynamic;
   std::uint32_t ray_id = 0;
+  bool fan_ok = false;      // the static slice suits cast_fan's angular pass
+  bool any_dynamic = false;
+  std::vector<Best> best;   // each ray's closest hit so far
 };
 
 PlanarRayCaster::PlanarRayCaster(World& world, int mask) : world_(&world), mask_(mask), impl_(std::make_unique<Impl>()) {}
@@ -516,8 +523,7 @@ void walk(const Grid& g, const std::vector<Prim>& prims, std::vector<std::uint32
 
 }  // namespace
 
-void PlanarRayCaster::cast(const Eigen::Vector3d& origin_W, const std::vector<Eigen::Vector2d>& dir_W,
-                           double max_range_m, std::vector<RayHit>& out) {
+void PlanarRayCaster::prepare(const Eigen::Vector3d& origin_W, double max_range_m) {
   Impl& m = *impl_;
   btDiscreteDynamicsWorld& bw = world_->bullet();
   const double z = origin_W.z();
@@ -538,6 +544,8 @@ void PlanarRayCaster::cast(const Eigen::Vector3d& origin_W, const std::vector<Ei
     }
     m.static_grid.build(m.static_prims);
     m.stamp_static.assign(m.static_prims.size(), 0);
+    m.fan_ok = m.static_prims.size() <= kFanMaxPrims && m.static_grid.unbounded.empty() &&
+               std::all_of(m.static_prims.begin(), m.static_prims.end(), [](const Prim& p) { return p.kind != Prim::kBullet; });
     m.valid = true;
     m.version = world_->structure_version();
     m.num_objects = num_objects;
@@ -558,41 +566,140 @@ void PlanarRayCaster::cast(const Eigen::Vector3d& origin_W, const std::vector<Ei
       slicer.shape(o->getCollisionShape(), o->getWorldTransform(), o, -1);
     }
   }
-  const bool any_dynamic = !m.dynamic_prims.empty();
-  if (any_dynamic) {
+  m.any_dynamic = !m.dynamic_prims.empty();
+  if (m.any_dynamic) {
     m.dynamic_grid.build(m.dynamic_prims);
     m.stamp_dynamic.assign(m.dynamic_prims.size(), 0);
   }
   stats_.dynamic_primitives = m.dynamic_prims.size();
+}
 
+namespace {
+// The next ray's stamp for the Bullet tests' marks.
+void next_ray(std::uint32_t& ray_id, std::vector<std::uint32_t>& stamp_static, std::vector<std::uint32_t>& stamp_dynamic) {
+  if (++ray_id == 0) {  // stamps wrapped around: start afresh
+    std::fill(stamp_static.begin(), stamp_static.end(), 0);
+    std::fill(stamp_dynamic.begin(), stamp_dynamic.end(), 0);
+    ray_id = 1;
+  }
+}
+}  // namespace
+
+namespace {
+// A ray's answer from its closest hit.
+void finish(const Best& best, const std::vector<Prim>& static_prims, const std::vector<Prim>& dynamic_prims, RayHit& h) {
+  h.range_m = best.t;
+  if (best.prim < 0) {
+    h.object = nullptr;
+    h.child = -1;
+    h.normal_W.setZero();
+    return;
+  }
+  const Prim& p = (best.which == 0 ? static_prims : dynamic_prims)[static_cast<std::size_t>(best.prim)];
+  h.object = p.object;
+  h.child = p.child;
+  h.normal_W = best.normal_W;
+}
+}  // namespace
+
+void PlanarRayCaster::cast(const Eigen::Vector3d& origin_W, const std::vector<Eigen::Vector2d>& dir_W,
+                           double max_range_m, std::vector<RayHit>& out) {
+  prepare(origin_W, max_range_m);
+  Impl& m = *impl_;
   out.resize(dir_W.size());
-  const double ox = origin_W.x(), oy = origin_W.y();
+  const double ox = origin_W.x(), oy = origin_W.y(), z = origin_W.z();
   for (std::size_t r = 0; r < dir_W.size(); ++r) {
-    if (++m.ray_id == 0) {  // stamps wrapped around: start afresh
-      std::fill(m.stamp_static.begin(), m.stamp_static.end(), 0);
-      std::fill(m.stamp_dynamic.begin(), m.stamp_dynamic.end(), 0);
-      m.ray_id = 1;
-    }
+    next_ray(m.ray_id, m.stamp_static, m.stamp_dynamic);
     const double dx = dir_W[r].x(), dy = dir_W[r].y();
     Best best{max_range_m};
     walk(m.static_grid, m.static_prims, m.stamp_static, m.ray_id, ox, oy, z, dx, dy, best, 0, stats_.fallback_tests);
-    if (any_dynamic)
+    if (m.any_dynamic)
       walk(m.dynamic_grid, m.dynamic_prims, m.stamp_dynamic, m.ray_id, ox, oy, z, dx, dy, best, 1,
            stats_.fallback_tests);
-    RayHit& h = out[r];
-    h.range_m = best.t;
-    if (best.prim < 0) {
-      h.object = nullptr;
-      h.child = -1;
-      h.normal_W.setZero();
-      continue;
-    }
-    const Prim& p = (best.which == 0 ? m.static_prims : m.dynamic_prims)[static_cast<std::size_t>(best.prim)];
-    h.object = p.object;
-    h.child = p.child;
-    h.normal_W = best.normal_W;
+    finish(best, m.static_prims, m.dynamic_prims, out[r]);
   }
   stats_.rays += dir_W.size();
+}
+
+void PlanarRayCaster::cast_fan(const Eigen::Vector3d& origin_W, double first_rad, double step_rad,
+                               const std::vector<Eigen::Vector2d>& dir_W, double max_range_m, std::vector<RayHit>& out) {
+  const std::size_t n = dir_W.size();
+  const double span = step_rad * static_cast<double>(n > 0 ? n - 1 : 0);
+  prepare(origin_W, max_range_m);
+  Impl& m = *impl_;
+  if (!m.fan_ok || n < 2 || !(step_rad > 0.0) || !(span < 2.0 * kPi - 1e-3)) {
+    cast(origin_W, dir_W, max_range_m, out);
+    return;
+  }
+  ++stats_.fan_casts;
+  out.resize(n);
+  m.best.assign(n, Best{max_range_m});
+  const double ox = origin_W.x(), oy = origin_W.y(), z = origin_W.z();
+  const double reach = max_range_m * (1.0 + 1e-9);
+  const double two_pi = 2.0 * kPi;
+  const long last = static_cast<long>(n) - 1;
+  // Tests primitive k against rays i0..i1 (clamped to the fan), in ray order.
+  const auto test_rays = [&](const Prim& p, std::int64_t k, double i0, double i1) {
+    const long lo = std::max(0L, static_cast<long>(std::ceil(std::max(i0, -1.0))));
+    const long hi = std::min(last, static_cast<long>(std::floor(std::min(i1, static_cast<double>(n)))));
+    for (long i = lo; i <= hi; ++i)
+      test_prim(p.kind, p.ax, p.ay, p.bx, p.by, p, ox, oy, z, dir_W[i].x(), dir_W[i].y(), m.best[i], 0, k,
+                stats_.fallback_tests);
+  };
+  // Bounds that cover the angle error of coarse_atan2 (1e-7), of asin and of the rays' directions (1e-9).
+  constexpr double kMargin = 1e-6;
+  for (std::size_t k = 0; k < m.static_prims.size(); ++k) {
+    const Prim& p = m.static_prims[k];
+    double start = 0.0, width = 0.0;  // the angles from the origin that the primitive covers
+    bool all = false;
+    if (p.kind == Prim::kSegment) {
+      const double ax = p.ax - ox, ay = p.ay - oy, bx = p.bx - ox, by = p.by - oy;
+      const double ex = bx - ax, ey = by - ay, len2 = ex * ex + ey * ey;
+      // the segment's nearest point: a hit beyond max range is refused by the exact test anyway
+      const double u = len2 > 0.0 ? std::clamp(-(ax * ex + ay * ey) / len2, 0.0, 1.0) : 0.0;
+      const double nx = ax + u * ex, ny = ay + u * ey;
+      if (nx * nx + ny * ny > reach * reach) continue;
+      const double ra = std::sqrt(ax * ax + ay * ay), rb = std::sqrt(bx * bx + by * by);
+      const double cr = ax * by - ay * bx;  // |A| |B| sin of the angle from A to B
+      if (!(std::abs(cr) > 1e-5 * ra * rb)) {
+        all = true;  // the origin (nearly) in line with the segment: every ray may meet it
+      } else {
+        const double aa = coarse_atan2(ay, ax), ab = coarse_atan2(by, bx);
+        start = cr > 0.0 ? aa : ab;
+        width = cr > 0.0 ? ab - aa : aa - ab;
+        if (width < 0.0) width += two_pi;  // the true width is in (0, pi): well clear of the wrap
+      }
+    } else {  // circle
+      const double cx = p.ax - ox, cy = p.ay - oy, r = p.bx;
+      const double d = std::sqrt(cx * cx + cy * cy);
+      if (d - r > reach) continue;
+      if (!(r < d * (1.0 - 1e-6))) {
+        all = true;  // the origin inside or on the circle
+      } else {
+        const double half = std::asin(r / d);
+        start = coarse_atan2(cy, cx) - half;
+        width = 2.0 * half;
+      }
+    }
+    if (all) {
+      test_rays(p, static_cast<std::int64_t>(k), 0.0, static_cast<double>(last));
+      continue;
+    }
+    // the covered angles relative to the fan's first ray, from a in [0, 2 pi), and the rays inside
+    double a = start - first_rad - kMargin;
+    a -= two_pi * std::floor(a / two_pi);
+    const double b = a + width + 2.0 * kMargin;
+    test_rays(p, static_cast<std::int64_t>(k), a / step_rad, b / step_rad);
+    if (b >= two_pi) test_rays(p, static_cast<std::int64_t>(k), 0.0, (b - two_pi) / step_rad);
+  }
+  for (std::size_t r = 0; r < n; ++r) {
+    next_ray(m.ray_id, m.stamp_static, m.stamp_dynamic);
+    if (m.any_dynamic)
+      walk(m.dynamic_grid, m.dynamic_prims, m.stamp_dynamic, m.ray_id, ox, oy, z, dir_W[r].x(), dir_W[r].y(), m.best[r], 1,
+           stats_.fallback_tests);
+    finish(m.best[r], m.static_prims, m.dynamic_prims, out[r]);
+  }
+  stats_.rays += n;
 }
 
 }  // namespace fuselab

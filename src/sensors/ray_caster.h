@@ -47,6 +47,7 @@ struct RayCasterStats {
   std::uint64_t static_slices = 0;    ///< times the static geometry was sliced (cache misses)
   std::uint64_t rays = 0;             ///< rays cast
   std::uint64_t fallback_tests = 0;   ///< Bullet single-object ray tests for shapes not sliced
+  std::uint64_t fan_casts = 0;        ///< cast_fan calls answered by the angular pass (not the grid walk)
   std::size_t static_primitives = 0;  ///< 2-D primitives of the current static slice
   std::size_t dynamic_primitives = 0; ///< 2-D primitives of the last dynamic slice
 };
@@ -67,11 +68,21 @@ class PlanarRayCaster {
   void cast(const Eigen::Vector3d& origin_W, const std::vector<Eigen::Vector2d>& dir_W, double max_range_m,
             std::vector<RayHit>& out);
 
+  /// The same answers as cast() for a fan: dir_W[i] points at first_rad + i * step_rad (to within
+  /// 1e-9 rad), step_rad > 0, spanning less than a turn. When the static slice is small and all
+  /// segments and circles, each primitive is tested only against the rays of its angular extent
+  /// (bounded with a margin, then the same exact test), instead of every ray walking the grid.
+  /// Only which of two primitives a ray meets at exactly the same range may differ from cast():
+  /// here the first in slice order.
+  void cast_fan(const Eigen::Vector3d& origin_W, double first_rad, double step_rad,
+                const std::vector<Eigen::Vector2d>& dir_W, double max_range_m, std::vector<RayHit>& out);
+
   const RayCasterStats& stats() const { return stats_; }
   World& world() { return *world_; }
 
  private:
   struct Impl;
+  void prepare(const Eigen::Vector3d& origin_W, double max_range_m);
   World* world_;
   int mask_;
   RayCasterStats stats_;

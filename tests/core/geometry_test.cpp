@@ -1,7 +1,8 @@
 // core/angles.h, vec2.h and pose2.h against values worked out by hand: angle wrapping at and around
-// ±π, degree conversion, vector algebra, and planar transforms and their composition.
+// ±π, degree conversion, coarse_atan2 against std::atan2, vector algebra, and planar transforms and their composition.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/angles.h"
@@ -35,6 +36,25 @@ TEST(Angles, Degrees) {
   EXPECT_DOUBLE_EQ(deg_to_rad(-90.0), -kPi / 2);
   EXPECT_DOUBLE_EQ(rad_to_deg(kPi / 3), 60.0);
   EXPECT_DOUBLE_EQ(rad_to_deg(deg_to_rad(37.5)), 37.5);
+}
+
+// coarse_atan2's bound, 1e-7 rad, checked against std::atan2 around the whole circle (the octant
+// boundaries and axes included) at radii from 1e-6 to 1e6; the polynomial alone is good to 2e-8.
+TEST(Angles, CoarseAtan2IsWithinItsBoundEverywhere) {
+  double worst = 0.0;
+  for (double r : {1e-6, 0.37, 1.0, 8.0, 1e6})
+    for (int k = 0; k <= 200000; ++k) {
+      const double a = -kPi + 2.0 * kPi * k / 200000.0;
+      const double x = r * std::cos(a), y = r * std::sin(a);
+      worst = std::max(worst, std::abs(coarse_atan2(y, x) - std::atan2(y, x)));
+    }
+  for (double x : {-1.0, 0.0, 1.0})
+    for (double y : {-1.0, 0.0, 1.0}) worst = std::max(worst, std::abs(coarse_atan2(y, x) - std::atan2(y, x)));
+  EXPECT_LT(worst, 1e-7);
+  EXPECT_GT(worst, 1e-10);  // it is an approximation: the check above is not comparing atan2 with itself
+  EXPECT_EQ(coarse_atan2(0.0, 0.0), 0.0);
+  EXPECT_NEAR(coarse_atan2(0.0, -1.0), kPi, 1e-7);
+  EXPECT_NEAR(coarse_atan2(-1.0, 0.0), -kPi / 2, 1e-7);
 }
 
 TEST(Vec2, Algebra) {

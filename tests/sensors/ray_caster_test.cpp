@@ -325,3 +325,100 @@ TEST(PlanarRayCaster, StaticTriangleMeshIsSlicedExactly) {
 
 }  // namespace
 }  // namespace fuselab
+
+namespace fuselab {
+namespace {
+
+// cast_fan against cast, bit for bit: the range, object, child and normal of every ray. The fans are
+// built as the laser builds them (each bearing's direction rotated by the yaw), over 180° at 1°, 0.5°
+// and 0.25°, and over 358° at 1°, at yaws around the circle (the ±π wrap inside the fan included);
+// origins anywhere, inside obstacles too, where the rays meet the inside of a box or a circle.
+struct FanCase {
+  int samples;
+  double fov_rad;
+};
+
+int compare_fan_with_cast(World& w, std::uint64_t seed, double half, int scans, bool expect_fan_pass) {
+  PlanarRayCaster fan_caster(w), ray_caster(w);
+  Rng rng(seed);
+  std::vector<RayHit> by_fan, by_rays;
+  int hits = 0;
+  for (const FanCase fc : {FanCase{181, kPi}, FanCase{361, kPi}, FanCase{721, kPi}, FanCase{359, deg_to_rad(358)}}) {
+    const std::size_t n = static_cast<std::size_t>(fc.samples);
+    std::vector<double> cb(n), sb(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double b = -fc.fov_rad / 2 + fc.fov_rad * static_cast<double>(i) / static_cast<double>(n - 1);
+      cb[i] = std::cos(b), sb[i] = std::sin(b);
+    }
+    std::vector<Eigen::Vector2d> dirs(n);
+    for (int s = 0; s < scans; ++s) {
+      const Eigen::Vector3d o(rng.uniform(-half, half), rng.uniform(-half, half), 0.3);
+      const double yaw = rng.uniform(-kPi, kPi);
+      const double c = std::cos(yaw), sn = std::sin(yaw);
+      for (std::size_t i = 0; i < n; ++i) dirs[i] = {c * cb[i] - sn * sb[i], sn * cb[i] + c * sb[i]};
+      fan_caster.cast_fan(o, yaw - fc.fov_rad / 2, fc.fov_rad / static_cast<double>(n - 1), dirs, 8.0, by_fan);
+      ray_caster.cast(o, dirs, 8.0, by_rays);
+      for (std::size_t i = 0; i < n; ++i) {
+        const RayHit& a = by_fan[i];
+        const RayHit& b = by_rays[i];
+        EXPECT_EQ(a.range_m, b.range_m) << "scan " << s << " ray " << i << " of " << n;
+        EXPECT_EQ(a.object, b.object) << "scan " << s << " ray " << i << " of " << n;
+        EXPECT_EQ(a.child, b.child) << "scan " << s << " ray " << i << " of " << n;
+        EXPECT_TRUE(a.normal_W == b.normal_W) << "scan " << s << " ray " << i << " of " << n;
+        if (a.hit()) ++hits;
+      }
+    }
+  }
+  if (expect_fan_pass) EXPECT_EQ(fan_caster.stats().fan_casts, 4u * scans);
+  else EXPECT_EQ(fan_caster.stats().fan_casts, 0u);
+  EXPECT_EQ(fan_caster.stats().rays, ray_caster.stats().rays);
+  return hits;
+}
+
+TEST(PlanarRayCasterFan, SameHitsAsTheGridWalkInTheCorridorWorld) {
+  World w(corridor_room());
+  EXPECT_GT(compare_fan_with_cast(w, 11, 8.5, 60, true), 20000);
+}
+
+TEST(PlanarRayCasterFan, SameHitsAsTheGridWalkInRandomArenasOfBoxesAndCylinders) {
+  for (int n : {10, 100}) {
+    World w(random_arena(n, 300 + n, 0.0, 0.0));
+    const double half = std::max(5.0, std::sqrt(n * 2.0));
+    EXPECT_GT(compare_fan_with_cast(w, 20 + n, half, 40, true), 10000) << n << " obstacles";
+  }
+}
+
+TEST(PlanarRayCasterFan, SameHitsWithADynamicBodyAndFromOnAWallsLine) {
+  WorldDesc d = corridor_room();
+  d.models.push_back(one_body("crate", pose(1.0, 1.0, 0.3, 0.4), box_geometry(0.6, 0.6, 0.6), false));
+  d.models.push_back(one_body("ball", pose(-1.0, 2.0, 0.3, 0.0), sphere_geometry(0.3), false));
+  WorldConfig wc;
+  wc.gravity_mps2 = 0.0;
+  World w(d, wc);
+  EXPECT_GT(compare_fan_with_cast(w, 7, 4.0, 40, true), 10000);
+  // an origin on the line of the north wall's inner face (y = 5.95), looking along it
+  PlanarRayCaster a(w), b(w);
+  std::vector<Eigen::Vector2d> dirs;
+  for (int i = 0; i < 181; ++i) dirs.emplace_back(std::cos(deg_to_rad(i - 90.0)), std::sin(deg_to_rad(i - 90.0)));
+  std::vector<RayHit> ha, hb;
+  a.cast_fan({2.0, 5.95, 0.3}, -kPi / 2, kPi / 180, dirs, 8.0, ha);
+  b.cast({2.0, 5.95, 0.3}, dirs, 8.0, hb);
+  EXPECT_EQ(a.stats().fan_casts, 1u);
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    EXPECT_EQ(ha[i].range_m, hb[i].range_m) << i;
+    EXPECT_EQ(ha[i].object, hb[i].object) << i;
+  }
+}
+
+TEST(PlanarRayCasterFan, ShapesBulletAnswersForSendTheFanToTheGridWalk) {
+  // a cylinder lying down is not sliced: Bullet answers for it, so the fan takes the walk
+  WorldDesc d = corridor_room();
+  Eigen::Isometry3d X_log = pose(-1.0, 2.0, 0.25, 0.4);
+  X_log.linear() = X_log.linear() * Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  d.models.push_back(one_body("log", X_log, cylinder_geometry(0.25, 2.0)));
+  World w(d);
+  compare_fan_with_cast(w, 5, 4.0, 5, false);
+}
+
+}  // namespace
+}  // namespace fuselab
