@@ -119,7 +119,7 @@ int paper(const PaperOptions& o) {
   o.sweep.run(dir, xs, "paper");
   if (!o.sweep.sharded()) {
     const PartTimer report(Part::kReport);
-    finish_outputs(dir, {read_manifest(dir)}, {read_units(dir)});
+    finish_outputs(dir, {read_manifest(dir)}, {read_units(dir)}, o.sweep.resolved_jobs());
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!o.timings.empty())
@@ -137,7 +137,7 @@ int run(const RunOptions& o) {
   const std::string dir = o.sweep.out.empty() ? default_out("run") : o.sweep.out;
   prepare_sweep_dir(dir, o.sweep.force, o.sweep.resume);
   o.sweep.run(dir, xs, "run");
-  if (!o.sweep.sharded()) finish_outputs(dir, {read_manifest(dir)}, {read_units(dir)});
+  if (!o.sweep.sharded()) finish_outputs(dir, {read_manifest(dir)}, {read_units(dir)}, o.sweep.resolved_jobs());
   return 0;
 }
 

@@ -8,6 +8,7 @@
 #include "core/format.h"
 #include "experiment/calibration.h"
 #include "learning/learner_config.h"
+#include "parallel/worker_pool.h"
 #include "world/sdf_loader.h"
 
 namespace fuselab {
@@ -389,8 +390,13 @@ std::vector<ReportFigure> report_figures(const std::vector<ExperimentSummary>& s
   return out;
 }
 
-void write_report_figures(const std::string& dir, const std::vector<ReportFigure>& figures) {
-  for (const auto& f : figures) plot::write_png(dir + "/" + f.file, f.figure);
+void write_report_figures(const std::string& dir, const std::vector<ReportFigure>& figures, int jobs) {
+  // PLplot draws in one thread of a process: several figures at once need several processes
+  const int processes = std::clamp(jobs, 1, std::max(1, static_cast<int>(figures.size())));
+  run_in_processes(figures.size(), processes, [&](std::size_t i, const StopQuery&) {
+    plot::write_png(dir + "/" + figures[i].file, figures[i].figure);
+    return true;
+  }).throw_if_failed();
 }
 
 }  // namespace fuselab

@@ -34,8 +34,9 @@ struct ReportFigure {
 std::vector<ReportFigure> report_figures(const std::vector<ExperimentSummary>& sums,
                                          const std::map<std::string, std::vector<double>>& paper);
 
-/// Writes each figure into `dir` (plot::write_png: whole, through write_file_atomic).
-void write_report_figures(const std::string& dir, const std::vector<ReportFigure>& figures);
+/// Writes each figure into `dir` (plot::write_png: whole, through write_file_atomic), on `jobs`
+/// processes (parallel/worker_pool.h): each figure is drawn by one of them, the same bytes whichever.
+void write_report_figures(const std::string& dir, const std::vector<ReportFigure>& figures, int jobs = 1);
 
 /// The outline of a world in the xy plane: one polygon per box or cylinder collision of every model
 /// but the ground (cylinders as 24-gons). Empty when the file cannot be loaded (a merged folder on

@@ -169,7 +169,7 @@ WorldLayout world_layout(const std::string& world_path) {
 }
 
 void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& manifests,
-                    const std::vector<std::vector<nlohmann::json>>& units_per_dir) {
+                    const std::vector<std::vector<nlohmann::json>>& units_per_dir, int jobs) {
   std::vector<RunManifest> mans;
   for (const auto& m : manifests) mans.push_back(RunManifest::from_json(m, "manifest.json"));
   std::vector<std::vector<UnitRecord>> units;
@@ -177,11 +177,11 @@ void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& m
     units.emplace_back();
     for (const auto& u : us) units.back().push_back(UnitRecord::from_json(u, "unit file"));
   }
-  finish_outputs(dir, mans, units);
+  finish_outputs(dir, mans, units, jobs);
 }
 
 void finish_outputs(const std::string& dir, const std::vector<RunManifest>& manifests,
-                    const std::vector<std::vector<UnitRecord>>& units_per_dir) {
+                    const std::vector<std::vector<UnitRecord>>& units_per_dir, int jobs) {
   const RunManifest& man = manifests.front();
   const bool paper = man.paper();
   std::vector<ExperimentSummary> sums;
@@ -351,7 +351,7 @@ void finish_outputs(const std::string& dir, const std::vector<RunManifest>& mani
            "`, every run in `generalization.csv`).\n";
   // the figures, beside report.md (experiment/figures.h), each with what to look at
   const std::vector<ReportFigure> figures = report_figures(sums, paper ? kPaper : std::map<std::string, std::vector<double>>{});
-  write_report_figures(dir, figures);
+  write_report_figures(dir, figures, jobs);
   if (!figures.empty()) {
     r += "\n## Figures\n\n";
     for (const auto& f : figures) r += "![" + f.title + "](" + f.file + ")\n\n" + f.look_at + "\n\n";

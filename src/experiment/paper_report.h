@@ -31,12 +31,13 @@ const std::map<std::string, std::vector<double>>& paper_table1();
 /// The layout a generated world carries in its `fuselab-layout` comment (corridor widths, the gap).
 WorldLayout world_layout(const std::string& world_path);
 
-/// Writes the final outputs into `dir` from the manifests and units of one or more shard folders.
+/// Writes the final outputs into `dir` from the manifests and units of one or more shard folders;
+/// the report's figures on `jobs` processes (write_report_figures).
 void finish_outputs(const std::string& dir, const std::vector<RunManifest>& manifests,
-                    const std::vector<std::vector<UnitRecord>>& units);
+                    const std::vector<std::vector<UnitRecord>>& units, int jobs = 1);
 /// The same from the files' JSON (read_manifest, read_units in experiment/sweep.h, which check that
 /// they are FuseLab's and name the file when not).
 void finish_outputs(const std::string& dir, const std::vector<nlohmann::json>& manifests,
-                    const std::vector<std::vector<nlohmann::json>>& units);
+                    const std::vector<std::vector<nlohmann::json>>& units, int jobs = 1);
 
 }  // namespace fuselab
