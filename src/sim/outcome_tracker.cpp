@@ -37,8 +37,11 @@ void OutcomeTracker::observe_scan(const LaserScan& s, const Pose2& X_WR) {
     const Vec2 p = X_WR_trig.inverse_transform_point(hit_W);
     const double dx = std::max({footprint_R_.min().x() - p.x, 0.0, p.x - footprint_R_.max().x()});
     const double dy = std::max({footprint_R_.min().y() - p.y, 0.0, p.y - footprint_R_.max().y()});
+    const double least = min_clearance_m_.value_or(std::numeric_limits<double>::infinity());
+    // hypot(dx, dy) >= max(dx, dy) (hypot is faithfully rounded): a gap no smaller needs no root
+    if (std::max(dx, dy) >= least) continue;
     const double gap = std::hypot(dx, dy);
-    if (gap < min_clearance_m_.value_or(std::numeric_limits<double>::infinity())) min_clearance_m_ = gap;
+    if (gap < least) min_clearance_m_ = gap;
   }
 }
 
@@ -61,6 +64,7 @@ EndReason OutcomeTracker::observe_tick(const OutcomeTick& tick, const std::vecto
     for (auto it = trajectory.rbegin(); it != trajectory.rend(); ++it) {
       if (tick.t_s - it->t_s > config_.stall_window_s + kTimeTolerance_s) break;
       far = std::max(far, std::hypot(p.x - it->X_WR.x, p.y - it->X_WR.y));
+      if (far >= config_.stall_distance_m) break;  // moved enough: the samples further back cannot change that
     }
     stalled_ = far < config_.stall_distance_m;
   }

@@ -5,11 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 
 #include "core/error.h"
+#include "core/rng.h"
 
 namespace fuselab {
 namespace {
@@ -153,6 +155,40 @@ TEST(OutcomeTracker, ClearanceIsTheSmallestGapBetweenTheFootprintAndALaserHit) {
   s.range_m = {0.2};
   t.observe_scan(s, X_WR);
   EXPECT_EQ(*t.min_clearance_m(), 0.0);
+}
+
+// The clearance over many random scans is the smallest hypot over every hit, worked out here
+// the plain way: the tracker skips the root where a gap cannot be smaller, and that must not show.
+TEST(OutcomeTracker, ClearanceOverRandomScansIsTheSmallestGapOfAllHits) {
+  OutcomeTracker t(outcome_config(), footprint(), world_bounds());
+  Rng rng(17);
+  double expected = std::numeric_limits<double>::infinity();
+  for (int scan = 0; scan < 200; ++scan) {
+    const Pose2 X_WR{rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-kPi, kPi)};
+    LaserScan s;
+    s.origin_W = Pose2{X_WR.x + 0.1 * std::cos(X_WR.yaw), X_WR.y + 0.1 * std::sin(X_WR.yaw), X_WR.yaw};
+    s.max_range_m = 8.0;
+    for (int i = 0; i < 181; ++i) {
+      s.bearing_rad.push_back(-kPi / 2 + kPi * i / 180.0);
+      // far hits mostly, now and then one close enough to lower the clearance
+      s.range_m.push_back(rng.uniform() < 0.02 ? rng.uniform(0.2, 1.0) : rng.uniform(1.0, 9.0));
+    }
+    t.observe_scan(s, X_WR);
+    const Eigen::AlignedBox2d fp = footprint();
+    for (int i = 0; i < 181; ++i) {
+      if (s.range_m[i] >= s.max_range_m) continue;
+      const double a = s.origin_W.yaw + s.bearing_rad[i];
+      const double wx = s.origin_W.x + s.range_m[i] * std::cos(a), wy = s.origin_W.y + s.range_m[i] * std::sin(a);
+      const double c = std::cos(X_WR.yaw), sn = std::sin(X_WR.yaw);
+      const double px = c * (wx - X_WR.x) + sn * (wy - X_WR.y), py = -sn * (wx - X_WR.x) + c * (wy - X_WR.y);
+      const double dx = std::max({fp.min().x() - px, 0.0, px - fp.max().x()});
+      const double dy = std::max({fp.min().y() - py, 0.0, py - fp.max().y()});
+      expected = std::min(expected, std::hypot(dx, dy));
+    }
+    ASSERT_TRUE(t.min_clearance_m().has_value());
+    EXPECT_NEAR(*t.min_clearance_m(), expected, 1e-12) << "scan " << scan;
+  }
+  EXPECT_LT(expected, 0.5);
 }
 
 TEST(OutcomeTracker, AScanWithoutHitsLeavesNoClearance) {
