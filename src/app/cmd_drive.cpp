@@ -84,6 +84,7 @@ int run_drive(const DriveOptions& o) {
   }
   if (g) sim.set_goal(*g);
   sim.set_duration(o.duration);
+  sim.skip_unread_sonar();  // the outputs are the trajectory and the outcome: the ring only for a behavior that reads it
   set_stage("driving");
   if (o.snapshot_every > 0 || !o.video.empty()) {
     OverheadFilm film(in.world, FilmOptions{o.snapshot_every, dir + "/snapshots", o.video, o.fps, o.snapshot_width});
