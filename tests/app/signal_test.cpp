@@ -1,4 +1,4 @@
-// SIGINT and SIGTERM during a long `fuselab drive` (3000 simulated seconds in worlds/arena100.sdf):
+// SIGINT and SIGTERM during a long `fuselab drive` (a simulated day in worlds/arena100.sdf, stopped after 1.5 s):
 // the process ends with 128 + the signal, says in one line where the run was, and leaves no file in
 // its output folder (no half-written trajectory, no temporary).
 #include <gtest/gtest.h>
@@ -17,7 +17,7 @@ using namespace fuselab::test;
 using namespace std::chrono_literals;
 
 const std::vector<std::string> kLongDrive = {"drive", FUSELAB_SOURCE_DIR "/worlds/arena100.sdf", "--start", "0,0,0",
-                                             "--cmd", "0.2,0.4", "--duration", "3000", "--out", "out"};
+                                             "--cmd", "0.2,0.4", "--duration", "86400", "--out", "out"};
 
 void interrupt_while_driving(int sig, const std::string& said) {
   TempDir tmp;
@@ -31,7 +31,7 @@ void interrupt_while_driving(int sig, const std::string& said) {
   while (!fs::exists(cwd / "out") && p.running() && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(10ms);
   ASSERT_TRUE(fs::exists(cwd / "out")) << slurp(capture / "stderr");
   std::this_thread::sleep_for(1500ms);
-  ASSERT_TRUE(p.running()) << "the 3000 s run ended before the signal: " << slurp(capture / "stderr");
+  ASSERT_TRUE(p.running()) << "the day-long run ended before the signal: " << slurp(capture / "stderr");
   p.send(sig);
   const Result r = p.wait(60s);
   EXPECT_EQ(r.exit_code, 128 + sig) << r.err;
