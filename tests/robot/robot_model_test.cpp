@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/error.h"
 #include "support/expect_input_error.h"
@@ -44,30 +46,25 @@ TEST(UrdfColors, AMaterialNamedButNowhereDefinedIsBadInputAtItsLine) {
   EXPECT_INPUT_ERROR(parse_urdf(text, "inline.urdf", {}), "inline.urdf", 6, "material 'nowhere'");
 }
 
+// Three bare links a, b, c (lines 2, 3, 4) and the given joints, one a line from line 5.
+std::string three_links(const std::vector<std::pair<std::string, std::string>>& parent_child) {
+  std::string text = "<robot name=\"r\">\n  <link name=\"a\"/>\n  <link name=\"b\"/>\n  <link name=\"c\"/>\n";
+  int k = 0;
+  for (const auto& [parent, child] : parent_child)
+    text += "  <joint name=\"j" + std::to_string(++k) + "\" type=\"fixed\"><parent link=\"" + parent + "\"/><child link=\"" +
+            child + "\"/></joint>\n";
+  return text + "</robot>\n";
+}
+
 // Each link has one parent and there is one root, yet b and c are each other's parent: a loop apart
 // from the root's tree, which urdfdom accepts. FuseLab rejects it at the first link outside the tree.
 TEST(UrdfTree, ALoopOfLinksApartFromTheRootIsBadInputAtItsFirstLink) {
-  const std::string text =
-      "<robot name=\"r\">\n"
-      "  <link name=\"a\"/>\n"
-      "  <link name=\"b\"/>\n"
-      "  <link name=\"c\"/>\n"
-      "  <joint name=\"j1\" type=\"fixed\"><parent link=\"b\"/><child link=\"c\"/></joint>\n"
-      "  <joint name=\"j2\" type=\"fixed\"><parent link=\"c\"/><child link=\"b\"/></joint>\n"
-      "</robot>\n";
-  EXPECT_INPUT_ERROR(parse_urdf(text, "inline.urdf", {}), "inline.urdf", 3, "link 'b' is not reached from the root link 'a'");
+  EXPECT_INPUT_ERROR(parse_urdf(three_links({{"b", "c"}, {"c", "b"}}), "inline.urdf", {}), "inline.urdf", 3,
+                     "link 'b' is not reached from the root link 'a'");
 }
 
 TEST(UrdfTree, AChainFromTheRootIsAcceptedWhateverTheJointOrder) {
-  const std::string text =
-      "<robot name=\"r\">\n"
-      "  <link name=\"a\"/>\n"
-      "  <link name=\"b\"/>\n"
-      "  <link name=\"c\"/>\n"
-      "  <joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/><child link=\"c\"/></joint>\n"
-      "  <joint name=\"j1\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\n"
-      "</robot>\n";
-  const RobotModel m = parse_urdf(text, "inline.urdf", {});
+  const RobotModel m = parse_urdf(three_links({{"b", "c"}, {"a", "b"}}), "inline.urdf", {});
   EXPECT_EQ(m.root, 0);
   EXPECT_EQ(m.joints.size(), 2u);
 }
