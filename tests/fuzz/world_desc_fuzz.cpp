@@ -1,7 +1,8 @@
 // libFuzzer harness: WorldDesc built straight from the bytes (world_desc_bytes.h) → check_world_desc;
-// a desc it lets through is built into the Bullet World, stepped, and ray cast (Bullet's rayTest and
-// the laser's planar caster): whatever the check accepts must be safe for the engine. Bodies must stay
-// finite over the steps; the rays' ranges must be finite and within the rays' length.
+// a desc it lets through is built into the Bullet World, stepped, and ray cast (Bullet's rayTest, and
+// the laser's planar caster by its grid walk and by its fan, which must give the same ranges): whatever
+// the check accepts must be safe for the engine. Bodies must stay finite over the steps; the rays'
+// ranges must be finite and within the rays' length.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -35,11 +36,14 @@ void exercise(const fuselab::WorldDesc& desc) {
   const Eigen::Vector3d centre = 0.5 * (b.min + b.max);
   std::vector<Eigen::Vector2d> dirs;
   for (int k = 0; k < 8; ++k) dirs.emplace_back(std::cos(k * 0.7854), std::sin(k * 0.7854));
-  PlanarRayCaster caster(world);
-  std::vector<RayHit> hits;
+  PlanarRayCaster caster(world), fan_caster(world);
+  std::vector<RayHit> hits, fan_hits;
   for (const Eigen::Vector3d& o : {Eigen::Vector3d(centre.x(), centre.y(), 0.2), Eigen::Vector3d(b.min.x(), b.min.y(), 0.2)}) {
     caster.cast(o, dirs, 8.0, hits);
     for (const RayHit& h : hits) require(std::isfinite(h.range_m) && h.range_m >= 0.0 && h.range_m <= 8.0 + 1e-9, "planar ray range");
+    // the same rays as a fan (first 0, step 0.7854 rad): the same ranges (a tie may name another primitive)
+    fan_caster.cast_fan(o, 0.0, 0.7854, dirs, 8.0, fan_hits);
+    for (std::size_t k = 0; k < dirs.size(); ++k) require(fan_hits[k].range_m == hits[k].range_m, "fan range differs from the grid walk's");
     for (const Eigen::Vector2d& d : dirs) {
       const RayHit h = bullet_ray(world.bullet(), o, o + 8.0 * Eigen::Vector3d(d.x(), d.y(), 0.0));
       require(std::isfinite(h.range_m) && h.range_m >= 0.0 && h.range_m <= 8.0 + 1e-6, "rayTest range");
