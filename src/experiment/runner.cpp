@@ -235,8 +235,6 @@ DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, 
                                         seed ^ 0x7eac4e5ull),
       perception);
   Simulation& sim = *simulation;
-  // the scripted teacher reads the pose only; a perception log or a sonar behavior keeps the ring
-  if (!before_step) sim.skip_unread_sonar();
   if (before_step) {
     while (sim.end_reason() == EndReason::kRunning) {
       before_step(sim);
@@ -244,6 +242,8 @@ DemoResult run_demonstration(const LoadedExperiment& x, std::size_t demo_index, 
     }
     before_step(sim);
   } else {
+    // the scripted teacher reads the pose only; a perception log or a sonar behavior keeps the ring
+    sim.skip_unread_sonar();
     sim.run();
   }
   kill_point("demo");  // tests of --resume: killed with a demonstration simulated, nothing of it written

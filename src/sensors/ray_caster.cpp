@@ -521,6 +521,30 @@ void walk(const Grid& g, const std::vector<Prim>& prims, std::vector<std::uint32
   }
 }
 
+// The next ray's stamp for the Bullet tests' marks.
+void next_ray(std::uint32_t& ray_id, std::vector<std::uint32_t>& stamp_static, std::vector<std::uint32_t>& stamp_dynamic) {
+  if (++ray_id == 0) {  // stamps wrapped around: start afresh
+    std::fill(stamp_static.begin(), stamp_static.end(), 0);
+    std::fill(stamp_dynamic.begin(), stamp_dynamic.end(), 0);
+    ray_id = 1;
+  }
+}
+
+// A ray's answer from its closest hit.
+void finish(const Best& best, const std::vector<Prim>& static_prims, const std::vector<Prim>& dynamic_prims, RayHit& h) {
+  h.range_m = best.t;
+  if (best.prim < 0) {
+    h.object = nullptr;
+    h.child = -1;
+    h.normal_W.setZero();
+    return;
+  }
+  const Prim& p = (best.which == 0 ? static_prims : dynamic_prims)[static_cast<std::size_t>(best.prim)];
+  h.object = p.object;
+  h.child = p.child;
+  h.normal_W = best.normal_W;
+}
+
 }  // namespace
 
 void PlanarRayCaster::prepare(const Eigen::Vector3d& origin_W, double max_range_m) {
@@ -574,33 +598,6 @@ void PlanarRayCaster::prepare(const Eigen::Vector3d& origin_W, double max_range_
   stats_.dynamic_primitives = m.dynamic_prims.size();
 }
 
-namespace {
-// The next ray's stamp for the Bullet tests' marks.
-void next_ray(std::uint32_t& ray_id, std::vector<std::uint32_t>& stamp_static, std::vector<std::uint32_t>& stamp_dynamic) {
-  if (++ray_id == 0) {  // stamps wrapped around: start afresh
-    std::fill(stamp_static.begin(), stamp_static.end(), 0);
-    std::fill(stamp_dynamic.begin(), stamp_dynamic.end(), 0);
-    ray_id = 1;
-  }
-}
-}  // namespace
-
-namespace {
-// A ray's answer from its closest hit.
-void finish(const Best& best, const std::vector<Prim>& static_prims, const std::vector<Prim>& dynamic_prims, RayHit& h) {
-  h.range_m = best.t;
-  if (best.prim < 0) {
-    h.object = nullptr;
-    h.child = -1;
-    h.normal_W.setZero();
-    return;
-  }
-  const Prim& p = (best.which == 0 ? static_prims : dynamic_prims)[static_cast<std::size_t>(best.prim)];
-  h.object = p.object;
-  h.child = p.child;
-  h.normal_W = best.normal_W;
-}
-}  // namespace
 
 void PlanarRayCaster::cast(const Eigen::Vector3d& origin_W, const std::vector<Eigen::Vector2d>& dir_W,
                            double max_range_m, std::vector<RayHit>& out) {
