@@ -5,12 +5,11 @@
 #include <BulletCollision/CollisionShapes/btTriangleIndexVertexArray.h>
 
 #include "world/mesh.h"
+#include "world/mlcp_solver.h"
 
 #include <BulletDynamics/MLCPSolvers/btDantzigSolver.h>
-#include <BulletDynamics/MLCPSolvers/btMLCPSolver.h>
 
 #include <algorithm>
-#include <mutex>
 #include <cmath>
 
 namespace fuselab {
@@ -41,34 +40,6 @@ double part_friction(const btCollisionObjectWrapper* w, int index) {
   const SurfaceInfo& s = World::surface(w->getCollisionObject(), index);
   return s.friction >= 0 ? s.friction : static_cast<double>(w->getCollisionObject()->getFriction());
 }
-
-// btMLCPSolver with split impulses solves two LCPs per island: one for velocities (b) and one for the
-// position correction of contacts deeper than the split-impulse threshold (bSplit). When no contact is
-// that deep, bSplit is all zeros and the second LCP's solution is x = 0: this skips it (and its copy
-// of A) and sets that zero solution directly. A bSplit with any non-zero entry goes to Bullet's own
-// two solves, so the result is the same either way (checked bit for bit by the drive and state-hash tests).
-// Bullet's btSolveDantzigLCP keeps its failure flag in a file-scope global (`s_error` in
-// btDantzigLCP.cpp): two worlds solving at once on two threads see each other's failures, fall back
-// to sequential impulses at random and lose determinism (measured: `--jobs 2` gave different weights
-// from run to run, `--jobs 1` never). Every Dantzig solve in the process therefore takes this lock.
-std::mutex g_dantzig_mutex;
-
-class MlcpSolver final : public btMLCPSolver {
- public:
-  using btMLCPSolver::btMLCPSolver;
-
- protected:
-  bool solveMLCP(const btContactSolverInfo& info) override {
-    std::lock_guard<std::mutex> lock(g_dantzig_mutex);
-    if (m_A.rows() == 0 || !info.m_splitImpulse) return btMLCPSolver::solveMLCP(info);
-    for (int i = 0; i < m_bSplit.rows(); ++i)
-      if (m_bSplit[i] != btScalar(0)) return btMLCPSolver::solveMLCP(info);
-    if (!m_solver->solveMLCP(m_A, m_b, m_x, m_lo, m_hi, m_limitDependencies, info.m_numIterations)) return false;
-    m_xSplit.resize(m_A.rows());
-    m_xSplit.setZero();
-    return true;
-  }
-};
 
 bool contact_added(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int index0,
                    const btCollisionObjectWrapper* w1, int, int index1) {
