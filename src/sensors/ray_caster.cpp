@@ -13,6 +13,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // cast_fan's angular pass visits every static primitive once a cast: above this many, the grid walk.
 constexpr std::size_t kFanMaxPrims = 2048;
+// ... and sorts those in reach nearest first when there are at most this many
+constexpr std::size_t kFanSortMax = 64;
 
 // Closest hit that also keeps the compound child index (Bullet reports it as the triangle index of
 // the local shape info for compounds).
@@ -348,6 +350,14 @@ struct Grid {
   }
 };
 
+// A primitive in cast_fan's reach: its squared distance from the origin, its index and the rays it
+// may meet (indices lo..hi of two ranges, the second empty unless the first wraps past the fan's end)
+struct FanItem {
+  double d2;
+  std::uint32_t k;
+  long lo0, hi0, lo1, hi1;
+};
+
 struct Best {
   double t;
   std::int64_t prim = -1;
@@ -393,6 +403,7 @@ struct PlanarRayCaster::Impl {
   bool fan_ok = false;      // the static slice suits cast_fan's angular pass
   bool any_dynamic = false;
   std::vector<Best> best;   // each ray's closest hit so far
+  std::vector<FanItem> fan_items;  // cast_fan: the primitives in reach, nearest first
 };
 
 PlanarRayCaster::PlanarRayCaster(World& world, int mask) : world_(&world), mask_(mask), impl_(std::make_unique<Impl>()) {}
@@ -401,6 +412,9 @@ PlanarRayCaster::~PlanarRayCaster() = default;
 namespace {
 
 // Tests one primitive; updates best when it is hit closer.
+// kSliceTies: a hit at exactly the best range also wins when its primitive comes first in the slice
+// (cast_fan tests primitives nearest first, and answers as if it had tested them in slice order).
+template <bool kSliceTies = false>
 inline void test_prim(std::uint32_t kind, double pax, double pay, double pbx, double pby, const Prim& p, double ox,
                       double oy, double oz, double dx, double dy, Best& best, int which, std::int64_t index,
                       std::uint64_t& fallback_tests) {
@@ -411,7 +425,7 @@ inline void test_prim(std::uint32_t kind, double pax, double pay, double pbx, do
       if (den == 0.0) return;  // parallel: grazing along the edge, the neighbouring edges decide
       const double qx = pax - ox, qy = pay - oy;
       const double t = (qx * ey - qy * ex) / den;
-      if (!(t >= 0.0 && t < best.t)) return;
+      if (!(t >= 0.0 && (t < best.t || (kSliceTies && t == best.t && index < best.prim)))) return;
       const double s = (qx * dy - qy * dx) / den;
       if (s < 0.0 || s > 1.0) return;
       best.t = t, best.prim = index, best.which = which;
@@ -430,7 +444,7 @@ inline void test_prim(std::uint32_t kind, double pax, double pay, double pbx, do
       const double sq = std::sqrt(disc);
       double t = -b - sq;
       if (t < 0.0) t = -b + sq;  // origin inside: where the ray leaves the circle
-      if (!(t >= 0.0 && t < best.t)) return;
+      if (!(t >= 0.0 && (t < best.t || (kSliceTies && t == best.t && index < best.prim)))) return;
       best.t = t, best.prim = index, best.which = which;
       best.normal_W = Eigen::Vector3d((ox + t * dx - pax) / r, (oy + t * dy - pay) / r, 0.0);
       if (c < 0.0) best.normal_W = -best.normal_W;
@@ -636,26 +650,27 @@ void PlanarRayCaster::cast_fan(const Eigen::Vector3d& origin_W, double first_rad
   const double two_pi = 2.0 * kPi;
   const long last = static_cast<long>(n) - 1;
   // Tests primitive k against rays i0..i1 (clamped to the fan), in ray order.
-  const auto test_rays = [&](const Prim& p, std::int64_t k, double i0, double i1) {
-    const long lo = std::max(0L, static_cast<long>(std::ceil(std::max(i0, -1.0))));
-    const long hi = std::min(last, static_cast<long>(std::floor(std::min(i1, static_cast<double>(n)))));
-    for (long i = lo; i <= hi; ++i)
-      test_prim(p.kind, p.ax, p.ay, p.bx, p.by, p, ox, oy, z, dir_W[i].x(), dir_W[i].y(), m.best[i], 0, k,
-                stats_.fallback_tests);
+  // Rays i0..i1 (fractional bounds) clamped to the fan, as whole indices lo..hi.
+  const auto ray_range = [&](double i0, double i1, long& lo, long& hi) {
+    lo = std::max(0L, static_cast<long>(std::ceil(std::max(i0, -1.0))));
+    hi = std::min(last, static_cast<long>(std::floor(std::min(i1, static_cast<double>(n)))));
   };
   // Bounds that cover the angle error of coarse_atan2 (1e-7), of asin and of the rays' directions (1e-9).
   constexpr double kMargin = 1e-6;
+  m.fan_items.clear();
   for (std::size_t k = 0; k < m.static_prims.size(); ++k) {
     const Prim& p = m.static_prims[k];
     double start = 0.0, width = 0.0;  // the angles from the origin that the primitive covers
     bool all = false;
+    double d2 = 0.0;  // the squared distance of its nearest point
     if (p.kind == Prim::kSegment) {
       const double ax = p.ax - ox, ay = p.ay - oy, bx = p.bx - ox, by = p.by - oy;
       const double ex = bx - ax, ey = by - ay, len2 = ex * ex + ey * ey;
       // the segment's nearest point: a hit beyond max range is refused by the exact test anyway
       const double u = len2 > 0.0 ? std::clamp(-(ax * ex + ay * ey) / len2, 0.0, 1.0) : 0.0;
       const double nx = ax + u * ex, ny = ay + u * ey;
-      if (nx * nx + ny * ny > reach * reach) continue;
+      d2 = nx * nx + ny * ny;
+      if (d2 > reach * reach) continue;
       const double ra = std::sqrt(ax * ax + ay * ay), rb = std::sqrt(bx * bx + by * by);
       const double cr = ax * by - ay * bx;  // |A| |B| sin of the angle from A to B
       if (!(std::abs(cr) > 1e-5 * ra * rb)) {
@@ -670,6 +685,7 @@ void PlanarRayCaster::cast_fan(const Eigen::Vector3d& origin_W, double first_rad
       const double cx = p.ax - ox, cy = p.ay - oy, r = p.bx;
       const double d = std::sqrt(cx * cx + cy * cy);
       if (d - r > reach) continue;
+      d2 = d > r ? (d - r) * (d - r) : 0.0;
       if (!(r < d * (1.0 - 1e-6))) {
         all = true;  // the origin inside or on the circle
       } else {
@@ -678,16 +694,32 @@ void PlanarRayCaster::cast_fan(const Eigen::Vector3d& origin_W, double first_rad
         width = 2.0 * half;
       }
     }
-    if (all) {
-      test_rays(p, static_cast<std::int64_t>(k), 0.0, static_cast<double>(last));
-      continue;
+    FanItem item{d2, static_cast<std::uint32_t>(k), 0, last, 0, -1};
+    if (!all) {
+      // the covered angles relative to the fan's first ray, from a in [0, 2 pi), and the rays inside
+      double a = start - first_rad - kMargin;
+      a -= two_pi * std::floor(a / two_pi);
+      const double b = a + width + 2.0 * kMargin;
+      ray_range(a / step_rad, b / step_rad, item.lo0, item.hi0);
+      if (b >= two_pi) ray_range(0.0, (b - two_pi) / step_rad, item.lo1, item.hi1);
     }
-    // the covered angles relative to the fan's first ray, from a in [0, 2 pi), and the rays inside
-    double a = start - first_rad - kMargin;
-    a -= two_pi * std::floor(a / two_pi);
-    const double b = a + width + 2.0 * kMargin;
-    test_rays(p, static_cast<std::int64_t>(k), a / step_rad, b / step_rad);
-    if (b >= two_pi) test_rays(p, static_cast<std::int64_t>(k), 0.0, (b - two_pi) / step_rad);
+    m.fan_items.push_back(item);
+  }
+  // Nearest first, among a few (sorting many costs more than it saves): a ray's first hit is then
+  // mostly its last, and its normal is worked out once. Ties at one range go to the primitive first
+  // in the slice whatever the order, so the answers are those of slice order.
+  if (m.fan_items.size() <= kFanSortMax)
+    std::sort(m.fan_items.begin(), m.fan_items.end(),
+              [](const FanItem& x, const FanItem& y) { return x.d2 < y.d2 || (x.d2 == y.d2 && x.k < y.k); });
+  for (const FanItem& item : m.fan_items) {
+    const Prim& p = m.static_prims[item.k];
+    const auto k = static_cast<std::int64_t>(item.k);
+    for (long i = item.lo0; i <= item.hi0; ++i)
+      test_prim<true>(p.kind, p.ax, p.ay, p.bx, p.by, p, ox, oy, z, dir_W[i].x(), dir_W[i].y(), m.best[i], 0, k,
+                      stats_.fallback_tests);
+    for (long i = item.lo1; i <= item.hi1; ++i)
+      test_prim<true>(p.kind, p.ax, p.ay, p.bx, p.by, p, ox, oy, z, dir_W[i].x(), dir_W[i].y(), m.best[i], 0, k,
+                      stats_.fallback_tests);
   }
   for (std::size_t r = 0; r < n; ++r) {
     next_ray(m.ray_id, m.stamp_static, m.stamp_dynamic);

@@ -410,6 +410,39 @@ TEST(PlanarRayCasterFan, SameHitsWithADynamicBodyAndFromOnAWallsLine) {
   }
 }
 
+TEST(PlanarRayCasterFan, AHitAtExactlyOneRangeGoesToThePrimitiveFirstInTheSlice) {
+  // Two boxes whose west faces lie on one line x = x0: a long one (y −2…2, nearest point 1 m away)
+  // and a short one (y 0.5…1, nearest 1.118 m). Both faces give a ray the same t = x0 / dx, bit for
+  // bit (their edges are powers of two long). The fan tests the nearer first; the hit must still go to
+  // whichever comes first in the world, as in slice order.
+  const auto scan = [](bool short_first) {
+    WorldDesc d;
+    const ModelDesc long_box = one_body("long", pose(1.05, 0.0, 0.3), box_geometry(0.1, 4.0, 0.6));
+    const ModelDesc short_box = one_body("short", pose(1.05, 0.75, 0.3), box_geometry(0.1, 0.5, 0.6));
+    d.models = short_first ? std::vector<ModelDesc>{short_box, long_box} : std::vector<ModelDesc>{long_box, short_box};
+    World w(d);
+    PlanarRayCaster caster(w);
+    std::vector<Eigen::Vector2d> dirs;
+    for (int i = 0; i < 181; ++i) dirs.emplace_back(std::cos(deg_to_rad(i - 90.0)), std::sin(deg_to_rad(i - 90.0)));
+    std::vector<RayHit> hits;
+    caster.cast_fan({0.0, 0.0, 0.3}, -kPi / 2, kPi / 180, dirs, 8.0, hits);
+    EXPECT_EQ(caster.stats().fan_casts, 1u);
+    const btCollisionObject* short_object = w.bodies()[short_first ? 0 : 1].object;
+    int on_short = 0, ties = 0;
+    for (int i = 0; i < 181; ++i) {
+      const double y = std::tan(deg_to_rad(i - 90.0));  // where the ray meets x = 1
+      if (y > 0.51 && y < 0.99) {
+        ++ties;
+        on_short += hits[static_cast<std::size_t>(i)].object == short_object ? 1 : 0;
+      }
+    }
+    EXPECT_EQ(ties, 17);  // 28° … 44°
+    return on_short;
+  };
+  EXPECT_EQ(scan(true), 17);  // the short face first in the world: every tie is its
+  EXPECT_EQ(scan(false), 0);  // second: none
+}
+
 TEST(PlanarRayCasterFan, ShapesBulletAnswersForSendTheFanToTheGridWalk) {
   // a cylinder lying down is not sliced: Bullet answers for it, so the fan takes the walk
   WorldDesc d = corridor_room();
