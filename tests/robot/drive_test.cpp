@@ -1,5 +1,7 @@
 // Differential drive against the analytic kinematics: straight line, spin, arc, the acceleration
-// ramp, a wall, determinism. Physics dt 1/30 s: the model's step (config/pioneer3dx.yaml,
+// ramp, a wall, determinism; and the MLCP matrix build (world/mlcp_solver.h) against Bullet's own at
+// every step of drives with hinges, wall contacts and a pushed box (tests/world has the same check on
+// hand-built bodies). Physics dt 1/30 s: the model's step (config/pioneer3dx.yaml,
 // docs/robot.md).
 #include <gtest/gtest.h>
 
@@ -8,6 +10,8 @@
 #include "core/angles.h"
 #include "robot/diff_drive.h"
 #include "robot/robot.h"
+#include "support/test_worlds.h"
+#include "world/mlcp_solver.h"
 #include "world/world.h"
 
 namespace fuselab {
@@ -240,6 +244,78 @@ TEST(DiffDrive, SameCommandTwiceGivesTheSameTrajectoryBits) {
   const auto a = run(), b = run();
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << i;
+}
+
+// A rig whose solver also runs Bullet's own matrix build at every step and compares (MlcpSolver's
+// checked mode), reaching full speed within a few steps
+struct CheckedRig : Rig {
+  MlcpSolver* solver;
+  explicit CheckedRig(WorldDesc d = {})
+      : Rig(std::move(d), [] {
+          DiffDriveConfig cfg;
+          cfg.accel_mps2 = 3.0;
+          return cfg;
+        }()),
+        solver(dynamic_cast<MlcpSolver*>(world->bullet().getConstraintSolver())) {
+    if (solver) solver->set_checked(true);
+  }
+  void drive_for(double seconds, double v, double w) {
+    drive->set_command(v, w);
+    run(seconds);
+  }
+};
+
+WorldDesc with(std::vector<ModelDesc> models) {
+  WorldDesc d;
+  d.models = std::move(models);
+  return d;
+}
+
+TEST(MlcpSolver, DrivingAndTurningBuildsBulletsMatricesBitForBit) {
+  CheckedRig rig;
+  ASSERT_NE(rig.solver, nullptr);
+  rig.drive_for(2.0, 0.6, 0.0);
+  rig.drive_for(2.0, 0.3, 1.2);
+  rig.drive_for(2.0, -0.4, -0.8);
+  rig.drive_for(1.0, 0.0, 0.0);
+  const MlcpSolver::Checks& c = rig.solver->checks();
+  EXPECT_GE(c.builds, 200);  // one a step: 210 steps
+  EXPECT_EQ(c.differing, 0);
+  EXPECT_GT(c.max_two_body_rows, 0);  // the hinges
+  EXPECT_EQ(rig.world->solver_fallbacks(), 0);
+}
+
+TEST(MlcpSolver, PressingAWallBuildsBulletsMatricesBitForBit) {
+  CheckedRig rig(with({test::one_body("wall", test::pose(1.0, 0.0, 0.25), test::box_geometry(0.1, 4.0, 0.5))}));
+  ASSERT_NE(rig.solver, nullptr);
+  rig.drive_for(3.0, 1.2, 0.0);   // into the wall and on against it
+  rig.drive_for(2.0, 0.8, 0.9);   // scraping along it
+  rig.drive_for(1.0, -0.5, 0.0);  // and back off
+  const MlcpSolver::Checks& c = rig.solver->checks();
+  EXPECT_GE(c.builds, 170);
+  EXPECT_EQ(c.differing, 0);
+  CheckedRig open;
+  open.drive_for(3.0, 1.2, 0.0);
+  EXPECT_GT(c.max_rows, open.solver->checks().max_rows);  // the wall's contacts added rows
+}
+
+TEST(MlcpSolver, PushingALooseBoxBuildsBulletsMatricesBitForBit) {
+  // a 1 kg box 0.4 m on a side ahead of the robot: its contacts with the chassis move two bodies
+  CheckedRig rig(with({test::one_body("box", test::pose(0.8, 0.0, 0.2), test::box_geometry(0.4, 0.4, 0.4), false)}));
+  ASSERT_NE(rig.solver, nullptr);
+  rig.drive_for(4.0, 0.5, 0.0);
+  rig.drive_for(2.0, 0.4, 0.5);
+  const MlcpSolver::Checks& c = rig.solver->checks();
+  EXPECT_GE(c.builds, 170);
+  EXPECT_EQ(c.differing, 0);
+  CheckedRig open;
+  open.drive_for(4.0, 0.5, 0.0);
+  EXPECT_GT(c.max_two_body_rows, open.solver->checks().max_two_body_rows);  // rows between robot and box
+  const btRigidBody* box = nullptr;
+  for (const WorldBody& b : rig.world->bodies())
+    if (!b.is_static) box = b.rigid;
+  ASSERT_NE(box, nullptr);
+  EXPECT_GT(box->getWorldTransform().getOrigin().x(), 1.5);  // pushed on from 0.8 m
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // The MLCP build (world/mlcp_solver.h) against Bullet's own createMLCPFast, bit for bit, at every
 // step of a pile of hand-built bodies: two boxes joined by a motored hinge tumbling on the floor, a
 // loose box and a ball rolling into them. Joint rows, contacts with the fixed floor and contacts
-// between two moving bodies. tests/robot/mlcp_drive_test.cpp checks the robot's drives the same way.
+// between two moving bodies. tests/robot/drive_test.cpp checks the robot's drives the same way.
 #include <gtest/gtest.h>
 
 #include <memory>
