@@ -649,7 +649,6 @@ void PlanarRayCaster::cast_fan(const Eigen::Vector3d& origin_W, double first_rad
   const double reach = max_range_m * (1.0 + 1e-9);
   const double two_pi = 2.0 * kPi;
   const long last = static_cast<long>(n) - 1;
-  // Tests primitive k against rays i0..i1 (clamped to the fan), in ray order.
   // Rays i0..i1 (fractional bounds) clamped to the fan, as whole indices lo..hi.
   const auto ray_range = [&](double i0, double i1, long& lo, long& hi) {
     lo = std::max(0L, static_cast<long>(std::ceil(std::max(i0, -1.0))));
@@ -713,13 +712,13 @@ void PlanarRayCaster::cast_fan(const Eigen::Vector3d& origin_W, double first_rad
               [](const FanItem& x, const FanItem& y) { return x.d2 < y.d2 || (x.d2 == y.d2 && x.k < y.k); });
   for (const FanItem& item : m.fan_items) {
     const Prim& p = m.static_prims[item.k];
-    const auto k = static_cast<std::int64_t>(item.k);
-    for (long i = item.lo0; i <= item.hi0; ++i)
-      test_prim<true>(p.kind, p.ax, p.ay, p.bx, p.by, p, ox, oy, z, dir_W[i].x(), dir_W[i].y(), m.best[i], 0, k,
-                      stats_.fallback_tests);
-    for (long i = item.lo1; i <= item.hi1; ++i)
-      test_prim<true>(p.kind, p.ax, p.ay, p.bx, p.by, p, ox, oy, z, dir_W[i].x(), dir_W[i].y(), m.best[i], 0, k,
-                      stats_.fallback_tests);
+    const auto test_rays = [&](long lo, long hi) {
+      for (long i = lo; i <= hi; ++i)
+        test_prim<true>(p.kind, p.ax, p.ay, p.bx, p.by, p, ox, oy, z, dir_W[i].x(), dir_W[i].y(), m.best[i], 0,
+                        static_cast<std::int64_t>(item.k), stats_.fallback_tests);
+    };
+    test_rays(item.lo0, item.hi0);
+    test_rays(item.lo1, item.hi1);
   }
   for (std::size_t r = 0; r < n; ++r) {
     next_ray(m.ray_id, m.stamp_static, m.stamp_dynamic);
